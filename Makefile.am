@@ -1,0 +1,40 @@
+# Non-recursive build: each folder describes itself in a local.mk.
+ACLOCAL_AMFLAGS = -I m4
+AM_CPPFLAGS = -I$(top_srcdir)/include -DPKGDATADIR='"$(pkgdatadir)"'
+AM_CFLAGS = $(WARN_CFLAGS) $(SAN_CFLAGS) $(PTHREAD_CFLAGS) $(GSL_CFLAGS) $(LIBCONFIG_CFLAGS)
+AM_LDFLAGS = $(SAN_CFLAGS) $(PTHREAD_CFLAGS)
+
+ARFLAGS = cr
+noinst_LIBRARIES =
+bin_PROGRAMS =
+check_PROGRAMS =
+TESTS =
+EXTRA_DIST = README.md doc/model.md
+dist_pkgdata_DATA =
+presetsdir = $(pkgdatadir)/presets
+dist_presets_DATA =
+formationsdir = $(pkgdatadir)/formations
+dist_formations_DATA =
+CLEANFILES =
+
+include src/model/local.mk
+include src/config/local.mk
+include src/cli/local.mk
+include tests/local.mk
+
+# The README's test command: unit tests, the distribution check and one
+# more run of the suite under AddressSanitizer + UBSan.
+check-all: check distcheck check-sanitizers
+
+check-sanitizers:
+	rm -rf sanitize && mkdir sanitize
+	cd sanitize && $(abs_top_srcdir)/configure --enable-sanitizers \
+	  CFLAGS="-O1 -g" >configure.log && $(MAKE) $(AM_MAKEFLAGS) check
+
+bench: src/georeport$(EXEEXT)
+	src/georeport$(EXEEXT) --bench
+
+clean-local:
+	rm -rf sanitize
+
+.PHONY: check-all check-sanitizers bench

@@ -1,0 +1,54 @@
+AC_PREREQ([2.69])
+AC_INIT([georeport], [0.1.0], [], [georeport])
+AC_CONFIG_SRCDIR([src/main.c])
+AC_CONFIG_AUX_DIR([build-aux])
+AC_CONFIG_MACRO_DIR([m4])
+AC_CONFIG_HEADERS([config.h])
+AM_INIT_AUTOMAKE([-Wall foreign std-options subdir-objects parallel-tests])
+AM_SILENT_RULES([yes])
+
+AC_PROG_CC
+AM_PROG_AR
+AC_PROG_RANLIB
+AC_PROG_SED
+PKG_PROG_PKG_CONFIG
+
+PKG_CHECK_MODULES([GSL], [gsl >= 2.5])
+PKG_CHECK_MODULES([LIBCONFIG], [libconfig >= 1.5])
+PKG_CHECK_MODULES([CHECK], [check >= 0.10])
+PKG_CHECK_MODULES([NCURSES], [ncursesw >= 6.0])
+PKG_CHECK_MODULES([CAIRO], [cairo >= 1.14 pangocairo >= 1.40])
+AC_SEARCH_LIBS([sqrt], [m])
+# results_compute shares formations among the cores.
+AC_SUBST([PTHREAD_CFLAGS], [-pthread])
+
+# A strict warning set, each flag kept only if the compiler takes it.
+WARN_CFLAGS=
+for flag in -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
+    -Wpointer-arith -Wcast-qual -Wwrite-strings -Wundef -Wformat=2 \
+    -Wold-style-definition -Wnested-externs -Wvla -Wdouble-promotion \
+    -Wnull-dereference -Wredundant-decls; do
+  save_CFLAGS=$CFLAGS
+  CFLAGS="$CFLAGS -Werror $flag"
+  AC_COMPILE_IFELSE([AC_LANG_PROGRAM([], [])],
+                    [WARN_CFLAGS="$WARN_CFLAGS $flag"])
+  CFLAGS=$save_CFLAGS
+done
+AC_SUBST([WARN_CFLAGS])
+
+AC_ARG_ENABLE([sanitizers],
+  [AS_HELP_STRING([--enable-sanitizers],
+                  [build with AddressSanitizer and UndefinedBehaviorSanitizer])],
+  [], [enable_sanitizers=no])
+SAN_CFLAGS=
+AS_IF([test "x$enable_sanitizers" = xyes],
+      [SAN_CFLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"])
+AC_SUBST([SAN_CFLAGS])
+
+AC_ARG_ENABLE([werror],
+  [AS_HELP_STRING([--enable-werror], [treat warnings as errors])],
+  [], [enable_werror=no])
+AS_IF([test "x$enable_werror" = xyes], [WARN_CFLAGS="$WARN_CFLAGS -Werror"])
+
+AC_CONFIG_FILES([Makefile])
+AC_OUTPUT

@@ -1,0 +1,50 @@
+/* Figures of merit that search over parameters: optimal separation,
+ * quantum-noise-limit requirements, equivalent accelerometer noise, TDI
+ * gain, SNR ratio.  All take a compiled formation and a parameter set and
+ * return GSL status codes. */
+#ifndef GEOREPORT_ANALYSIS_H
+#define GEOREPORT_ANALYSIS_H
+#include "georeport/engine.h"
+
+#define ANALYSIS_TOL 1e-8      /* relative accuracy of a reported MDM */
+
+int analysis_mdm(const engine_formation *f, const georeport_params *p,
+                 double rel_tol, double *mdm);
+
+/* Separation (both arms, L12 = L23 = L) that minimises the MDM: a log-L
+ * scan over [lo, hi] brackets the minimum, GSL's Brent minimiser refines
+ * it.  *at_bound is set when the minimum lies on the edge of the range. */
+typedef struct {
+  double L;         /* [m]  */
+  double mdm;       /* [kg] */
+  int at_bound;
+} analysis_optimum;
+#define ANALYSIS_L_MIN 10.0
+#define ANALYSIS_L_MAX 1.0e7
+int analysis_optimal_separation(const engine_formation *f,
+                                const georeport_params *p, double lo,
+                                double hi, analysis_optimum *out);
+
+/* eq:req1 = eq:req2: the x_T (or x_c, following lpn_model) and the a0 at
+ * which the LPN (AN) weighted integral equals the QN one, by root finding
+ * in log space.  NaN where the formation has no such noise. */
+typedef struct {
+  double xT;  /* laser noise constant at the QN limit (x_T or x_c)   */
+  double a0;  /* accelerometer white noise at the QN limit            */
+} analysis_requirements;
+int analysis_qn_requirements(const engine_formation *f,
+                             const georeport_params *p,
+                             analysis_requirements *out);
+
+/* a0 that gives the reference formation (normally T3) the MDM of f. */
+int analysis_equivalent_a0(const engine_formation *f,
+                           const engine_formation *ref,
+                           const georeport_params *p, double *a0);
+
+/* SNR with TDI over SNR without (laser noise excluded) at frequency f:
+ * ratio of |s|/sqrt(S_AN+S_QN+S_NG) of tdi over that of base. */
+int analysis_snr_ratio(const engine_formation *tdi,
+                       const engine_formation *base,
+                       const georeport_params *p, double f, double *ratio);
+
+#endif

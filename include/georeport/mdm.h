@@ -1,0 +1,25 @@
+/* Minimum detectable mass (minmass), SNR (SNR) and the noise budget. */
+#ifndef GEOREPORT_MDM_H
+#define GEOREPORT_MDM_H
+#include "georeport/engine.h"
+
+/* rho'^2/4: integral of |a_R(f)/M|^2 / S_T(f) over [fmin, band fmax], in
+ * log f with the signal nulls as break points.  Relative tolerance only:
+ * the integrand is ~1e-40 in SI units. */
+int mdm_integral(const engine_bound *b, double rel_tol, double *out);
+
+/* minmass: 3 / sqrt(4 I). */
+int mdm_minimum_mass(const engine_bound *b, double rel_tol, double *mdm);
+
+/* SNR of the mass p.M: sqrt(4 int |a_R|^2/S_T df) = 3 M / M_min.  The
+ * paper's eq. SNR omits the square root; see doc/model.md. */
+int mdm_snr(const engine_bound *b, double rel_tol, double *snr);
+
+/* Share of the SNR loss due to each noise kind: integral of
+ * (|a|^2/S_T)(S_k/S_T) over the band, normalised to sum to 1. */
+int mdm_noise_budget(const engine_bound *b, double share[NOISE_COUNT]);
+
+/* eq:req1 / eq:req2: integral of sqrt(S_k) |a_R| df for one noise kind. */
+int mdm_weighted_noise(const engine_bound *b, int kind, double *out);
+
+#endif

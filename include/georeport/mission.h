@@ -1,0 +1,45 @@
+/* Mission files (libconfig): load, validate, save atomically.
+ *
+ *   version = 1;
+ *   mission = { h = 500e3; L = 200e3; a0 = 1e-12; lpn_model = "thermal"; };
+ *   formations = ( "O2", "T3" );          # optional: what to report
+ *
+ * Errors name the file, the line and the setting. */
+#ifndef GEOREPORT_MISSION_H
+#define GEOREPORT_MISSION_H
+#include <stddef.h>
+#include "georeport/formation.h"
+#include "georeport/params.h"
+
+#define MISSION_FORMAT_VERSION 1
+#define MISSION_MAX_FORMATIONS 24
+
+typedef struct {
+  georeport_params p;
+  int nformations;                               /* 0: all built-ins */
+  char formations[MISSION_MAX_FORMATIONS][FORMATION_ID_LEN];
+} mission;
+
+void mission_defaults(mission *m);
+/* Loads path over the values already in m (so a file may set only a few
+ * parameters).  Returns 0, or 2 with "file:line: setting: problem" in err. */
+int mission_load(const char *path, mission *m, char *err, size_t errlen);
+/* Same, from a string (used for presets and tests); name labels errors. */
+int mission_load_string(const char *text, const char *name, mission *m,
+                        char *err, size_t errlen);
+/* Writes every parameter (temporary file, fsync, rename). */
+int mission_save(const char *path, const mission *m, char *err,
+                 size_t errlen);
+
+/* Presets shipped in presets/NAME.cfg (installed in pkgdatadir). */
+size_t mission_preset_count(void);
+const char *mission_preset_name(size_t i);
+const char *mission_preset_help(size_t i);
+int mission_load_preset(const char *name, mission *m, char *err,
+                        size_t errlen);
+
+/* A user formation from a libconfig file (see formations/README). */
+int formation_load(const char *path, formation_def *out, char *err,
+                   size_t errlen);
+
+#endif

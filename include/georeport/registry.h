@@ -1,0 +1,65 @@
+/* The one parameter registry: name, symbol, unit, default, valid range,
+ * stepping, group and help line of every mission parameter.  The config
+ * loader, --set, the TUI editor, figure labels and the docs all read it;
+ * no other file lists parameters. */
+#ifndef GEOREPORT_REGISTRY_H
+#define GEOREPORT_REGISTRY_H
+#include <stddef.h>
+#include "georeport/params.h"
+
+typedef enum { PARAM_REAL = 0, PARAM_CHOICE = 1 } param_kind_t;
+typedef enum { STEP_LOG = 0, STEP_LINEAR = 1 } param_step_t;
+
+typedef struct {
+  const char *name;     /* "a0"                                        */
+  const char *symbol;   /* Pango markup: "a<sub>0</sub>"                */
+  const char *ascii;    /* plain text: "a_0"                            */
+  const char *unit;     /* "m s^-2 Hz^-1/2" ("" for dimensionless)      */
+  const char *group;    /* "orbit", "accelerometer", "laser", "optics",
+                           "tdi", "non-gravitational", "band",
+                           "conventions"                                */
+  const char *help;     /* one line                                     */
+  int kind;             /* param_kind_t                                 */
+  size_t offset;        /* into georeport_params                        */
+  size_t offset2;       /* second field set together ("L"), or
+                           REGISTRY_NO_OFFSET                           */
+  double def, min, max; /* valid range, inclusive                      */
+  int step;             /* param_step_t                                 */
+  double lin_step;      /* linear step; log parameters step by quarter
+                           decades                                      */
+  int zero_ok;          /* a log parameter that may be exactly 0        */
+  const char *const *choices; /* PARAM_CHOICE: NULL-terminated names,
+                                 index = stored int value             */
+} registry_param;
+
+#define REGISTRY_NO_OFFSET ((size_t)-1)
+
+size_t registry_count(void);
+const registry_param *registry_at(size_t i);
+const registry_param *registry_find(const char *name);
+/* Nearest known name (edit distance), for "did you mean" messages. */
+const char *registry_suggest(const char *name);
+
+void registry_defaults(georeport_params *p);
+double registry_get(const georeport_params *p, const registry_param *r);
+/* Validates (range, NaN, Inf) and stores; message in err on failure. */
+int registry_set(georeport_params *p, const registry_param *r, double v,
+                 char *err, size_t errlen);
+
+/* Parses a value as typed by a user: "200 km", "25mW", "7 dB", "1e-12",
+ * "5 mm", "thermal" (choices).  Locale-independent.  The unit suffix must
+ * match the parameter's dimension. */
+int registry_parse(const registry_param *r, const char *text, double *out,
+                   char *err, size_t errlen);
+/* Formats a value in engineering notation with its unit: "200 km",
+ * "25 mW", "1.0e-12 m s^-2 Hz^-1/2", or the choice name. */
+void registry_format(const registry_param *r, double v, char *buf,
+                     size_t len);
+/* "name=value" override (the --set syntax). */
+int registry_apply_override(georeport_params *p, const char *assignment,
+                            char *err, size_t errlen);
+
+/* Name of choice value v of r, or NULL. */
+const char *registry_choice_name(const registry_param *r, int v);
+
+#endif

@@ -1,0 +1,40 @@
+/* The complete result set the views show: one call, every formation. */
+#ifndef GEOREPORT_RESULTS_H
+#define GEOREPORT_RESULTS_H
+#include "georeport/analysis.h"
+#include "georeport/optics.h"
+
+#define RESULTS_MAX_FORMATIONS 24
+
+typedef struct {
+  char id[FORMATION_ID_LEN];
+  int status;                 /* GSL status of the whole row         */
+  double mdm;                 /* [kg]                                 */
+  double snr;                 /* of p.M                               */
+  analysis_optimum optimum;
+  int dominant;               /* noise_kind_t                         */
+  double share[NOISE_COUNT];  /* SNR-loss budget                      */
+  analysis_requirements req;
+} results_formation;
+
+typedef struct {
+  int n;
+  results_formation f[RESULTS_MAX_FORMATIONS];
+  double tdi_gain;            /* MDM(O2) / MDM(T3)                    */
+  double snr_ratio;           /* T3 over O2 at f_peak                 */
+  double f_peak;              /* v0 / 2 L12                           */
+  optics_link link;           /* at L12, with squeezing (S2's light)  */
+  optics_link link_coherent;  /* at L12, coherent light               */
+} results_set;
+
+/* Which parts to compute: the optimum and requirements cost most. */
+#define RESULTS_OPTIMUM 1u
+#define RESULTS_REQUIREMENTS 2u
+#define RESULTS_ALL (RESULTS_OPTIMUM | RESULTS_REQUIREMENTS)
+
+/* forms: compiled formations to report (NULL, n = 0: all built-ins).
+ * O2 and T3 are looked up among the built-ins for the TDI gain. */
+int results_compute(const georeport_params *p, const engine_formation *forms,
+                    int n, unsigned what, results_set *out);
+
+#endif

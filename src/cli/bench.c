@@ -1,0 +1,194 @@
+/* --bench: how fast the model is on this machine, measured against the
+ * targets of issue 2 (one MDM well under 100 µs, the whole --print result
+ * set well under 20 ms).
+ *
+ * Each figure is the median over BENCH_BATCHES batches of the mean time
+ * per call; a batch repeats the call until it lasts BENCH_BATCH_S, so
+ * timer resolution and one-off hiccups (page faults, frequency changes)
+ * do not decide the number. */
+#define _POSIX_C_SOURCE 200809L /* clock_gettime */
+#include "config.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "cli.h"
+#include "georeport/mdm.h"
+#include "georeport/spectra.h"
+
+#define BENCH_BATCHES 7
+#define BENCH_BATCH_S 0.02
+#define BENCH_EVAL_POINTS 1000
+
+static double now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+typedef struct {
+  const char *ids[3]; /* O2, T3, T6-DM                        */
+  engine_formation f[3];
+  engine_bound b[3];
+  int ncompiled, nbound;
+  const georeport_params *p;
+  double freqs[BENCH_EVAL_POINTS];
+  int which;   /* formation the timed call uses        */
+  double sink; /* keeps results observable             */
+} bench_ctx;
+
+typedef int (*bench_fn)(bench_ctx *c);
+
+static int run_mdm(bench_ctx *c) {
+  double m;
+  int rc = mdm_minimum_mass(&c->b[c->which], ANALYSIS_TOL, &m);
+  c->sink += m;
+  return rc;
+}
+
+static int run_eval(bench_ctx *c) {
+  engine_point pt;
+  for (int i = 0; i < BENCH_EVAL_POINTS; i++)
+    c->sink += engine_eval(&c->b[c->which], c->freqs[i], &pt);
+  return 0;
+}
+
+static int run_optimum(bench_ctx *c) {
+  analysis_optimum o;
+  int rc = analysis_optimal_separation(&c->f[c->which], c->p, ANALYSIS_L_MIN,
+                                       ANALYSIS_L_MAX, &o);
+  c->sink += o.mdm;
+  return rc;
+}
+
+static int run_results(bench_ctx *c) {
+  static results_set r;
+  int rc = results_compute(c->p, NULL, 0, RESULTS_ALL, &r);
+  c->sink += r.tdi_gain;
+  return rc;
+}
+
+static int cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* Seconds per call, or a negative value when a call failed. */
+static double measure(bench_fn fn, bench_ctx *c) {
+  double t[BENCH_BATCHES];
+  long reps = 1;
+  if (fn(c)) return -1.0; /* warm-up, and the one error check */
+  for (;;) {              /* calibrate the batch length */
+    double t0 = now();
+    for (long i = 0; i < reps; i++) fn(c);
+    if (now() - t0 >= BENCH_BATCH_S || reps >= (1L << 24)) break;
+    reps *= 2;
+  }
+  for (int k = 0; k < BENCH_BATCHES; k++) {
+    double t0 = now();
+    for (long i = 0; i < reps; i++) fn(c);
+    t[k] = (now() - t0) / (double)reps;
+  }
+  qsort(t, BENCH_BATCHES, sizeof t[0], cmp_double);
+  return t[BENCH_BATCHES / 2];
+}
+
+static int bench_prepare(bench_ctx *c, const georeport_params *p) {
+  static const char *const ids[3] = {"O2", "T3", "T6-DM"};
+  char err[256];
+  c->p = p;
+  for (int i = 0; i < 3; i++) {
+    const formation_def *def = formation_builtin_find(ids[i]);
+    c->ids[i] = ids[i];
+    if (!def || engine_compile(def, &c->f[i], err, sizeof err) != 0) {
+      cli_error("--bench: cannot compile %s", ids[i]);
+      return CLI_EXIT_FAILURE;
+    }
+    c->ncompiled++;
+    int rc = engine_bind(&c->f[i], p, &c->b[i]);
+    if (rc) {
+      cli_error("--bench: cannot evaluate %s: %s", ids[i], gsl_strerror(rc));
+      return CLI_EXIT_FAILURE;
+    }
+    c->nbound++;
+  }
+  double fmax = spectra_band_fmax(p), fmin = CLI_SPECTRUM_FMIN;
+  for (int i = 0; i < BENCH_EVAL_POINTS; i++)
+    c->freqs[i] =
+        fmin * pow(fmax / fmin, (double)i / (double)(BENCH_EVAL_POINTS - 1));
+  return CLI_EXIT_OK;
+}
+
+static void bench_release(bench_ctx *c) {
+  for (int i = 0; i < c->nbound; i++) engine_bound_free(&c->b[i]);
+  for (int i = 0; i < c->ncompiled; i++) engine_formation_free(&c->f[i]);
+}
+
+typedef struct {
+  const char *what;
+  bench_fn fn;
+  int which;
+  double scale;     /* seconds to the printed unit, per point for eval */
+  const char *unit; /* two columns wide on screen                     */
+  const char *target;
+} bench_item;
+
+static const bench_item items[] = {
+    {"O2 MDM, rel. accuracy 1e-8", run_mdm, 0, 1e6, "µs", "well under 100 µs"},
+    {"T3 MDM, rel. accuracy 1e-8", run_mdm, 1, 1e6, "µs", "well under 100 µs"},
+    {"T6-DM MDM, rel. accuracy 1e-8", run_mdm, 2, 1e6, "µs",
+     "well under 100 µs"},
+    {"engine_eval per frequency, O2", run_eval, 0, 1e9 / BENCH_EVAL_POINTS,
+     "ns", ""},
+    {"engine_eval per frequency, T6-DM", run_eval, 2, 1e9 / BENCH_EVAL_POINTS,
+     "ns", ""},
+    {"O2 optimal separation", run_optimum, 0, 1e3, "ms", ""},
+    {"complete --print result set", run_results, 0, 1e3, "ms",
+     "well under 20 ms"},
+};
+
+static int bench_table(FILE *out, bench_ctx *c) {
+  size_t n = sizeof items / sizeof items[0];
+  fprintf(out,
+          "georeport %s benchmark: median of %d batches, "
+          "CLOCK_MONOTONIC\n\n",
+          PACKAGE_VERSION, BENCH_BATCHES);
+  fprintf(out, "%-34s %12s  %s\n", "measurement", "time", "target");
+  for (size_t i = 0; i < n; i++) {
+    c->which = items[i].which;
+    double s = measure(items[i].fn, c);
+    if (s < 0) {
+      cli_error("--bench: %s failed", items[i].what);
+      return -1;
+    }
+    /* "%s" without a width: "µs" is three bytes but two columns. */
+    fprintf(out, "%-34s %9.3g %s%s%s\n", items[i].what, s * items[i].scale,
+            items[i].unit, items[i].target[0] ? "  " : "", items[i].target);
+  }
+  return ferror(out) ? -1 : 0;
+}
+
+int cli_cmd_bench(const cli_options *o) {
+  static bench_ctx c;
+  cli_setup s;
+  char err[512];
+  int status = cli_setup_init(o, &s, err, sizeof err);
+  if (status) {
+    cli_error("%s", err);
+    return status;
+  }
+  memset(&c, 0, sizeof c);
+  status = bench_prepare(&c, &s.m.p);
+  if (!status) {
+    cli_output out;
+    status = cli_output_open(&out);
+    if (!status) status = cli_output_close(&out, bench_table(out.fp, &c) == 0);
+  }
+  bench_release(&c);
+  cli_setup_free(&s);
+  return status;
+}

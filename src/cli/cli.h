@@ -1,0 +1,113 @@
+/* The command line: what main.c parsed, and the commands and views it
+ * dispatches to.  Commands (commands.c, bench.c, lists.c) build the mission
+ * and call the model API; views (print_*.c) only format what the model
+ * returned.  Every command returns the process exit status. */
+#ifndef GEOREPORT_CLI_H
+#define GEOREPORT_CLI_H
+#include <stddef.h>
+#include <stdio.h>
+#include "georeport/engine.h"
+#include "georeport/mission.h"
+#include "georeport/results.h"
+
+/* Exit statuses (DEVELOPERS): bad input is 2, a failed computation or
+ * write is 1. */
+#define CLI_EXIT_OK 0
+#define CLI_EXIT_FAILURE 1
+#define CLI_EXIT_USAGE 2
+
+#define CLI_SPECTRUM_POINTS 200   /* --points default                   */
+#define CLI_SPECTRUM_MAX_POINTS 1000000
+#define CLI_SPECTRUM_FMIN 1e-5    /* lower end of the --spectrum grid [Hz] */
+
+typedef enum {
+  CLI_MODE_DEFAULT = 0,   /* no mode option: the --print table for now */
+  CLI_MODE_PRINT,
+  CLI_MODE_SPECTRUM,
+  CLI_MODE_LIST_PARAMS,
+  CLI_MODE_LIST_FORMATIONS,
+  CLI_MODE_LIST_PRESETS,
+  CLI_MODE_BENCH
+} cli_mode;
+
+/* One --formation ID or --formation-file FILE, kept in command-line order. */
+typedef struct {
+  int is_file;
+  const char *text;
+} cli_formation_arg;
+
+/* Everything main.c parsed; strings point into argv. */
+typedef struct {
+  cli_mode mode;
+  int json;                   /* --json                           */
+  int csv;                    /* --csv                            */
+  long points;                /* --points                         */
+  const char *spectrum_id;    /* --spectrum ID                    */
+  const char *config;         /* -c FILE                          */
+  const char *preset;         /* --preset NAME                    */
+  const char **sets;          /* --set NAME=VALUE, in order       */
+  int nsets;
+  cli_formation_arg *forms;   /* --formation / --formation-file   */
+  int nforms;
+} cli_options;
+
+/* setup.c: the mission and the formations the options select. */
+typedef struct {
+  mission m;
+  engine_formation *forms;    /* compiled; NULL with n = 0: all built-ins */
+  int nforms;
+  formation_def *user;        /* --formation-file definitions (owned)     */
+  int nuser;
+} cli_setup;
+
+/* Defaults, then --preset, then -c FILE, then each --set in order.
+ * Returns 0, or CLI_EXIT_USAGE with the message in err. */
+int cli_mission_build(const cli_options *o, mission *m, char *err,
+                      size_t errlen);
+/* Builds the mission and compiles the formations to report: the
+ * --formation/--formation-file list if given, else the mission file's
+ * list, else every built-in (forms NULL).  Returns 0 or an exit status. */
+int cli_setup_init(const cli_options *o, cli_setup *s, char *err,
+                   size_t errlen);
+void cli_setup_free(cli_setup *s);
+/* Finds id among the --formation-file definitions, then the built-ins. */
+const formation_def *cli_setup_find(const cli_setup *s, const char *id);
+/* "O2, S2, T3, ..." for error messages. */
+void cli_known_formations(char *buf, size_t len);
+
+/* output.c: a view renders into memory; only a complete rendering reaches
+ * stdout, so a failure never leaves half an output behind. */
+typedef struct {
+  FILE *fp;                   /* render here                      */
+  char *buf;
+  size_t len;
+} cli_output;
+int cli_output_open(cli_output *o);
+/* Writes the buffer to stdout when ok; frees it either way.  Returns the
+ * exit status (a write error is CLI_EXIT_FAILURE with a message). */
+int cli_output_close(cli_output *o, int ok);
+/* "georeport: " + message on stderr. */
+void cli_error(const char *fmt, ...)
+    __attribute__((format(printf, 1, 2)));
+
+/* commands.c */
+int cli_cmd_print(const cli_options *o);
+int cli_cmd_spectrum(const cli_options *o);
+/* bench.c */
+int cli_cmd_bench(const cli_options *o);
+/* lists.c */
+int cli_cmd_list_params(void);
+int cli_cmd_list_formations(void);
+int cli_cmd_list_presets(void);
+
+/* Views: 0 on success, -1 on a write error. */
+int cli_print_table(FILE *out, const georeport_params *p,
+                    const results_set *r);
+int cli_print_json(FILE *out, const georeport_params *p,
+                   const results_set *r);
+/* points log-spaced frequencies from fmin to fmax inclusive. */
+int cli_print_spectrum(FILE *out, const char *id, const engine_bound *b,
+                       double fmin, double fmax, long points, int csv);
+int cli_print_params(FILE *out);
+
+#endif

@@ -1,0 +1,115 @@
+/* --list-params, --list-formations, --list-presets: what georeport knows,
+ * straight from the registry, the built-in formations and the presets.
+ * --list-params is pasted into README.md (tests/test_cli.sh compares
+ * them), so its output depends on nothing but the registry. */
+#include "config.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+#include "georeport/registry.h"
+
+/* A Markdown table cell: '|' would end the cell early. */
+static void cell(FILE *out, const char *text) {
+  fputs(" ", out);
+  for (const char *c = text; *c; c++) {
+    if (*c == '|') fputc('\\', out);
+    fputc(*c, out);
+  }
+  fputs(" |", out);
+}
+
+static void code_cell(FILE *out, const char *text) {
+  char buf[128];
+  snprintf(buf, sizeof buf, "`%s`", text);
+  cell(out, buf);
+}
+
+static void choices_text(const registry_param *r, char *buf, size_t len) {
+  size_t used = 0;
+  buf[0] = '\0';
+  for (int i = 0; r->choices && r->choices[i] && used < len; i++) {
+    int w = snprintf(buf + used, len - used, "%s`%s`", i ? ", " : "",
+                     r->choices[i]);
+    if (w < 0) break;
+    used += (size_t)w;
+  }
+}
+
+static void range_text(const registry_param *r, char *buf, size_t len) {
+  char lo[64], hi[64];
+  if (r->kind == PARAM_CHOICE) {
+    choices_text(r, buf, len);
+    return;
+  }
+  registry_format(r, r->min, lo, sizeof lo);
+  registry_format(r, r->max, hi, sizeof hi);
+  snprintf(buf, len, "%s .. %s", lo, hi);
+}
+
+static void stepping_text(const registry_param *r, char *buf, size_t len) {
+  char step[64];
+  if (r->kind == PARAM_CHOICE) {
+    snprintf(buf, len, "choice");
+  } else if (r->step == STEP_LOG) {
+    snprintf(buf, len, "log%s", r->zero_ok ? ", 0 allowed" : "");
+  } else {
+    registry_format(r, r->lin_step, step, sizeof step);
+    snprintf(buf, len, "linear, %s", step);
+  }
+}
+
+static void param_row(FILE *out, const registry_param *r) {
+  char def[64], range[256], step[96];
+  registry_format(r, r->def, def, sizeof def);
+  range_text(r, range, sizeof range);
+  stepping_text(r, step, sizeof step);
+  fputs("|", out);
+  code_cell(out, r->name);
+  cell(out, r->ascii);
+  /* "1" marks a dimensionless number; a choice has no unit at all. */
+  cell(out, r->kind == PARAM_CHOICE ? "-" : r->unit[0] ? r->unit : "1");
+  cell(out, def);
+  cell(out, range);
+  cell(out, step);
+  cell(out, r->help);
+  fputc('\n', out);
+}
+
+int cli_print_params(FILE *out) {
+  fputs("| name | symbol | unit | default | range | stepping | help |\n"
+        "|---|---|---|---|---|---|---|\n",
+        out);
+  for (size_t i = 0; i < registry_count(); i++) param_row(out, registry_at(i));
+  return ferror(out) ? -1 : 0;
+}
+
+/* The three lists share the all-or-nothing output path. */
+static int emit(int (*view)(FILE *)) {
+  cli_output out;
+  int status = cli_output_open(&out);
+  if (status) return status;
+  int rc = view(out.fp);
+  if (rc) cli_error("cannot format the output");
+  return cli_output_close(&out, rc == 0);
+}
+
+static int print_formations(FILE *out) {
+  fprintf(out, "%-10s %-16s %s\n", "id", "symbol", "name");
+  for (int i = 0; i < formation_builtin_count(); i++) {
+    const formation_def *f = formation_builtin(i);
+    fprintf(out, "%-10s %-16s %s\n", f->id, f->symbol, f->name);
+  }
+  return ferror(out) ? -1 : 0;
+}
+
+static int print_presets(FILE *out) {
+  for (size_t i = 0; i < mission_preset_count(); i++)
+    fprintf(out, "%-16s %s\n", mission_preset_name(i), mission_preset_help(i));
+  return ferror(out) ? -1 : 0;
+}
+
+int cli_cmd_list_params(void) { return emit(cli_print_params); }
+int cli_cmd_list_formations(void) { return emit(print_formations); }
+int cli_cmd_list_presets(void) { return emit(print_presets); }

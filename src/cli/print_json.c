@@ -1,0 +1,99 @@
+/* --print --json: the result set as one JSON object (schema in issue 2
+ * and README.md).  Parameters are split by registry group: the
+ * "conventions" group goes to "conventions", everything else to
+ * "parameters"; the alias L (it sets L12 and L23) is left out so that
+ * every value appears once. */
+#include "config.h"
+
+#include <math.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "cli.h"
+#include "georeport/registry.h"
+#include "json.h"
+
+static int is_alias(const registry_param *r) {
+  return r->offset2 != REGISTRY_NO_OFFSET;
+}
+
+static void param_value(json_writer *w, const georeport_params *p,
+                        const registry_param *r) {
+  double v = registry_get(p, r);
+  if (r->kind == PARAM_CHOICE) {
+    const char *name = registry_choice_name(r, (int)v);
+    if (name)
+      json_string(w, r->name, name);
+    else
+      json_null(w, r->name);
+  } else {
+    json_number(w, r->name, v);
+  }
+}
+
+static void param_group(json_writer *w, const char *key,
+                        const georeport_params *p, int conventions) {
+  json_begin_object(w, key);
+  for (size_t i = 0; i < registry_count(); i++) {
+    const registry_param *r = registry_at(i);
+    int is_conv = strcmp(r->group, "conventions") == 0;
+    if (!is_alias(r) && is_conv == conventions) param_value(w, p, r);
+  }
+  json_end_object(w);
+}
+
+static void noise_share(json_writer *w, const results_formation *f) {
+  json_begin_object(w, "noise_share");
+  for (int k = 0; k < NOISE_COUNT; k++)
+    json_number(w, engine_noise_name(k), f->share[k]);
+  json_end_object(w);
+}
+
+/* A failed row keeps its keys (so consumers need no special case) but
+ * carries nulls and the reason. */
+static void formation(json_writer *w, const results_formation *f) {
+  int ok = f->status == GSL_SUCCESS;
+  const double nan = NAN;
+  json_begin_object(w, f->id);
+  json_number(w, "mdm_kg", ok ? f->mdm : nan);
+  json_number(w, "snr", ok ? f->snr : nan);
+  json_number(w, "optimal_separation_m", ok ? f->optimum.L : nan);
+  json_number(w, "mdm_at_optimum_kg", ok ? f->optimum.mdm : nan);
+  json_bool(w, "optimum_at_bound", ok && f->optimum.at_bound);
+  if (ok && f->dominant >= 0 && f->dominant < NOISE_COUNT)
+    json_string(w, "dominant_noise", engine_noise_name(f->dominant));
+  else
+    json_null(w, "dominant_noise");
+  noise_share(w, f);
+  json_number(w, "qn_limit_xT", ok ? f->req.xT : nan);
+  json_number(w, "qn_limit_a0", ok ? f->req.a0 : nan);
+  if (!ok) json_string(w, "error", gsl_strerror(f->status));
+  json_end_object(w);
+}
+
+static void quantum(json_writer *w, const results_set *r) {
+  json_begin_object(w, "quantum");
+  json_number(w, "received_power_w", r->link_coherent.received_power);
+  json_number(w, "delta_qn_m_rthz", r->link_coherent.delta_qn);
+  json_number(w, "delta_qn_squeezed_m_rthz", r->link.delta_qn);
+  json_number(w, "effective_squeezing_db", r->link.eff_squeezing_db);
+  json_end_object(w);
+}
+
+int cli_print_json(FILE *out, const georeport_params *p, const results_set *r) {
+  json_writer w;
+  json_init(&w, out);
+  json_begin_object(&w, NULL);
+  param_group(&w, "parameters", p, 0);
+  param_group(&w, "conventions", p, 1);
+  json_begin_object(&w, "formations");
+  for (int i = 0; i < r->n; i++) formation(&w, &r->f[i]);
+  json_end_object(&w);
+  json_number(&w, "tdi_gain", r->tdi_gain);
+  json_number(&w, "snr_ratio_at_peak", r->snr_ratio);
+  json_number(&w, "f_peak_hz", r->f_peak);
+  quantum(&w, r);
+  json_end_object(&w);
+  return ferror(out) ? -1 : 0;
+}

@@ -1,0 +1,65 @@
+/* --spectrum: the signal and the noise ASDs of one bound formation on a
+ * log-spaced frequency grid, as CSV or as aligned columns.  The model
+ * gives PSDs; the square root turns them into the ASDs the paper plots. */
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+
+#include "cli.h"
+
+#define NCOLS (2 + NOISE_COUNT + 1) /* f, signal, noises, total */
+
+static const char *const header[NCOLS] = {"f_hz", "signal", "an",   "lpn",
+                                          "qn",   "ng",     "total"};
+
+/* The column order of the header must follow the noise kinds. */
+_Static_assert(NOISE_AN == 0 && NOISE_LPN == 1 && NOISE_QN == 2 &&
+                   NOISE_NG == 3 && NOISE_COUNT == 4,
+               "spectrum columns follow noise_kind_t");
+
+static void row_values(const engine_bound *b, double f, double v[NCOLS]) {
+  engine_point pt;
+  double total = engine_eval(b, f, &pt);
+  v[0] = f;
+  v[1] = pt.signal;
+  for (int k = 0; k < NOISE_COUNT; k++) v[2 + k] = sqrt(pt.psd[k]);
+  v[NCOLS - 1] = sqrt(total);
+}
+
+/* Aligned columns are 17 wide, except the last: no trailing blanks. */
+static int width(int c, int csv) { return csv || c == NCOLS - 1 ? 0 : 17; }
+static const char *sep(int c, int csv) { return c == 0 ? "" : csv ? "," : " "; }
+
+static void print_header(FILE *out, const char *id, int csv) {
+  /* CSV stays bare (one header line) so that any CSV reader takes it. */
+  if (!csv)
+    fprintf(out,
+            "# %s: signal |a| in m s^-2 Hz^-1, noise ASDs in "
+            "m s^-2 Hz^-1/2\n",
+            id);
+  for (int c = 0; c < NCOLS; c++)
+    fprintf(out, "%s%-*s", sep(c, csv), width(c, csv), header[c]);
+  fputc('\n', out);
+}
+
+static void print_row(FILE *out, const double v[NCOLS], int csv) {
+  for (int c = 0; c < NCOLS; c++)
+    fprintf(out, "%s%-*.10e", sep(c, csv), width(c, csv), v[c]);
+  fputc('\n', out);
+}
+
+int cli_print_spectrum(FILE *out, const char *id, const engine_bound *b,
+                       double fmin, double fmax, long points, int csv) {
+  double v[NCOLS];
+  print_header(out, id, csv);
+  for (long i = 0; i < points; i++) {
+    /* Exact end points: the last row is the band edge, not 1 ulp off. */
+    double f = i == points - 1
+                   ? fmax
+                   : fmin * pow(fmax / fmin, (double)i / (double)(points - 1));
+    row_values(b, f, v);
+    print_row(out, v, csv);
+  }
+  return ferror(out) ? -1 : 0;
+}

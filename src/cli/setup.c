@@ -1,0 +1,159 @@
+/* From options to a mission and compiled formations: the one place that
+ * fixes the order in which settings apply (defaults, --preset, -c FILE,
+ * each --set) and which formations a run reports. */
+#include "config.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "georeport/registry.h"
+
+/* The registry words the problem (unknown name with the nearest known
+ * one, bad unit, out of range); we only say where it came from. */
+static int apply_set(mission *m, const char *assignment, char *err,
+                     size_t errlen) {
+  char msg[256];
+  if (registry_apply_override(&m->p, assignment, msg, sizeof msg) != 0) {
+    snprintf(err, errlen, "--set: %s", msg);
+    return CLI_EXIT_USAGE;
+  }
+  return 0;
+}
+
+int cli_mission_build(const cli_options *o, mission *m, char *err,
+                      size_t errlen) {
+  mission_defaults(m);
+  if (o->preset && mission_load_preset(o->preset, m, err, errlen) != 0)
+    return CLI_EXIT_USAGE;
+  if (o->config && mission_load(o->config, m, err, errlen) != 0)
+    return CLI_EXIT_USAGE;
+  for (int i = 0; i < o->nsets; i++) {
+    int r = apply_set(m, o->sets[i], err, errlen);
+    if (r) return r;
+  }
+  return 0;
+}
+
+void cli_known_formations(char *buf, size_t len) {
+  size_t used = 0;
+  buf[0] = '\0';
+  for (int i = 0; i < formation_builtin_count() && used < len; i++) {
+    int w = snprintf(buf + used, len - used, "%s%s", i ? ", " : "",
+                     formation_builtin(i)->id);
+    if (w < 0) break;
+    used += (size_t)w;
+  }
+}
+
+const formation_def *cli_setup_find(const cli_setup *s, const char *id) {
+  for (int i = 0; i < s->nuser; i++)
+    if (strcmp(s->user[i].id, id) == 0) return &s->user[i];
+  return formation_builtin_find(id);
+}
+
+static int unknown_formation(const char *where, const char *id, char *err,
+                             size_t errlen) {
+  char known[512];
+  cli_known_formations(known, sizeof known);
+  snprintf(err, errlen, "%s: unknown formation '%.40s' (known: %s)", where, id,
+           known);
+  return CLI_EXIT_USAGE;
+}
+
+static int compile_one(cli_setup *s, const formation_def *def, char *err,
+                       size_t errlen) {
+  char msg[256];
+  if (s->nforms >= RESULTS_MAX_FORMATIONS) {
+    snprintf(err, errlen, "more than %d formations requested",
+             RESULTS_MAX_FORMATIONS);
+    return CLI_EXIT_USAGE;
+  }
+  /* Ids key the JSON output: each may appear once. */
+  for (int i = 0; i < s->nforms; i++)
+    if (strcmp(s->forms[i].def.id, def->id) == 0) {
+      snprintf(err, errlen, "formation %s is requested twice", def->id);
+      return CLI_EXIT_USAGE;
+    }
+  if (engine_compile(def, &s->forms[s->nforms], msg, sizeof msg) != 0) {
+    snprintf(err, errlen, "formation %s: %s", def->id, msg);
+    return CLI_EXIT_USAGE;
+  }
+  s->nforms++;
+  return 0;
+}
+
+/* --formation-file definitions are loaded up front so that --spectrum
+ * and --formation can name them too. */
+static int load_user_files(const cli_options *o, cli_setup *s, char *err,
+                           size_t errlen) {
+  for (int i = 0; i < o->nforms; i++) {
+    if (!o->forms[i].is_file) continue;
+    if (formation_load(o->forms[i].text, &s->user[s->nuser], err, errlen) != 0)
+      return CLI_EXIT_USAGE;
+    s->nuser++;
+  }
+  return 0;
+}
+
+static int compile_options_list(const cli_options *o, cli_setup *s, char *err,
+                                size_t errlen) {
+  int user = 0;
+  for (int i = 0; i < o->nforms; i++) {
+    const formation_def *def = o->forms[i].is_file
+                                   ? &s->user[user++]
+                                   : cli_setup_find(s, o->forms[i].text);
+    if (!def)
+      return unknown_formation("--formation", o->forms[i].text, err, errlen);
+    int r = compile_one(s, def, err, errlen);
+    if (r) return r;
+  }
+  return 0;
+}
+
+static int compile_mission_list(cli_setup *s, char *err, size_t errlen) {
+  for (int i = 0; i < s->m.nformations; i++) {
+    const formation_def *def = cli_setup_find(s, s->m.formations[i]);
+    if (!def)
+      return unknown_formation("mission formations", s->m.formations[i], err,
+                               errlen);
+    int r = compile_one(s, def, err, errlen);
+    if (r) return r;
+  }
+  return 0;
+}
+
+static int alloc_setup(const cli_options *o, cli_setup *s, char *err,
+                       size_t errlen) {
+  s->forms = calloc(RESULTS_MAX_FORMATIONS, sizeof *s->forms);
+  s->user = o->nforms ? calloc((size_t)o->nforms, sizeof *s->user) : NULL;
+  if (!s->forms || (o->nforms && !s->user)) {
+    snprintf(err, errlen, "out of memory");
+    return CLI_EXIT_FAILURE;
+  }
+  return 0;
+}
+
+int cli_setup_init(const cli_options *o, cli_setup *s, char *err,
+                   size_t errlen) {
+  memset(s, 0, sizeof *s);
+  int r = cli_mission_build(o, &s->m, err, errlen);
+  if (!r) r = alloc_setup(o, s, err, errlen);
+  if (!r) r = load_user_files(o, s, err, errlen);
+  if (!r && o->nforms)
+    r = compile_options_list(o, s, err, errlen);
+  else if (!r)
+    r = compile_mission_list(s, err, errlen);
+  if (r) cli_setup_free(s);
+  return r;
+}
+
+void cli_setup_free(cli_setup *s) {
+  for (int i = 0; i < s->nforms; i++) engine_formation_free(&s->forms[i]);
+  free(s->forms);
+  free(s->user);
+  s->forms = NULL;
+  s->user = NULL;
+  s->nforms = s->nuser = 0;
+}

@@ -1,0 +1,291 @@
+/* libconfig documents with the error style of every georeport input:
+ * "file:line: setting: problem".  libconfig 1.5 has no lookup-with-type
+ * helpers that report where a value came from, so these do. */
+#define _GNU_SOURCE
+#include <ctype.h>
+#include <errno.h>
+#include <limits.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "config_internal.h"
+
+#define MAX_FILE_BYTES (4L << 20) /* a mission file is a few kB */
+
+static int doc_fail(const char *label, int line, char *err, size_t errlen,
+                    const char *msg) {
+  if (line > 0)
+    snprintf(err, errlen, "%s:%d: %s", label, line, msg);
+  else
+    snprintf(err, errlen, "%s: %s", label, msg);
+  return 2;
+}
+
+static void doc_init(cfg_doc *d, const char *label) {
+  memset(d, 0, sizeof *d);
+  config_init(&d->cfg);
+  d->loaded = 1;
+  d->label = label;
+}
+
+/* Parses text, keeping a copy of it for int_literal_ok. */
+static int doc_parse(cfg_doc *d, const char *text, char *err, size_t errlen) {
+  d->text = strdup(text);
+  if (!d->text) return doc_fail(d->label, 0, err, errlen, "out of memory");
+  if (config_read_string(&d->cfg, d->text) == CONFIG_TRUE) return 0;
+  /* Errors inside an @include name that file; the top level is ours. */
+  const char *file = config_error_file(&d->cfg);
+  return doc_fail(file ? file : d->label, config_error_line(&d->cfg), err,
+                  errlen, config_error_text(&d->cfg));
+}
+
+int cfg_doc_open_string(cfg_doc *d, const char *text, const char *label,
+                        char *err, size_t errlen) {
+  doc_init(d, label);
+  return doc_parse(d, text, err, errlen);
+}
+
+/* Reads the whole file: the text is kept to re-read integer literals. */
+static char *slurp(FILE *f, const char *path, char *err, size_t errlen) {
+  size_t cap = 4096, n = 0;
+  char *buf = malloc(cap);
+  while (buf) {
+    n += fread(buf + n, 1, cap - 1 - n, f);
+    if (n < cap - 1) break;
+    if ((long)cap > MAX_FILE_BYTES) {
+      free(buf);
+      doc_fail(path, 0, err, errlen, "file too large for a mission file");
+      return NULL;
+    }
+    char *bigger = realloc(buf, cap * 2);
+    if (!bigger) free(buf);
+    buf = bigger;
+    cap *= 2;
+  }
+  if (!buf) {
+    doc_fail(path, 0, err, errlen, "out of memory");
+    return NULL;
+  }
+  if (ferror(f)) {
+    free(buf);
+    doc_fail(path, 0, err, errlen, strerror(errno));
+    return NULL;
+  }
+  buf[n] = '\0';
+  return buf;
+}
+
+/* Where @include "x.cfg" looks: the directory of the including file. */
+static void set_include_dir(config_t *c, const char *path) {
+  const char *slash = strrchr(path, '/');
+  if (!slash) return;
+  char *dir = strndup(path, (size_t)(slash - path) + 1);
+  if (!dir) return;
+  config_set_include_dir(c, dir);
+  free(dir);
+}
+
+int cfg_doc_open_file(cfg_doc *d, const char *path, char *err,
+                      size_t errlen) {
+  doc_init(d, path);
+  FILE *f = fopen(path, "rb");
+  if (!f) {
+    char msg[160];
+    snprintf(msg, sizeof msg, "cannot open: %s", strerror(errno));
+    return doc_fail(path, 0, err, errlen, msg);
+  }
+  char *text = slurp(f, path, err, errlen);
+  fclose(f);
+  if (!text) return 2;
+  set_include_dir(&d->cfg, path);
+  int rc = doc_parse(d, text, err, errlen);
+  free(text);
+  return rc;
+}
+
+void cfg_doc_close(cfg_doc *d) {
+  if (d->loaded) config_destroy(&d->cfg);
+  free(d->text);
+  memset(d, 0, sizeof *d);
+}
+
+int cfg_fail(const cfg_doc *d, const config_setting_t *s, const char *what,
+             char *err, size_t errlen, const char *fmt, ...) {
+  char msg[512];
+  va_list ap;
+  va_start(ap, fmt);
+  cfg_vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  const char *file = s ? config_setting_source_file(s) : NULL;
+  int line = s ? config_setting_source_line(s) : 0;
+  char where[256];
+  if (line > 0)
+    snprintf(where, sizeof where, "%s:%d", file ? file : d->label, line);
+  else
+    snprintf(where, sizeof where, "%s", file ? file : d->label);
+  if (what && what[0])
+    snprintf(err, errlen, "%s: %s: %s", where, what, msg);
+  else
+    snprintf(err, errlen, "%s: %s", where, msg);
+  return 2;
+}
+
+const char *cfg_type_name(int type) {
+  switch (type) {
+    case CONFIG_TYPE_GROUP: return "a group";
+    case CONFIG_TYPE_INT: return "an integer";
+    case CONFIG_TYPE_INT64: return "a 64-bit integer";
+    case CONFIG_TYPE_FLOAT: return "a number";
+    case CONFIG_TYPE_STRING: return "a string";
+    case CONFIG_TYPE_BOOL: return "a boolean";
+    case CONFIG_TYPE_ARRAY: return "an array";
+    case CONFIG_TYPE_LIST: return "a list";
+    default: return "nothing";
+  }
+}
+
+/* The start of line number `line` (1-based) of text, or NULL. */
+static const char *find_line(const char *text, int line) {
+  for (int i = 1; text && i < line; i++) {
+    text = strchr(text, '\n');
+    if (text) text++;
+  }
+  return text;
+}
+
+static int ident_char(char c) {
+  return isalnum((unsigned char)c) || c == '_' || c == '-' || c == '*';
+}
+
+/* The literal after "name =" (or "name :") on that line, or NULL. */
+static const char *literal_after(const char *line, const char *name) {
+  size_t n = strlen(name);
+  const char *end = strchr(line, '\n');
+  if (!end) end = line + strlen(line);
+  for (const char *p = line; p + n <= end; p++) {
+    if (strncmp(p, name, n) != 0 || (p > line && ident_char(p[-1])) ||
+        ident_char(p[n]))
+      continue;
+    const char *q = p + n;
+    while (*q == ' ' || *q == '\t') q++;
+    if (*q != '=' && *q != ':') continue;
+    for (q++; *q == ' ' || *q == '\t';) q++;
+    return q;
+  }
+  return NULL;
+}
+
+/* libconfig 1.5 stores an integer literal in a C int and wraps without a
+ * word: "M = 10000000000000;" would read as 1316134912.  Re-read the
+ * literal from the source and refuse when the two differ. */
+static int int_literal_ok(const cfg_doc *d, const config_setting_t *s) {
+  const char *name = config_setting_name(s);
+  if (!name || config_setting_source_file(s) || !d->text) return 1;
+  const char *line = find_line(d->text, config_setting_source_line(s));
+  const char *lit = line ? literal_after(line, name) : NULL;
+  if (!lit) return 1; /* layout we cannot follow: trust libconfig */
+  int neg = *lit == '-';
+  const char *digits = lit + (*lit == '-' || *lit == '+');
+  int hex = digits[0] == '0' && (digits[1] == 'x' || digits[1] == 'X');
+  errno = 0;
+  unsigned long long u = strtoull(digits, NULL, hex ? 16 : 10);
+  if (errno == ERANGE || u > (unsigned long long)LLONG_MAX) return 0;
+  long long literal = neg ? -(long long)u : (long long)u;
+  return literal == config_setting_get_int(s);
+}
+
+int cfg_get_number(const cfg_doc *d, const config_setting_t *s,
+                   const char *what, double *out, char *err, size_t errlen) {
+  switch (config_setting_type(s)) {
+    case CONFIG_TYPE_FLOAT:
+      *out = config_setting_get_float(s);
+      return 0;
+    case CONFIG_TYPE_INT64:
+      *out = (double)config_setting_get_int64(s);
+      return 0;
+    case CONFIG_TYPE_INT:
+      if (!int_literal_ok(d, s))
+        return cfg_fail(d, s, what, err, errlen,
+                        "integer too large for libconfig (it would wrap "
+                        "silently); write it as a float, e.g. 1e13");
+      *out = config_setting_get_int(s);
+      return 0;
+    default:
+      return cfg_fail(d, s, what, err, errlen,
+                      "wrong type: expected a number, got %s",
+                      cfg_type_name(config_setting_type(s)));
+  }
+}
+
+int cfg_get_string(const cfg_doc *d, const config_setting_t *s,
+                   const char *what, char *dst, size_t dstlen, char *err,
+                   size_t errlen) {
+  if (config_setting_type(s) != CONFIG_TYPE_STRING)
+    return cfg_fail(d, s, what, err, errlen,
+                    "wrong type: expected a string, got %s",
+                    cfg_type_name(config_setting_type(s)));
+  const char *v = config_setting_get_string(s);
+  if (strlen(v) >= dstlen)
+    return cfg_fail(d, s, what, err, errlen,
+                    "too long (at most %zu characters)", dstlen - 1);
+  strcpy(dst, v);
+  return 0;
+}
+
+static int unknown_member(const cfg_doc *d, const config_setting_t *s,
+                          const char *what, const char *const *known,
+                          char *err, size_t errlen) {
+  const char *name = config_setting_name(s);
+  cfg_suggestion sg;
+  cfg_suggest_init(&sg);
+  char list[256] = "";
+  for (size_t i = 0; known[i]; i++) {
+    cfg_suggest_try(&sg, name, known[i]);
+    size_t n = strlen(list);
+    snprintf(list + n, sizeof list - n, "%s%s", i ? ", " : "", known[i]);
+  }
+  const char *best = cfg_suggest_result(&sg, name);
+  char label[128];
+  snprintf(label, sizeof label, "%s%s%s", what ? what : "", what ? "." : "",
+           name);
+  if (best)
+    return cfg_fail(d, s, label, err, errlen,
+                    "unknown setting; did you mean '%s'?", best);
+  return cfg_fail(d, s, label, err, errlen, "unknown setting (known: %s)",
+                  list);
+}
+
+int cfg_check_members(const cfg_doc *d, const config_setting_t *group,
+                      const char *what, const char *const *known, char *err,
+                      size_t errlen) {
+  int n = config_setting_length(group);
+  for (int i = 0; i < n; i++) {
+    const config_setting_t *s = config_setting_get_elem(group, (unsigned)i);
+    const char *name = config_setting_name(s);
+    size_t k = 0;
+    while (known[k] && (!name || strcmp(known[k], name) != 0)) k++;
+    if (!known[k]) return unknown_member(d, s, what, known, err, errlen);
+  }
+  return 0;
+}
+
+int cfg_check_top(const cfg_doc *d, const char *const *known, int version,
+                  char *err, size_t errlen) {
+  const config_setting_t *root = config_root_setting(&d->cfg);
+  int rc = cfg_check_members(d, root, NULL, known, err, errlen);
+  if (rc) return rc;
+  const config_setting_t *v = config_setting_get_member(root, "version");
+  if (!v) return 0;
+  if (config_setting_type(v) != CONFIG_TYPE_INT)
+    return cfg_fail(d, v, "version", err, errlen,
+                    "wrong type: expected the integer %d, got %s", version,
+                    cfg_type_name(config_setting_type(v)));
+  if (config_setting_get_int(v) != version)
+    return cfg_fail(d, v, "version", err, errlen,
+                    "unsupported format version %d (this georeport reads "
+                    "version %d)",
+                    config_setting_get_int(v), version);
+  return 0;
+}

@@ -1,0 +1,22 @@
+# Parameter registry, units, mission files, presets and formation files.
+libgeoreport_a_SOURCES += \
+	src/config/config_internal.h \
+	src/config/cnum.c \
+	src/config/suggest.c \
+	src/config/registry.c \
+	src/config/units.c \
+	src/config/cfgdoc.c \
+	src/config/mission.c \
+	src/config/mission_save.c \
+	src/config/preset.c \
+	src/config/formation_file.c
+
+dist_presets_DATA += \
+	presets/grace-fo.cfg \
+	presets/grace-next.cfg \
+	presets/lisa-grade.cfg \
+	presets/quantum-limited.cfg \
+	presets/low-orbit.cfg
+
+dist_formations_DATA += formations/example-t3.cfg
+EXTRA_DIST += formations/README.md

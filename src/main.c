@@ -1,0 +1,310 @@
+/* georeport's command line: parse the options, reject bad combinations
+ * with one line and status 2, dispatch to src/cli.  Nothing else lives
+ * here.
+ *
+ * setlocale() is deliberately never called: every number georeport
+ * prints or parses must use '.', whatever the user's LC_NUMERIC. */
+#define _GNU_SOURCE /* getopt_long */
+#include "config.h"
+
+#include <errno.h>
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "cli/cli.h"
+
+/* Long-only options get values outside the char range so that optopt
+ * tells them apart from short options. */
+enum {
+  OPT_PRINT = 256,
+  OPT_JSON,
+  OPT_PRESET,
+  OPT_SET,
+  OPT_FORMATION,
+  OPT_FORMATION_FILE,
+  OPT_SPECTRUM,
+  OPT_CSV,
+  OPT_POINTS,
+  OPT_LIST_PARAMS,
+  OPT_LIST_FORMATIONS,
+  OPT_LIST_PRESETS,
+  OPT_BENCH,
+  OPT_VERSION
+};
+
+static const struct option long_options[] = {
+    {"print", no_argument, NULL, OPT_PRINT},
+    {"json", no_argument, NULL, OPT_JSON},
+    {"config", required_argument, NULL, 'c'},
+    {"preset", required_argument, NULL, OPT_PRESET},
+    {"set", required_argument, NULL, OPT_SET},
+    {"formation", required_argument, NULL, OPT_FORMATION},
+    {"formation-file", required_argument, NULL, OPT_FORMATION_FILE},
+    {"spectrum", required_argument, NULL, OPT_SPECTRUM},
+    {"csv", no_argument, NULL, OPT_CSV},
+    {"points", required_argument, NULL, OPT_POINTS},
+    {"list-params", no_argument, NULL, OPT_LIST_PARAMS},
+    {"list-formations", no_argument, NULL, OPT_LIST_FORMATIONS},
+    {"list-presets", no_argument, NULL, OPT_LIST_PRESETS},
+    {"bench", no_argument, NULL, OPT_BENCH},
+    {"help", no_argument, NULL, 'h'},
+    {"version", no_argument, NULL, OPT_VERSION},
+    {NULL, 0, NULL, 0}};
+
+/* Parser state beyond cli_options: what is needed to word the errors. */
+typedef struct {
+  cli_options o;
+  const char *mode_name; /* the option that chose the mode */
+  int help, version;
+  int points_set;
+} parsed;
+
+static void print_help(void) {
+  fputs(
+      "Usage: georeport [--print] [--json] [MISSION OPTIONS]\n"
+      "       georeport --spectrum ID [--csv] [--points N] [MISSION OPTIONS]\n"
+      "       georeport --list-params | --list-formations | --list-presets\n"
+      "       georeport --bench [MISSION OPTIONS]\n"
+      "Figures of merit of satellite-geodesy formations (Conlon et al.,\n"
+      "\"Enhancing the precision limits of interferometric satellite geodesy\n"
+      "missions\"): minimum detectable mass, SNR, optimal separation, noise\n"
+      "budget, TDI gain and quantum-noise level.\n"
+      "\n"
+      "Modes:\n"
+      "      --print             print the figures of merit (the default)\n"
+      "      --json              with --print: one JSON object, not a table\n"
+      "      --spectrum ID       signal and noise ASDs of formation ID\n"
+      "      --csv               with --spectrum: plain CSV\n"
+      "      --points N          with --spectrum: N frequencies (200)\n"
+      "      --list-params       the parameter registry as a Markdown table\n"
+      "      --list-formations   the built-in formations\n"
+      "      --list-presets      the shipped mission presets\n"
+      "      --bench             time the model and print the figures\n"
+      "  -h, --help              show this help and exit\n"
+      "      --version           show the version and exit\n"
+      "\n"
+      "Mission options (applied as defaults, --preset, -c, then --set):\n"
+      "      --preset NAME       start from a shipped preset\n"
+      "  -c, --config FILE       load a mission file (libconfig)\n"
+      "      --set NAME=VALUE    override one parameter, e.g. --set a0=1e-12,\n"
+      "                          --set L=\"100 km\"; may be repeated\n"
+      "      --formation ID      report formation ID (repeatable; default:\n"
+      "                          the mission file's list, else all built-ins)\n"
+      "      --formation-file FILE  report a formation defined in FILE\n"
+      "\n"
+      "Exit status: 0 success, 1 computation or write failure, 2 bad input.\n",
+      stdout);
+}
+
+static void print_version(void) {
+  printf("georeport %s\n", PACKAGE_VERSION);
+  fputs("Copyright (C) 2026 the georeport authors.\n"
+        "There is NO WARRANTY, to the extent permitted by law.\n",
+        stdout);
+}
+
+/* Every usage error is one line; the hint rides on the same line. */
+static int usage_error(const char *what) {
+  cli_error("%s; try 'georeport --help'", what);
+  return CLI_EXIT_USAGE;
+}
+
+static int set_mode(parsed *ps, cli_mode mode, const char *name) {
+  char msg[160];
+  if (ps->o.mode != CLI_MODE_DEFAULT && ps->o.mode != mode) {
+    snprintf(msg, sizeof msg, "%s and %s cannot be combined", ps->mode_name,
+             name);
+    return usage_error(msg);
+  }
+  ps->o.mode = mode;
+  ps->mode_name = name;
+  return 0;
+}
+
+static int set_once(const char **slot, const char *value, const char *name) {
+  char msg[160];
+  if (*slot) {
+    snprintf(msg, sizeof msg, "%s given twice", name);
+    return usage_error(msg);
+  }
+  *slot = value;
+  return 0;
+}
+
+static int parse_points(parsed *ps, const char *text) {
+  char msg[200];
+  char *end;
+  errno = 0;
+  long n = strtol(text, &end, 10);
+  if (errno || end == text || *end || n < 2 || n > CLI_SPECTRUM_MAX_POINTS) {
+    snprintf(msg, sizeof msg,
+             "--points: expected an integer from 2 to %d, got '%.40s'",
+             CLI_SPECTRUM_MAX_POINTS, text);
+    return usage_error(msg);
+  }
+  ps->o.points = n;
+  ps->points_set = 1;
+  return 0;
+}
+
+static void add_formation(parsed *ps, int is_file, const char *text) {
+  ps->o.forms[ps->o.nforms].is_file = is_file;
+  ps->o.forms[ps->o.nforms].text = text;
+  ps->o.nforms++;
+}
+
+/* getopt's own messages are off (opterr = 0) so that each error is one
+ * line in our format.  optopt is 0 for an unknown long option, the
+ * option's value (>= 256 for long-only ones) for a misused known one. */
+static int bad_option(int c, char **argv) {
+  char msg[200];
+  const char *arg = argv[optind - 1];
+  int is_long = strncmp(arg, "--", 2) == 0;
+  int long_misuse = optopt >= 256 || (optopt == 'h' && is_long);
+  if (c == ':' && (optopt >= 256 || is_long))
+    snprintf(msg, sizeof msg, "option '%.60s' requires an argument", arg);
+  else if (c == ':')
+    snprintf(msg, sizeof msg, "option requires an argument -- '%c'", optopt);
+  else if (long_misuse)
+    snprintf(msg, sizeof msg, "option '%.60s' doesn't allow an argument", arg);
+  else if (optopt != 0)
+    snprintf(msg, sizeof msg, "invalid option -- '%c'", optopt);
+  else
+    snprintf(msg, sizeof msg, "unknown or ambiguous option '%.60s'", arg);
+  return usage_error(msg);
+}
+
+static int handle_mission_option(parsed *ps, int c, const char *arg) {
+  switch (c) {
+  case 'c': return set_once(&ps->o.config, arg, "-c");
+  case OPT_PRESET: return set_once(&ps->o.preset, arg, "--preset");
+  case OPT_SET: ps->o.sets[ps->o.nsets++] = arg; return 0;
+  case OPT_FORMATION: add_formation(ps, 0, arg); return 0;
+  case OPT_FORMATION_FILE: add_formation(ps, 1, arg); return 0;
+  default: return -1;
+  }
+}
+
+static int handle_option(parsed *ps, int c, const char *arg) {
+  int r = handle_mission_option(ps, c, arg);
+  if (r >= 0) return r;
+  switch (c) {
+  case OPT_PRINT: return set_mode(ps, CLI_MODE_PRINT, "--print");
+  case OPT_JSON: ps->o.json = 1; return 0;
+  case OPT_SPECTRUM:
+    ps->o.spectrum_id = arg;
+    return set_mode(ps, CLI_MODE_SPECTRUM, "--spectrum");
+  case OPT_CSV: ps->o.csv = 1; return 0;
+  case OPT_POINTS: return parse_points(ps, arg);
+  case OPT_LIST_PARAMS:
+    return set_mode(ps, CLI_MODE_LIST_PARAMS, "--list-params");
+  case OPT_LIST_FORMATIONS:
+    return set_mode(ps, CLI_MODE_LIST_FORMATIONS, "--list-formations");
+  case OPT_LIST_PRESETS:
+    return set_mode(ps, CLI_MODE_LIST_PRESETS, "--list-presets");
+  case OPT_BENCH: return set_mode(ps, CLI_MODE_BENCH, "--bench");
+  case 'h': ps->help = 1; return 0;
+  case OPT_VERSION: ps->version = 1; return 0;
+  default: return usage_error("internal error: unhandled option");
+  }
+}
+
+static int reject(const char *option, const char *reason) {
+  char msg[200];
+  snprintf(msg, sizeof msg, "%s %s", option, reason);
+  return usage_error(msg);
+}
+
+/* Options that only make sense with some modes. */
+static int check_combinations(const parsed *ps) {
+  cli_mode m = ps->o.mode;
+  int printing = m == CLI_MODE_DEFAULT || m == CLI_MODE_PRINT;
+  int listing = m == CLI_MODE_LIST_PARAMS || m == CLI_MODE_LIST_FORMATIONS ||
+                m == CLI_MODE_LIST_PRESETS;
+  if (ps->o.json && !printing)
+    return reject("--json", "applies to --print only");
+  if (ps->o.csv && m != CLI_MODE_SPECTRUM)
+    return reject("--csv", "applies to --spectrum only");
+  if (ps->points_set && m != CLI_MODE_SPECTRUM)
+    return reject("--points", "applies to --spectrum only");
+  if (listing && (ps->o.config || ps->o.preset || ps->o.nsets || ps->o.nforms))
+    return reject(ps->mode_name, "takes no mission options");
+  for (int i = 0; i < ps->o.nforms; i++)
+    if (!ps->o.forms[i].is_file && !printing)
+      return reject("--formation", "applies to --print only");
+  if (m == CLI_MODE_BENCH && ps->o.nforms)
+    return reject("--formation-file", "does not apply to --bench");
+  return 0;
+}
+
+static int parse(int argc, char **argv, parsed *ps) {
+  int c;
+  opterr = 0;
+  while ((c = getopt_long(argc, argv, ":c:h", long_options, NULL)) != -1) {
+    int r = (c == '?' || c == ':') ? bad_option(c, argv)
+                                   : handle_option(ps, c, optarg);
+    if (r) return r;
+  }
+  if (optind < argc) {
+    char msg[160];
+    snprintf(msg, sizeof msg, "unexpected argument '%.60s'", argv[optind]);
+    return usage_error(msg);
+  }
+  if (ps->help || ps->version) return 0;
+  return check_combinations(ps);
+}
+
+static int dispatch(const cli_options *o) {
+  switch (o->mode) {
+  case CLI_MODE_PRINT: return cli_cmd_print(o);
+  case CLI_MODE_SPECTRUM: return cli_cmd_spectrum(o);
+  case CLI_MODE_LIST_PARAMS: return cli_cmd_list_params();
+  case CLI_MODE_LIST_FORMATIONS: return cli_cmd_list_formations();
+  case CLI_MODE_LIST_PRESETS: return cli_cmd_list_presets();
+  case CLI_MODE_BENCH: return cli_cmd_bench(o);
+  case CLI_MODE_DEFAULT: break;
+  }
+  /* The interactive view arrives with a later issue; until then a
+   * terminal gets the --print table and a pointer to the other modes. */
+  int status = cli_cmd_print(o);
+  if (status == CLI_EXIT_OK && isatty(STDOUT_FILENO))
+    fputs("georeport: (no interactive view yet; see 'georeport --help' for "
+          "the other modes)\n",
+          stderr);
+  return status;
+}
+
+int main(int argc, char **argv) {
+  /* The model checks GSL status codes itself; GSL must not abort. */
+  gsl_set_error_handler_off();
+  parsed ps;
+  memset(&ps, 0, sizeof ps);
+  ps.o.points = CLI_SPECTRUM_POINTS;
+  /* argc bounds the number of repeated options. */
+  ps.o.sets = calloc((size_t)argc, sizeof *ps.o.sets);
+  ps.o.forms = calloc((size_t)argc, sizeof *ps.o.forms);
+  int status;
+  if (!ps.o.sets || !ps.o.forms) {
+    cli_error("out of memory");
+    status = CLI_EXIT_FAILURE;
+  } else if ((status = parse(argc, argv, &ps)) == 0) {
+    if (ps.help)
+      print_help();
+    else if (ps.version)
+      print_version();
+    else
+      status = dispatch(&ps.o);
+  }
+  free(ps.o.sets);
+  free(ps.o.forms);
+  if (status == CLI_EXIT_OK && (fflush(stdout) || ferror(stdout))) {
+    cli_error("write error: %s", strerror(errno));
+    status = CLI_EXIT_FAILURE;
+  }
+  return status;
+}

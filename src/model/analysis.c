@@ -1,0 +1,235 @@
+/* Searches over parameters: optimal separation (GSL Brent minimiser),
+ * quantum-noise-limit requirements and equivalent accelerometer noise (GSL
+ * Brent root finder), and the TDI SNR ratio. */
+#include "georeport/analysis.h"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_min.h>
+#include <gsl/gsl_roots.h>
+#include <math.h>
+
+#include "georeport/constants.h"
+
+#include "georeport/mdm.h"
+
+#define SCAN_POINTS 13
+#define SCAN_TOL 1e-4
+#define MAX_ITER 100
+/* ln L to 1e-4: near its minimum ln MDM is flat to second order, so an
+ * objective good to 1e-9 cannot place the minimum much better. */
+#define OPT_LOG_TOL 1e-4
+
+int analysis_mdm(const engine_formation *f, const georeport_params *p,
+                 double rel_tol, double *mdm) {
+  engine_bound b;
+  int status = engine_bind(f, p, &b);
+  if (status != GSL_SUCCESS) return status;
+  status = mdm_minimum_mass(&b, rel_tol, mdm);
+  engine_bound_free(&b);
+  return status;
+}
+
+typedef struct {
+  const engine_formation *f;
+  georeport_params p;
+  double tol;
+  int status;
+} scan_ctx;
+
+/* ln MDM as a function of ln L, both arms set to L. */
+static double log_mdm_of_log_l(double u, void *vctx) {
+  scan_ctx *c = vctx;
+  double mdm;
+  c->p.L12 = c->p.L23 = exp(u);
+  int status = analysis_mdm(c->f, &c->p, c->tol, &mdm);
+  if (status != GSL_SUCCESS) c->status = status;
+  return log(mdm);
+}
+
+static int brent_min(scan_ctx *c, double a, double x, double b, double *xmin) {
+  gsl_min_fminimizer *m = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
+  if (!m) return GSL_ENOMEM;
+  gsl_function fn = {log_mdm_of_log_l, c};
+  *xmin = x;
+  int status = gsl_min_fminimizer_set(m, &fn, x, a, b);
+  if (status != GSL_SUCCESS) { /* a flat scan: keep its best point */
+    gsl_min_fminimizer_free(m);
+    return GSL_SUCCESS;
+  }
+  int it = 0;
+  do {
+    status = gsl_min_fminimizer_iterate(m);
+    if (status != GSL_SUCCESS) break;
+    status = gsl_min_test_interval(gsl_min_fminimizer_x_lower(m),
+                                   gsl_min_fminimizer_x_upper(m), OPT_LOG_TOL, 0.0);
+  } while (status == GSL_CONTINUE && ++it < MAX_ITER);
+  *xmin = gsl_min_fminimizer_x_minimum(m);
+  gsl_min_fminimizer_free(m);
+  return status == GSL_CONTINUE ? GSL_EMAXITER : status;
+}
+
+int analysis_optimal_separation(const engine_formation *f,
+                                const georeport_params *p, double lo,
+                                double hi, analysis_optimum *out) {
+  scan_ctx c = {f, *p, SCAN_TOL, GSL_SUCCESS};
+  double u[SCAN_POINTS], v[SCAN_POINTS];
+  int best = 0;
+  for (int i = 0; i < SCAN_POINTS; i++) {
+    u[i] = log(lo) + (log(hi) - log(lo)) * i / (SCAN_POINTS - 1);
+    v[i] = log_mdm_of_log_l(u[i], &c);
+    if (v[i] < v[best]) best = i;
+  }
+  if (c.status != GSL_SUCCESS) return c.status;
+  double umin = u[best];
+  int lo_i = best - 1, hi_i = best + 1;
+  out->at_bound = 0;
+  if (best == 0 || best == SCAN_POINTS - 1) {
+    /* the minimum may still lie inside the last interval: try its middle */
+    int in = best == 0 ? 1 : SCAN_POINTS - 2;
+    double mid = 0.5 * (u[best] + u[in]), vm = log_mdm_of_log_l(mid, &c);
+    out->at_bound = !(vm < v[best]);
+    lo_i = hi_i = -1;
+    if (!out->at_bound) umin = mid;
+    if (!out->at_bound && best == 0) hi_i = 1;
+    if (!out->at_bound && best != 0) lo_i = SCAN_POINTS - 2;
+  }
+  if (!out->at_bound) {
+    double a = lo_i >= 0 ? u[lo_i] : u[best], b = hi_i >= 0 ? u[hi_i] : u[best];
+    c.tol = 1e-8; /* Brent needs a smooth objective near the minimum */
+    int status = brent_min(&c, a, umin, b, &umin);
+    if (status != GSL_SUCCESS) return status;
+  }
+  georeport_params q = *p;
+  q.L12 = q.L23 = out->L = exp(umin);
+  return analysis_mdm(f, &q, ANALYSIS_TOL, &out->mdm);
+}
+
+/* ln of the eq:req1 integral over the eq:req2 one, as the noise constant
+ * (x_T, x_c or a0) takes the value exp(u). */
+typedef struct {
+  const engine_formation *f;
+  georeport_params p;
+  int kind;
+  double qn;
+  int status;
+} req_ctx;
+
+static double *req_field(georeport_params *p, int kind) {
+  if (kind == NOISE_AN) return &p->a0;
+  return p->lpn_model == LPN_REQUIREMENT ? &p->xc : &p->xT;
+}
+
+static double log_ratio(double u, void *vctx) {
+  req_ctx *c = vctx;
+  *req_field(&c->p, c->kind) = exp(u);
+  engine_bound b;
+  double I = GR_NAN;
+  int status = engine_bind(c->f, &c->p, &b);
+  if (status == GSL_SUCCESS) {
+    status = mdm_weighted_noise(&b, c->kind, &I);
+    engine_bound_free(&b);
+  }
+  if (status != GSL_SUCCESS) c->status = status;
+  return log(I) - log(c->qn);
+}
+
+static int brent_root(gsl_function *fn, double lo, double hi, double *root) {
+  if (!(GSL_FN_EVAL(fn, lo) * GSL_FN_EVAL(fn, hi) < 0.0)) return GSL_EINVAL;
+  gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  if (!s) return GSL_ENOMEM;
+  int status = gsl_root_fsolver_set(s, fn, lo, hi), it = 0;
+  while (status == GSL_SUCCESS || status == GSL_CONTINUE) {
+    if ((status = gsl_root_fsolver_iterate(s)) != GSL_SUCCESS) break;
+    status = gsl_root_test_interval(gsl_root_fsolver_x_lower(s),
+                                    gsl_root_fsolver_x_upper(s), 1e-10, 0.0);
+    if (status != GSL_CONTINUE || ++it >= MAX_ITER) break;
+  }
+  *root = gsl_root_fsolver_root(s);
+  gsl_root_fsolver_free(s);
+  return status == GSL_CONTINUE ? GSL_EMAXITER : status;
+}
+
+/* NaN where the formation has no noise of that kind to trade. */
+static double requirement(const engine_formation *f, const georeport_params *p,
+                          int kind, double qn) {
+  req_ctx c = {f, *p, kind, qn, GSL_SUCCESS};
+  if (kind == NOISE_LPN && p->lpn_model == LPN_NONE) return GR_NAN;
+  double now = *req_field(&c.p, kind);
+  double centre = log(now > 0.0 ? now : (kind == NOISE_AN ? 1e-12 : 1e-15));
+  if (!isfinite(log_ratio(centre, &c))) return GR_NAN;
+  gsl_function fn = {log_ratio, &c};
+  double root;
+  if (brent_root(&fn, centre - 80.0, centre + 40.0, &root) != GSL_SUCCESS ||
+      c.status != GSL_SUCCESS)
+    return GR_NAN;
+  return exp(root);
+}
+
+int analysis_qn_requirements(const engine_formation *f,
+                             const georeport_params *p,
+                             analysis_requirements *out) {
+  engine_bound b;
+  double qn;
+  int status = engine_bind(f, p, &b);
+  if (status != GSL_SUCCESS) return status;
+  status = mdm_weighted_noise(&b, NOISE_QN, &qn);
+  engine_bound_free(&b);
+  if (status != GSL_SUCCESS) return status;
+  out->xT = requirement(f, p, NOISE_LPN, qn);
+  out->a0 = requirement(f, p, NOISE_AN, qn);
+  return GSL_SUCCESS;
+}
+
+typedef struct {
+  const engine_formation *ref;
+  georeport_params p;
+  double target;  /* ln MDM of the formation */
+  int status;
+} equiv_ctx;
+
+static double equiv_residual(double u, void *vctx) {
+  equiv_ctx *c = vctx;
+  double mdm;
+  c->p.a0 = exp(u);
+  int status = analysis_mdm(c->ref, &c->p, 1e-10, &mdm);
+  if (status != GSL_SUCCESS) c->status = status;
+  return log(mdm) - c->target;
+}
+
+int analysis_equivalent_a0(const engine_formation *f,
+                           const engine_formation *ref,
+                           const georeport_params *p, double *a0) {
+  double mdm;
+  int status = analysis_mdm(f, p, 1e-10, &mdm);
+  if (status != GSL_SUCCESS) return status;
+  equiv_ctx c = {ref, *p, log(mdm), GSL_SUCCESS};
+  gsl_function fn = {equiv_residual, &c};
+  double root;
+  status = brent_root(&fn, log(1e-22), log(1e-4), &root);
+  if (status == GSL_SUCCESS) status = c.status;
+  *a0 = status == GSL_SUCCESS ? exp(root) : GR_NAN;
+  return status;
+}
+
+/* |s| / sqrt(S_AN + S_QN + S_NG): the SNR density without laser noise. */
+static int snr_density(const engine_formation *f, const georeport_params *p,
+                       double freq, double *out) {
+  engine_bound b;
+  engine_point pt;
+  int status = engine_bind(f, p, &b);
+  if (status != GSL_SUCCESS) return status;
+  engine_eval(&b, freq, &pt);
+  engine_bound_free(&b);
+  *out = pt.signal / sqrt(pt.psd[NOISE_AN] + pt.psd[NOISE_QN] + pt.psd[NOISE_NG]);
+  return GSL_SUCCESS;
+}
+
+int analysis_snr_ratio(const engine_formation *tdi,
+                       const engine_formation *base,
+                       const georeport_params *p, double f, double *ratio) {
+  double a, b;
+  int status = snr_density(tdi, p, f, &a);
+  if (status == GSL_SUCCESS) status = snr_density(base, p, f, &b);
+  *ratio = status == GSL_SUCCESS ? a / b : GR_NAN;
+  return status;
+}

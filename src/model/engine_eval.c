@@ -1,0 +1,73 @@
+/* Formation engine, evaluation: transfer functions at one frequency and
+ * the sum of independent sources in power. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "georeport/constants.h"
+
+#include "engine_internal.h"
+#include "georeport/spectra.h"
+
+static const char *const noise_names[NOISE_COUNT] = {"an", "lpn", "qn", "ng"};
+
+const char *engine_noise_name(int kind) {
+  return kind >= 0 && kind < NOISE_COUNT ? noise_names[kind] : "?";
+}
+
+static double source_asd(const engine_source *s, double f,
+                         const georeport_params *p) {
+  switch (s->shape) {
+    case ENGINE_SHAPE_LASER: return spectra_laser_raw(f, p);
+    case ENGINE_SHAPE_QN: return spectra_qn(f, s->level);
+    case ENGINE_SHAPE_AN_LINK: return s->level * spectra_an(f, p);
+    case ENGINE_SHAPE_AN_SAT: return spectra_an_single(f, p);
+    case ENGINE_SHAPE_NG_STAT: return spectra_ng(f, GR_NG_STAT_DISTANCE, p);
+    default: return spectra_ng(f, s->level, p);
+  }
+}
+
+void engine_phases(const engine_bound *b, double w, double *out) {
+  for (int i = 0; i < b->nphase; i++) {
+    out[2 * i] = cos(w * b->phase_delay[i]);
+    out[2 * i + 1] = sin(w * b->phase_delay[i]);
+  }
+}
+
+/* Phase tables are small (a few dozen delays); larger ones use the heap. */
+#define PHASE_STACK 128
+
+double engine_signal_transfer(const engine_bound *b, double f) {
+  double w = 2.0 * M_PI * f, stack[2 * PHASE_STACK];
+  double *ph = b->nphase <= PHASE_STACK ? stack
+                                        : malloc(2 * (size_t)b->nphase * sizeof *ph);
+  if (!ph) return GR_NAN;
+  engine_phases(b, w, ph);
+  double h2 = engine_transfer_norm2(&b->sig, w, ph);
+  if (ph != stack) free(ph);
+  return sqrt(h2);
+}
+
+double engine_eval(const engine_bound *b, double f, engine_point *out) {
+  double w = 2.0 * M_PI * f, stack[2 * PHASE_STACK];
+  double *ph = b->nphase <= PHASE_STACK ? stack
+                                        : malloc(2 * (size_t)b->nphase * sizeof *ph);
+  if (!ph) return out->total = GR_NAN;
+  engine_phases(b, w, ph);
+  out->signal = spectra_single_signal(f, &b->p) *
+                sqrt(engine_transfer_norm2(&b->sig, w, ph));
+  for (int k = 0; k < NOISE_COUNT; k++) out->psd[k] = 0.0;
+  for (int i = 0; i < b->nsrc; i++) {
+    const engine_source *s = &b->src[i];
+    double asd = source_asd(s, f, &b->p);
+    if (asd == 0.0) continue;
+    out->psd[s->kind] += engine_transfer_norm2(&s->h, w, ph) * asd * asd;
+  }
+  if (b->tdi) {
+    double lo = spectra_lpn_leftover(f, &b->p);
+    out->psd[NOISE_LPN] += lo * lo;
+  }
+  if (ph != stack) free(ph);
+  out->total = 0.0;
+  for (int k = 0; k < NOISE_COUNT; k++) out->total += out->psd[k];
+  return out->total;
+}

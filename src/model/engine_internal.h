@@ -1,0 +1,37 @@
+/* Shared between the two halves of the formation engine. */
+#ifndef GEOREPORT_ENGINE_INTERNAL_H
+#define GEOREPORT_ENGINE_INTERNAL_H
+#include "georeport/engine.h"
+
+/* meas_ng values besides a program index. */
+#define ENGINE_NG_NONE (-1)
+#define ENGINE_NG_ARM (-2)
+
+/* The stationary drag is removed by every combination built for it; where
+ * it is not, it enters at the level NGfreqspec gives for 200 km. */
+#define GR_NG_STAT_DISTANCE 200.0e3
+
+/* Spectral shape of a source (engine_source.shape). */
+enum {
+  ENGINE_SHAPE_LASER,     /* spectra_laser_raw                     */
+  ENGINE_SHAPE_QN,        /* spectra_qn(level = delta_QN)          */
+  ENGINE_SHAPE_AN_LINK,   /* level * spectra_an                    */
+  ENGINE_SHAPE_AN_SAT,    /* spectra_an_single                     */
+  ENGINE_SHAPE_NG_STAT,   /* stationary drag, NGfreqspec at 200 km */
+  ENGINE_SHAPE_NG_RES     /* spectra_ng(level = distance)          */
+};
+
+/* Expression symbols: every registry parameter, then these. */
+enum {
+  SYM_C, SYM_T12, SYM_T23, SYM_T13, SYM_S12, SYM_S23, SYM_S13,
+  SYM_D1, SYM_D2, SYM_D3, SYM_DERIVED_COUNT
+};
+
+int engine_symbol_index(const char *name, void *ctx);
+/* Fills the symbol table; light, transit and drift scale the T, S and D
+ * symbols (0 removes a part, 2 doubles the light times). */
+void engine_symbol_values(const georeport_params *p, double light,
+                          double transit, double drift, double *out);
+int engine_symbol_count(void);
+
+#endif

@@ -1,0 +1,22 @@
+noinst_LIBRARIES += libgeoreport.a
+libgeoreport_a_SOURCES = \
+	src/model/expr.c \
+	src/model/spectra.c \
+	src/model/optics.c \
+	src/model/formation_builtin.c \
+	src/model/engine_internal.h \
+	src/model/engine_symbols.c \
+	src/model/engine_compile.c \
+	src/model/engine_bind.c \
+	src/model/engine_eval.c \
+	src/model/engine_transfer.c \
+	src/model/mdm.c \
+	src/model/analysis.c \
+	src/model/results.c
+libgeoreport_a_SOURCES += \
+	include/georeport/params.h include/georeport/constants.h \
+	include/georeport/spectra.h include/georeport/optics.h \
+	include/georeport/expr.h include/georeport/formation.h \
+	include/georeport/engine.h include/georeport/mdm.h \
+	include/georeport/analysis.h include/georeport/results.h \
+	include/georeport/registry.h include/georeport/mission.h

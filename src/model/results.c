@@ -1,0 +1,146 @@
+/* The full result set of a parameter set: what --print, the TUI and the
+ * report summary show. */
+#include "georeport/results.h"
+
+#include <gsl/gsl_errno.h>
+#include <math.h>
+
+#include "georeport/constants.h"
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <unistd.h>
+#include <string.h>
+
+#include "georeport/mdm.h"
+
+static int dominant_of(const double share[NOISE_COUNT]) {
+  int best = 0;
+  for (int k = 1; k < NOISE_COUNT; k++)
+    if (share[k] > share[best]) best = k;
+  return best;
+}
+
+static int formation_row(const engine_formation *f, const georeport_params *p,
+                         unsigned what, results_formation *r) {
+  engine_bound b;
+  memset(r, 0, sizeof *r);
+  snprintf(r->id, sizeof r->id, "%s", f->def.id);
+  r->optimum.L = r->optimum.mdm = r->req.xT = r->req.a0 = GR_NAN;
+  int status = engine_bind(f, p, &b);
+  if (status != GSL_SUCCESS) return status;
+  status = mdm_minimum_mass(&b, ANALYSIS_TOL, &r->mdm);
+  if (status == GSL_SUCCESS) status = mdm_noise_budget(&b, r->share);
+  engine_bound_free(&b);
+  if (status != GSL_SUCCESS) return status;
+  r->snr = 3.0 * p->M / r->mdm;
+  r->dominant = dominant_of(r->share);
+  if (what & RESULTS_OPTIMUM)
+    status = analysis_optimal_separation(f, p, ANALYSIS_L_MIN, ANALYSIS_L_MAX,
+                                         &r->optimum);
+  if (status == GSL_SUCCESS && (what & RESULTS_REQUIREMENTS))
+    status = analysis_qn_requirements(f, p, &r->req);
+  return status;
+}
+
+static const engine_formation *find(const engine_formation *forms, int n,
+                                    const char *id) {
+  for (int i = 0; i < n; i++)
+    if (strcmp(forms[i].def.id, id) == 0) return &forms[i];
+  return NULL;
+}
+
+/* O2 and T3 for the headline figures, compiled here when the caller's
+ * list lacks them. */
+static int headline(const georeport_params *p, const engine_formation *forms,
+                    int n, results_set *out) {
+  engine_formation own[2];
+  const char *ids[2] = {"O2", "T3"};
+  const engine_formation *use[2];
+  int compiled[2] = {0, 0}, status = GSL_SUCCESS;
+  char err[160];
+  for (int i = 0; i < 2; i++) {
+    use[i] = find(forms, n, ids[i]);
+    if (!use[i] && status == GSL_SUCCESS) {
+      status = engine_compile(formation_builtin_find(ids[i]), &own[i], err,
+                              sizeof err);
+      compiled[i] = status == GSL_SUCCESS;
+      use[i] = &own[i];
+    }
+  }
+  double m_o2 = GR_NAN, m_t3 = GR_NAN;
+  out->f_peak = p->v0 / (2.0 * p->L12);
+  if (status == GSL_SUCCESS) status = analysis_mdm(use[0], p, ANALYSIS_TOL, &m_o2);
+  if (status == GSL_SUCCESS) status = analysis_mdm(use[1], p, ANALYSIS_TOL, &m_t3);
+  if (status == GSL_SUCCESS)
+    status = analysis_snr_ratio(use[1], use[0], p, out->f_peak, &out->snr_ratio);
+  out->tdi_gain = m_o2 / m_t3;
+  for (int i = 0; i < 2; i++)
+    if (compiled[i]) engine_formation_free(&own[i]);
+  return status;
+}
+
+/* Rows are independent: share them among the cores.  The model holds no
+ * global state, so each worker needs nothing but its own row. */
+typedef struct {
+  const georeport_params *p;
+  const engine_formation *forms;
+  int n;
+  unsigned what;
+  results_set *out;
+  int next;
+  pthread_mutex_t lock;
+} row_queue;
+
+static void *row_worker(void *vq) {
+  row_queue *q = vq;
+  for (;;) {
+    pthread_mutex_lock(&q->lock);
+    int i = q->next++;
+    pthread_mutex_unlock(&q->lock);
+    if (i >= q->n) return NULL;
+    q->out->f[i].status = formation_row(&q->forms[i], q->p, q->what, &q->out->f[i]);
+  }
+}
+
+static void rows_parallel(const georeport_params *p,
+                          const engine_formation *forms, int n, unsigned what,
+                          results_set *out) {
+  enum { MAX_WORKERS = 8 };
+  row_queue q = {p, forms, n, what, out, 0, PTHREAD_MUTEX_INITIALIZER};
+  long cores = sysconf(_SC_NPROCESSORS_ONLN);
+  int nw = cores < 1 ? 1 : cores > MAX_WORKERS ? MAX_WORKERS : (int)cores;
+  pthread_t tid[MAX_WORKERS];
+  int started = 0;
+  for (int w = 1; w < nw && w < n; w++)
+    if (pthread_create(&tid[started], NULL, row_worker, &q) == 0) started++;
+  row_worker(&q);
+  for (int w = 0; w < started; w++) pthread_join(tid[w], NULL);
+}
+
+int results_compute(const georeport_params *p, const engine_formation *forms,
+                    int n, unsigned what, results_set *out) {
+  engine_formation *builtins = NULL;
+  char err[160];
+  int status = GSL_SUCCESS;
+  memset(out, 0, sizeof *out);
+  if (!forms) {
+    n = formation_builtin_count();
+    builtins = calloc((size_t)n, sizeof *builtins);
+    if (!builtins) return GSL_ENOMEM;
+    for (int i = 0; i < n && status == GSL_SUCCESS; i++)
+      status = engine_compile(formation_builtin(i), &builtins[i], err, sizeof err);
+    forms = builtins;
+  }
+  if (n > RESULTS_MAX_FORMATIONS) n = RESULTS_MAX_FORMATIONS;
+  out->n = n;
+  if (status == GSL_SUCCESS) rows_parallel(p, forms, n, what, out);
+  optics_link_eval(p->L12, 1, p, &out->link);
+  optics_link_eval(p->L12, 0, p, &out->link_coherent);
+  if (status == GSL_SUCCESS) status = headline(p, forms, n, out);
+  if (builtins) {
+    for (int i = 0; i < n; i++) engine_formation_free(&builtins[i]);
+    free(builtins);
+  }
+  return status;
+}

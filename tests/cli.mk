@@ -1,0 +1,8 @@
+# The command line, tested from the outside by a shell script (it runs
+# src/georeport, which `make check` builds first through `all`).
+TESTS += tests/test_cli.sh
+EXTRA_DIST += tests/test_cli.sh
+# Run through $(SHELL) so that the test does not depend on the file's
+# execute bit surviving a checkout or a tarball.
+TEST_EXTENSIONS = .sh
+SH_LOG_COMPILER = $(SHELL)

@@ -1,0 +1,8 @@
+# Test programs: each fragment adds to check_PROGRAMS and TESTS.
+TEST_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+TEST_LDADD = libgeoreport.a $(CHECK_LIBS) $(LIBCONFIG_LIBS) $(GSL_LIBS) -lm
+AM_TESTS_ENVIRONMENT = srcdir='$(srcdir)'; top_builddir='$(top_builddir)'; export srcdir top_builddir;
+EXTRA_DIST += tests/testutil.h
+include tests/physics.mk
+include tests/config.mk
+include tests/cli.mk

@@ -1,0 +1,28 @@
+# Independent physics tests: the model against the paper's closed forms
+# (tests/paper_closed_forms.c holds the reference formulas).
+PHYSICS_REF = tests/paper_closed_forms.c tests/paper_closed_forms.h
+
+check_PROGRAMS += tests/test_spectra tests/test_optics tests/test_engine \
+	tests/test_mdm tests/test_paper_numbers
+TESTS += tests/test_spectra tests/test_optics tests/test_engine \
+	tests/test_mdm tests/test_paper_numbers
+
+tests_test_spectra_SOURCES = tests/test_spectra.c $(PHYSICS_REF)
+tests_test_spectra_CFLAGS = $(TEST_CFLAGS)
+tests_test_spectra_LDADD = $(TEST_LDADD)
+
+tests_test_optics_SOURCES = tests/test_optics.c $(PHYSICS_REF)
+tests_test_optics_CFLAGS = $(TEST_CFLAGS)
+tests_test_optics_LDADD = $(TEST_LDADD)
+
+tests_test_engine_SOURCES = tests/test_engine.c $(PHYSICS_REF)
+tests_test_engine_CFLAGS = $(TEST_CFLAGS)
+tests_test_engine_LDADD = $(TEST_LDADD)
+
+tests_test_mdm_SOURCES = tests/test_mdm.c $(PHYSICS_REF)
+tests_test_mdm_CFLAGS = $(TEST_CFLAGS)
+tests_test_mdm_LDADD = $(TEST_LDADD)
+
+tests_test_paper_numbers_SOURCES = tests/test_paper_numbers.c $(PHYSICS_REF)
+tests_test_paper_numbers_CFLAGS = $(TEST_CFLAGS)
+tests_test_paper_numbers_LDADD = $(TEST_LDADD)
