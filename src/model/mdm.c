@@ -42,9 +42,7 @@ typedef struct {
   int kind;          /* -1: |a/M|^2 / S_T; else sqrt(S_kind) |a|   */
 } integrand_ctx;
 
-long g_evals;
 static double snr_integrand(double u, void *vctx) {
-  g_evals++;
   const integrand_ctx *c = vctx;
   double f = exp(u);
   engine_point pt;
