@@ -335,6 +335,24 @@ START_TEST(test_noise_O2) {
 }
 END_TEST
 
+/* O2 with a pointing error of 1e-5 rad (d = 2 m at 200 km): QN from the
+ * off-centre transmissivity (reference by quadrature), to 1e-9. */
+START_TEST(test_noise_O2_pointing) {
+  georeport_params p;
+  pcf_params(&p);
+  p.pointing = 1e-5;
+  double dq = pcf_delta_qn(p.L12, 0, &p);
+  bound_t t;
+  open_formation(&t, "O2", &p);
+  for (int i = 0; i < NF; i++) {
+    engine_point pt;
+    engine_eval(&t.b, freqs[i], &pt);
+    ck_assert_rel(pt.psd[NOISE_QN], sq(pcf_qn(freqs[i], dq)), 1e-9);
+  }
+  close_formation(&t);
+}
+END_TEST
+
 /* S2: the O2 noises with squeezed light: QN from delta_QN with
  * e^{-2 r_eff} = eta e^{-2r} + 1 - eta (2 km, 25 cm, 7 dB), to 1e-9;
  * O2 with the same parameters ignores squeezing_db. */
@@ -489,6 +507,17 @@ END_TEST
  * transfers of SixSatApen:
  *   QN_21' [1 - E(2tau) + 2 E(2tau - D3) - 2 E(-D2)]
  *   QN_23' [-1 + E(2tau) - 2 E(2tau - D1) + 2 E(-D2)]. */
+/* |h21|^2 + |h23|^2: the phi_6,T transfers of the two phi_T links with
+ * the pair drifts of tm (SixSatApen, phi_23 read as phi_T23). */
+static double t6_drift_power(double f, const pcf_times *tm) {
+  double T = tm->T12;
+  double complex h21 = 1.0 - pcf_E(f, 2 * T) + 2.0 * pcf_E(f, 2 * T - tm->D3) -
+                       2.0 * pcf_E(f, -tm->D2);
+  double complex h23 = -1.0 + pcf_E(f, 2 * T) - 2.0 * pcf_E(f, 2 * T - tm->D1) +
+                       2.0 * pcf_E(f, -tm->D2);
+  return cabs2(h21) + cabs2(h23);
+}
+
 START_TEST(test_noise_T6) {
   georeport_params p;
   pcf_params(&p);
@@ -525,17 +554,55 @@ START_TEST(test_noise_T6) {
   pcf_times_of(&p, &tm);
   double dq = pcf_delta_qn(p.L12, 0, &p);
   for (int i = 0; i < NF; i++) {
-    double f = freqs[i], T = tm.T12;
-    double complex h21 = 1.0 - pcf_E(f, 2 * T) + 2.0 * pcf_E(f, 2 * T - tm.D3) -
-                         2.0 * pcf_E(f, -tm.D2);
-    double complex h23 = -1.0 + pcf_E(f, 2 * T) -
-                         2.0 * pcf_E(f, 2 * T - tm.D1) + 2.0 * pcf_E(f, -tm.D2);
-    double qn = 5.0 * sq(pcf_qn(f, dq)) * (cabs2(h21) + cabs2(h23));
+    double f = freqs[i];
+    double qn = 5.0 * sq(pcf_qn(f, dq)) * t6_drift_power(f, &tm);
     engine_point pt;
     engine_eval(&t.b, f, &pt);
     ck_assert_rel(pt.psd[NOISE_QN], qn, 1e-9);
   }
   close_formation(&t);
+  /* NG residual with drifts: the same two transfers (1e-9) */
+  p.pair_sep = 1.0;
+  p.drag_factor = 0.1;
+  open_formation(&t, "T6-DM", &p);
+  for (int i = 0; i < NF; i++) {
+    double f = freqs[i];
+    engine_point pt;
+    engine_eval(&t.b, f, &pt);
+    ck_assert_rel(pt.psd[NOISE_NG],
+                  sq(pcf_ng(f, 1.0, &p)) * t6_drift_power(f, &tm), 1e-9);
+  }
+  close_formation(&t);
+}
+END_TEST
+
+/* phi_6,T stays laser-noise free with drifts: with C_T21 = C g21,
+ * C_T23 = C g23 the combination is g21 g23 - g23 g21 = 0.  Drifts 10, 25,
+ * 40 m, delta_pos = 0, equal and unequal arms: the LPN PSD stays below
+ * 1e-6 of the 5 mm left-over. */
+START_TEST(test_lpn_T6_drifts) {
+  for (int arms = 0; arms < 2; arms++) {
+    georeport_params p;
+    pcf_params(&p);
+    if (arms) p.L23 = 150e3;
+    double ref[NF];
+    for (int i = 0; i < NF; i++) ref[i] = sq(pcf_leftover(freqs[i], &p));
+    p.delta_pos = 0.0;
+    p.drift1 = 10.0;
+    p.drift2 = 25.0;
+    p.drift3 = 40.0;
+    bound_t t;
+    open_formation(&t, "T6-DM", &p);
+    for (int i = 0; i < NF; i++) {
+      engine_point pt;
+      engine_eval(&t.b, freqs[i], &pt);
+      ck_assert_msg(pt.psd[NOISE_LPN] <= 1e-6 * ref[i],
+                    "T6-DM drifts L23=%g f=%.6g: LPN PSD %.6g (left-over "
+                    "%.6g)",
+                    p.L23, freqs[i], pt.psd[NOISE_LPN], ref[i]);
+    }
+    close_formation(&t);
+  }
 }
 END_TEST
 
@@ -783,6 +850,7 @@ static Suite *engine_suite(void) {
   tcase_add_test(tc, test_signal_three_laser);
   tcase_add_test(tc, test_signal_com);
   tcase_add_test(tc, test_noise_O2);
+  tcase_add_test(tc, test_noise_O2_pointing);
   tcase_add_test(tc, test_noise_S2);
   tcase_add_test(tc, test_noise_T3);
   tcase_add_test(tc, test_noise_T3L1_T3L3);
@@ -791,6 +859,7 @@ static Suite *engine_suite(void) {
   tcase_add_test(tc, test_noise_three_laser);
   tcase_add_test(tc, test_noise_com);
   tcase_add_test(tc, test_lpn_leftover);
+  tcase_add_test(tc, test_lpn_T6_drifts);
   tcase_add_test(tc, test_an_per_satellite);
   suite_add_tcase(s, tc);
   return s;

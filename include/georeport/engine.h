@@ -101,6 +101,8 @@ typedef struct {
   int kind;        /* noise_kind_t                                     */
   int shape;       /* ENGINE_SHAPE_* (engine_internal.h)               */
   double level;    /* delta_QN, NG distance, AN scale ...               */
+  int same_as;     /* an earlier source with the identical transfer, or
+                      -1: a link's QN, AN and NG terms share one         */
   engine_transfer h;
 } engine_source;
 

@@ -7,6 +7,8 @@
  * log f with the signal nulls as break points.  Relative tolerance only:
  * the integrand is ~1e-40 in SI units. */
 int mdm_integral(const engine_bound *b, double rel_tol, double *out);
+/* Tolerances from here up take a fixed rule instead (a few digits). */
+#define MDM_QUICK_TOL 1e-4
 
 /* minmass: 3 / sqrt(4 I). */
 int mdm_minimum_mass(const engine_bound *b, double rel_tol, double *mdm);
@@ -21,5 +23,7 @@ int mdm_noise_budget(const engine_bound *b, double share[NOISE_COUNT]);
 
 /* eq:req1 / eq:req2: integral of sqrt(S_k) |a_R| df for one noise kind. */
 int mdm_weighted_noise(const engine_bound *b, int kind, double *out);
+int mdm_weighted_noise_tol(const engine_bound *b, int kind, double rel_tol,
+                           double *out);
 
 #endif

@@ -21,6 +21,8 @@ typedef struct {
   int n;
   results_formation f[RESULTS_MAX_FORMATIONS];
   double tdi_gain;            /* MDM(O2) / MDM(T3)                    */
+  double tdi_gain_nondestructive; /* max(1, tdi_gain): T3 keeps the
+                                     O2 measurement (fig4new)          */
   double snr_ratio;           /* T3 over O2 at f_peak                 */
   double f_peak;              /* v0 / 2 L12                           */
   optics_link link;           /* at L12, with squeezing (S2's light)  */

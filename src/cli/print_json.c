@@ -91,6 +91,7 @@ int cli_print_json(FILE *out, const georeport_params *p, const results_set *r) {
   for (int i = 0; i < r->n; i++) formation(&w, &r->f[i]);
   json_end_object(&w);
   json_number(&w, "tdi_gain", r->tdi_gain);
+  json_number(&w, "tdi_gain_nondestructive", r->tdi_gain_nondestructive);
   json_number(&w, "snr_ratio_at_peak", r->snr_ratio);
   json_number(&w, "f_peak_hz", r->f_peak);
   quantum(&w, r);

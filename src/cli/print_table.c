@@ -119,6 +119,7 @@ static void print_summary(FILE *out, const results_set *r) {
   snprintf(label, sizeof label, "SNR ratio T3 / O2 at v0/2L12 = %s Hz:", f);
   fputc('\n', out);
   summary_line(out, "TDI gain, MDM(O2) / MDM(T3):", r->tdi_gain, "");
+  summary_line(out, "  non-destructive, max(1, gain):", r->tdi_gain_nondestructive, "");
   summary_line(out, label, r->snr_ratio, "");
   summary_line(out, "Received power at L12:", r->link_coherent.received_power,
                "W");

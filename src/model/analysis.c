@@ -15,9 +15,11 @@
 #define SCAN_POINTS 13
 #define SCAN_TOL 1e-4
 #define MAX_ITER 100
-/* ln L to 1e-4: near its minimum ln MDM is flat to second order, so an
- * objective good to 1e-9 cannot place the minimum much better. */
-#define OPT_LOG_TOL 1e-4
+/* ln L to 5e-4: near its minimum ln MDM is flat to second order, so an
+ * objective good to 1e-7 cannot place the minimum much better. */
+#define OPT_LOG_TOL 5e-4
+/* The requirements are design targets: four digits are plenty. */
+#define REQ_TOL MDM_QUICK_TOL
 
 int analysis_mdm(const engine_formation *f, const georeport_params *p,
                  double rel_tol, double *mdm) {
@@ -95,7 +97,7 @@ int analysis_optimal_separation(const engine_formation *f,
   }
   if (!out->at_bound) {
     double a = lo_i >= 0 ? u[lo_i] : u[best], b = hi_i >= 0 ? u[hi_i] : u[best];
-    c.tol = 1e-8; /* Brent needs a smooth objective near the minimum */
+    c.tol = 1e-7; /* Brent needs a smooth objective near the minimum */
     int status = brent_min(&c, a, umin, b, &umin);
     if (status != GSL_SUCCESS) return status;
   }
@@ -126,7 +128,7 @@ static double log_ratio(double u, void *vctx) {
   double I = GR_NAN;
   int status = engine_bind(c->f, &c->p, &b);
   if (status == GSL_SUCCESS) {
-    status = mdm_weighted_noise(&b, c->kind, &I);
+    status = mdm_weighted_noise_tol(&b, c->kind, REQ_TOL, &I);
     engine_bound_free(&b);
   }
   if (status != GSL_SUCCESS) c->status = status;
@@ -172,7 +174,7 @@ int analysis_qn_requirements(const engine_formation *f,
   double qn;
   int status = engine_bind(f, p, &b);
   if (status != GSL_SUCCESS) return status;
-  status = mdm_weighted_noise(&b, NOISE_QN, &qn);
+  status = mdm_weighted_noise_tol(&b, NOISE_QN, REQ_TOL, &qn);
   engine_bound_free(&b);
   if (status != GSL_SUCCESS) return status;
   out->xT = requirement(f, p, NOISE_LPN, qn);

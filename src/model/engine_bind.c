@@ -294,6 +294,23 @@ static int index_groups(engine_bound *b, engine_transfer *h) {
   return GSL_SUCCESS;
 }
 
+/* Sources entering through the same measurement have the same transfer:
+ * engine_eval then computes it once. */
+static int same_transfer(const engine_transfer *a, const engine_transfer *b) {
+  size_t n = (size_t)a->nterms * sizeof(double);
+  return a->nterms == b->nterms && memcmp(a->coef, b->coef, n) == 0 &&
+         memcmp(a->big, b->big, n) == 0 && memcmp(a->small, b->small, n) == 0;
+}
+
+static void find_shared(engine_bound *b) {
+  for (int i = 0; i < b->nsrc; i++) {
+    b->src[i].same_as = -1;
+    for (int j = 0; j < i && b->src[i].same_as < 0; j++)
+      if (b->src[j].same_as < 0 && same_transfer(&b->src[i].h, &b->src[j].h))
+        b->src[i].same_as = j;
+  }
+}
+
 static int phase_table(engine_bound *b) {
   int status = index_groups(b, &b->sig);
   for (int i = 0; i < b->nsrc && status == GSL_SUCCESS; i++)
@@ -329,6 +346,7 @@ static int pack(binder *bd) {
     s->level = t->level;
     p = place(&s->h, t, p, &ints);
   }
+  find_shared(b);
   return phase_table(b);
 }
 
@@ -372,7 +390,7 @@ static double *symbol_tables(const georeport_params *p, int nsym) {
 
 int engine_bind(const engine_formation *f, const georeport_params *p,
                 engine_bound *out) {
-  enum { NSLOTS = 2 * FORMATION_MAX_SATS + 3 * FORMATION_MAX_MEAS + 1 };
+  enum { NSLOTS = ENGINE_MAX_SOURCES };
   int nsym = engine_symbol_count();
   term_list slots[NSLOTS];
   memset(out, 0, sizeof *out);

@@ -56,11 +56,12 @@ double engine_eval(const engine_bound *b, double f, engine_point *out) {
   out->signal = spectra_single_signal(f, &b->p) *
                 sqrt(engine_transfer_norm2(&b->sig, w, ph));
   for (int k = 0; k < NOISE_COUNT; k++) out->psd[k] = 0.0;
+  double h2[ENGINE_MAX_SOURCES];
   for (int i = 0; i < b->nsrc; i++) {
     const engine_source *s = &b->src[i];
     double asd = source_asd(s, f, &b->p);
-    if (asd == 0.0) continue;
-    out->psd[s->kind] += engine_transfer_norm2(&s->h, w, ph) * asd * asd;
+    h2[i] = s->same_as >= 0 ? h2[s->same_as] : engine_transfer_norm2(&s->h, w, ph);
+    out->psd[s->kind] += h2[i] * asd * asd;
   }
   if (b->tdi) {
     double lo = spectra_lpn_leftover(f, &b->p);

@@ -3,6 +3,10 @@
 #define GEOREPORT_ENGINE_INTERNAL_H
 #include "georeport/engine.h"
 
+/* At most one source per laser, per measurement and kind, per satellite. */
+#define ENGINE_MAX_SOURCES \
+  (2 * FORMATION_MAX_SATS + 3 * FORMATION_MAX_MEAS + 1)
+
 /* meas_ng values besides a program index. */
 #define ENGINE_NG_NONE (-1)
 #define ENGINE_NG_ARM (-2)

@@ -8,6 +8,11 @@
  * its own terms can leave (tens of ulp of their magnitudes). */
 #define CANCELLED 1e-12
 
+/* Below w half_span = 0.3 the whole-transfer series needs about a dozen
+ * terms; above it the grouped sum loses at most (0.3)^-3 ulp to the
+ * cancellation between groups. */
+#define SERIES_RANGE 0.3
+
 /* mom[p] = sum_{n+m=p} (sum_k c B^n l^m) / (n! m!), each (n, m) sum
  * zeroed on its own: the structure of zeros is what carries accuracy. */
 static void mixed_moments(engine_transfer *h) {
@@ -75,22 +80,32 @@ void engine_transfer_prepare(engine_transfer *h) {
   group_moments(h);
 }
 
-/* sum_n mom_n (-i w)^n, summed forwards and stopped once the remaining
- * terms, bounded by bound (x^n/n! with x = w span, times the sum of
- * |coefficients|), are below 1e-17 of the sum. */
+/* 1/n! for the tail bound of the series. */
+static const double *inverse_factorials(void) {
+  static double inv[ENGINE_NMOM + 4];
+  static int ready;
+  if (!ready) { /* idempotent: a race writes the same values */
+    inv[0] = 1.0;
+    for (int n = 1; n < ENGINE_NMOM + 4; n++) inv[n] = inv[n - 1] / n;
+    ready = 1;
+  }
+  return inv;
+}
+
+/* sum_n mom_n (-i w)^n, four orders at a time ((-i)^n cycles with period
+ * four), stopped once the remaining terms, bounded by scale x^n/n! with
+ * x = w span, are below 1e-17 of the sum.  n is a multiple of 4. */
 static void series(const double *mom, int n, double w, double span,
                    double scale, double *re, double *im) {
-  double r = 0.0, i = 0.0, wn = 1.0, bound = scale, x = w * span;
-  for (int k = 0; k < n; k++, wn *= w) {
-    double t = mom[k] * wn;
-    switch (k & 3) {
-      case 0: r += t; break;
-      case 1: i -= t; break;
-      case 2: r -= t; break;
-      default: i += t; break;
-    }
-    bound *= x / (k + 1);
-    if (bound <= 1e-17 * (fabs(r) + fabs(i))) break;
+  const double *inv = inverse_factorials();
+  double r = 0.0, i = 0.0, wn = 1.0, w2 = w * w, x = w * span, xn = 1.0;
+  double x4 = x * x * x * x;
+  for (int k = 0; k < n; k += 4) {
+    r += wn * (mom[k] - w2 * mom[k + 2]);
+    i -= wn * w * (mom[k + 1] - w2 * mom[k + 3]);
+    wn *= w2 * w2;
+    xn *= x4;
+    if (scale * xn * inv[k + 4] <= 1e-17 * (fabs(r) + fabs(i))) break;
   }
   *re = r;
   *im = i;
@@ -116,7 +131,7 @@ static void group_sum(const engine_transfer *h, int g, double w, double *re,
 double engine_transfer_norm2(const engine_transfer *h, double w,
                              const double *phase) {
   double re = 0.0, im = 0.0;
-  if (w * h->half_span <= 1.0) {
+  if (w * h->half_span <= SERIES_RANGE) {
     series(h->mom, ENGINE_NMOM, w, h->half_span, h->scale, &re, &im);
     return re * re + im * im;
   }

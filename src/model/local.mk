@@ -12,11 +12,15 @@ libgeoreport_a_SOURCES = \
 	src/model/engine_transfer.c \
 	src/model/mdm.c \
 	src/model/analysis.c \
-	src/model/results.c
+	src/model/results.c \
+	src/model/sweep.c \
+	src/model/parallel.c \
+	src/model/parallel.h
 libgeoreport_a_SOURCES += \
 	include/georeport/params.h include/georeport/constants.h \
 	include/georeport/spectra.h include/georeport/optics.h \
 	include/georeport/expr.h include/georeport/formation.h \
 	include/georeport/engine.h include/georeport/mdm.h \
 	include/georeport/analysis.h include/georeport/results.h \
-	include/georeport/registry.h include/georeport/mission.h
+	include/georeport/registry.h include/georeport/mission.h \
+	include/georeport/sweep.h

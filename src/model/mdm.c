@@ -13,6 +13,7 @@
 #define MDM_MAX_NULLS 24
 #define MDM_LIMIT 2000
 #define BUDGET_NODES 24
+#define QUICK_NODES 12
 
 /* Break points in ln f: a few wide intervals below the first signal null,
  * where the integrand is smooth in ln f and rises steeply, then every
@@ -53,15 +54,32 @@ static double snr_integrand(double u, void *vctx) {
   return f * s * s / total;
 }
 
+/* A fixed Gauss-Legendre rule on every break-point interval: enough for
+ * the few digits of a scan (no interval holds more than a few
+ * oscillations), at half the cost of the adaptive pass. */
+static int integrate_quick(const engine_bound *b, const double *u, int n,
+                           gsl_function *fn, double *out) {
+  gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(QUICK_NODES);
+  if (!t) return GSL_ENOMEM;
+  double sum = 0.0;
+  for (int i = 0; i + 1 < n; i++)
+    sum += gsl_integration_glfixed(fn, u[i], u[i + 1], t);
+  gsl_integration_glfixed_table_free(t);
+  (void)b;
+  *out = sum;
+  return GSL_SUCCESS;
+}
+
 static int integrate(const engine_bound *b, int kind, double rel_tol,
                      double *out) {
   double u[MDM_MAX_POINTS];
   int n = break_points(b, u);
   if (n < 2) return GSL_EINVAL;
-  gsl_integration_workspace *ws = gsl_integration_workspace_alloc(MDM_LIMIT);
-  if (!ws) return GSL_ENOMEM;
   integrand_ctx ctx = {b, kind};
   gsl_function fn = {snr_integrand, &ctx};
+  if (rel_tol >= MDM_QUICK_TOL) return integrate_quick(b, u, n, &fn, out);
+  gsl_integration_workspace *ws = gsl_integration_workspace_alloc(MDM_LIMIT);
+  if (!ws) return GSL_ENOMEM;
   double err;
   int status = gsl_integration_qagp(&fn, u, (size_t)n, 0.0, rel_tol, MDM_LIMIT,
                                     ws, out, &err);
@@ -87,9 +105,14 @@ int mdm_snr(const engine_bound *b, double rel_tol, double *snr) {
   return status;
 }
 
-int mdm_weighted_noise(const engine_bound *b, int kind, double *out) {
+int mdm_weighted_noise_tol(const engine_bound *b, int kind, double rel_tol,
+                           double *out) {
   if (kind < 0 || kind >= NOISE_COUNT) return GSL_EINVAL;
-  return integrate(b, kind, 1e-6, out);
+  return integrate(b, kind, rel_tol, out);
+}
+
+int mdm_weighted_noise(const engine_bound *b, int kind, double *out) {
+  return mdm_weighted_noise_tol(b, kind, 1e-6, out);
 }
 
 /* A fixed Gauss-Legendre rule per break-point interval: the shares need

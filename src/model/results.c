@@ -6,13 +6,12 @@
 #include <math.h>
 
 #include "georeport/constants.h"
-#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <unistd.h>
 #include <string.h>
 
 #include "georeport/mdm.h"
+#include "parallel.h"
 
 static int dominant_of(const double share[NOISE_COUNT]) {
   int best = 0;
@@ -75,47 +74,23 @@ static int headline(const georeport_params *p, const engine_formation *forms,
   if (status == GSL_SUCCESS)
     status = analysis_snr_ratio(use[1], use[0], p, out->f_peak, &out->snr_ratio);
   out->tdi_gain = m_o2 / m_t3;
+  out->tdi_gain_nondestructive = fmax(1.0, out->tdi_gain);
   for (int i = 0; i < 2; i++)
     if (compiled[i]) engine_formation_free(&own[i]);
   return status;
 }
 
-/* Rows are independent: share them among the cores.  The model holds no
- * global state, so each worker needs nothing but its own row. */
+/* Rows are independent: share them among the cores. */
 typedef struct {
   const georeport_params *p;
   const engine_formation *forms;
-  int n;
   unsigned what;
   results_set *out;
-  int next;
-  pthread_mutex_t lock;
-} row_queue;
+} row_job;
 
-static void *row_worker(void *vq) {
-  row_queue *q = vq;
-  for (;;) {
-    pthread_mutex_lock(&q->lock);
-    int i = q->next++;
-    pthread_mutex_unlock(&q->lock);
-    if (i >= q->n) return NULL;
-    q->out->f[i].status = formation_row(&q->forms[i], q->p, q->what, &q->out->f[i]);
-  }
-}
-
-static void rows_parallel(const georeport_params *p,
-                          const engine_formation *forms, int n, unsigned what,
-                          results_set *out) {
-  enum { MAX_WORKERS = 8 };
-  row_queue q = {p, forms, n, what, out, 0, PTHREAD_MUTEX_INITIALIZER};
-  long cores = sysconf(_SC_NPROCESSORS_ONLN);
-  int nw = cores < 1 ? 1 : cores > MAX_WORKERS ? MAX_WORKERS : (int)cores;
-  pthread_t tid[MAX_WORKERS];
-  int started = 0;
-  for (int w = 1; w < nw && w < n; w++)
-    if (pthread_create(&tid[started], NULL, row_worker, &q) == 0) started++;
-  row_worker(&q);
-  for (int w = 0; w < started; w++) pthread_join(tid[w], NULL);
+static void row_worker(size_t i, void *vjob) {
+  row_job *j = vjob;
+  j->out->f[i].status = formation_row(&j->forms[i], j->p, j->what, &j->out->f[i]);
 }
 
 int results_compute(const georeport_params *p, const engine_formation *forms,
@@ -134,7 +109,8 @@ int results_compute(const georeport_params *p, const engine_formation *forms,
   }
   if (n > RESULTS_MAX_FORMATIONS) n = RESULTS_MAX_FORMATIONS;
   out->n = n;
-  if (status == GSL_SUCCESS) rows_parallel(p, forms, n, what, out);
+  row_job job = {p, forms, what, out};
+  if (status == GSL_SUCCESS) parallel_for((size_t)n, 0, row_worker, &job, NULL, NULL);
   optics_link_eval(p->L12, 1, p, &out->link);
   optics_link_eval(p->L12, 0, p, &out->link_coherent);
   if (status == GSL_SUCCESS) status = headline(p, forms, n, out);

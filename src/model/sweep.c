@@ -1,0 +1,164 @@
+/* Sweeps of one figure of merit over many parameter sets. */
+#include "georeport/sweep.h"
+
+#include <gsl/gsl_errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "georeport/analysis.h"
+#include "georeport/constants.h"
+#include "georeport/optics.h"
+#include "parallel.h"
+
+static const struct {
+  const char *name, *unit;
+} quantities[QUANTITY_COUNT] = {
+    [QUANTITY_MDM] = {"mdm", "kg"},
+    [QUANTITY_SNR] = {"snr", ""},
+    [QUANTITY_MDM_OPT] = {"mdm_opt", "kg"},
+    [QUANTITY_L_OPT] = {"l_opt", "m"},
+    [QUANTITY_TDI_GAIN] = {"tdi_gain", ""},
+    [QUANTITY_TDI_GAIN_OPT] = {"tdi_gain_opt", ""},
+    [QUANTITY_SNR_RATIO] = {"snr_ratio", ""},
+    [QUANTITY_DELTA_QN] = {"delta_qn", "m Hz^-1/2"},
+    [QUANTITY_EFF_SQUEEZING] = {"eff_squeezing", "dB"},
+    [QUANTITY_RECEIVED_POWER] = {"received_power", "W"},
+    [QUANTITY_REQ_XT] = {"req_xt", ""},
+    [QUANTITY_REQ_A0] = {"req_a0", "m s^-2 Hz^-1/2"},
+    [QUANTITY_REQ_XT_GAIN] = {"req_xt_gain", ""},
+    [QUANTITY_REQ_A0_GAIN] = {"req_a0_gain", ""},
+    [QUANTITY_EQUIV_A0] = {"equiv_a0", "m s^-2 Hz^-1/2"},
+};
+
+const char *sweep_quantity_name(int q) {
+  return q >= 0 && q < QUANTITY_COUNT ? quantities[q].name : NULL;
+}
+
+const char *sweep_quantity_unit(int q) {
+  return q >= 0 && q < QUANTITY_COUNT ? quantities[q].unit : NULL;
+}
+
+int sweep_quantity_find(const char *name) {
+  for (int q = 0; q < QUANTITY_COUNT; q++)
+    if (strcmp(quantities[q].name, name) == 0) return q;
+  return -1;
+}
+
+static int optimum(const sweep_spec *s, const engine_formation *f,
+                   const georeport_params *p, analysis_optimum *o) {
+  double lo = s->lmin > 0 ? s->lmin : ANALYSIS_L_MIN;
+  double hi = s->lmax > 0 ? s->lmax : ANALYSIS_L_MAX;
+  return analysis_optimal_separation(f, p, lo, hi, o);
+}
+
+static int gain(const sweep_spec *s, const georeport_params *p, int at_opt,
+                double *out) {
+  double a, b;
+  int status;
+  if (!s->ref) return GSL_EINVAL;
+  if (at_opt) {
+    analysis_optimum oa, ob;
+    status = optimum(s, s->ref, p, &oa);
+    if (status == GSL_SUCCESS) status = optimum(s, s->f, p, &ob);
+    a = oa.mdm;
+    b = ob.mdm;
+  } else {
+    status = analysis_mdm(s->ref, p, ANALYSIS_TOL, &a);
+    if (status == GSL_SUCCESS) status = analysis_mdm(s->f, p, ANALYSIS_TOL, &b);
+  }
+  *out = a / b;
+  return status;
+}
+
+static int requirement(const sweep_spec *s, const georeport_params *p, int q,
+                       double *out) {
+  analysis_requirements r;
+  int status = analysis_qn_requirements(s->f, p, &r);
+  double now = p->lpn_model == LPN_REQUIREMENT ? p->xc : p->xT;
+  switch (q) {
+    case QUANTITY_REQ_XT: *out = r.xT; break;
+    case QUANTITY_REQ_A0: *out = r.a0; break;
+    case QUANTITY_REQ_XT_GAIN: *out = now / r.xT; break;
+    default: *out = p->a0 / r.a0; break;
+  }
+  return status;
+}
+
+static int optics_quantity(const sweep_spec *s, const georeport_params *p,
+                           int q, double *out) {
+  optics_link o;
+  optics_link_eval(p->L12, s->f->def.squeezed, p, &o);
+  *out = q == QUANTITY_DELTA_QN ? o.delta_qn
+       : q == QUANTITY_EFF_SQUEEZING ? o.eff_squeezing_db
+                                     : o.received_power;
+  return GSL_SUCCESS;
+}
+
+int sweep_point(const sweep_spec *s, const georeport_params *p, double *out) {
+  analysis_optimum o;
+  int status;
+  *out = GR_NAN;
+  switch (s->quantity) {
+    case QUANTITY_MDM:
+      return analysis_mdm(s->f, p, ANALYSIS_TOL, out);
+    case QUANTITY_SNR:
+      status = analysis_mdm(s->f, p, ANALYSIS_TOL, out);
+      *out = 3.0 * p->M / *out;
+      return status;
+    case QUANTITY_MDM_OPT:
+    case QUANTITY_L_OPT:
+      status = optimum(s, s->f, p, &o);
+      *out = s->quantity == QUANTITY_MDM_OPT ? o.mdm : o.L;
+      return status;
+    case QUANTITY_TDI_GAIN:
+    case QUANTITY_TDI_GAIN_OPT:
+      return gain(s, p, s->quantity == QUANTITY_TDI_GAIN_OPT, out);
+    case QUANTITY_SNR_RATIO:
+      if (!s->ref) return GSL_EINVAL;
+      return analysis_snr_ratio(s->f, s->ref, p,
+                                s->freq > 0 ? s->freq : p->v0 / (2.0 * p->L12),
+                                out);
+    case QUANTITY_DELTA_QN:
+    case QUANTITY_EFF_SQUEEZING:
+    case QUANTITY_RECEIVED_POWER:
+      return optics_quantity(s, p, s->quantity, out);
+    case QUANTITY_REQ_XT:
+    case QUANTITY_REQ_A0:
+    case QUANTITY_REQ_XT_GAIN:
+    case QUANTITY_REQ_A0_GAIN:
+      return requirement(s, p, s->quantity, out);
+    case QUANTITY_EQUIV_A0:
+      if (!s->ref) return GSL_EINVAL;
+      return analysis_equivalent_a0(s->f, s->ref, p, out);
+    default:
+      return GSL_EINVAL;
+  }
+}
+
+typedef struct {
+  const sweep_spec *s;
+  const georeport_params *params;
+  double *out;
+  int *status;
+} sweep_job;
+
+static void sweep_worker(size_t i, void *vjob) {
+  sweep_job *j = vjob;
+  j->status[i] = sweep_point(j->s, &j->params[i], &j->out[i]);
+  if (j->status[i] != GSL_SUCCESS) j->out[i] = GR_NAN;
+}
+
+int sweep_run(const sweep_spec *s, const georeport_params *params, size_t n,
+              int threads, double *out,
+              void (*progress)(size_t done, size_t total, void *ctx),
+              void *ctx) {
+  int first = GSL_SUCCESS, stack[256];
+  int *status = n <= 256 ? stack : malloc(n * sizeof *status);
+  if (!status) return GSL_ENOMEM;
+  sweep_job job = {s, params, out, status};
+  parallel_for(n, threads, sweep_worker, &job, progress, ctx);
+  for (size_t i = 0; i < n && first == GSL_SUCCESS; i++) first = status[i];
+  if (status != stack) free(status);
+  return first;
+}
