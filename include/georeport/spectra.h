@@ -31,6 +31,11 @@ double spectra_ng(double f, double d, const georeport_params *p);
 /* Left-over laser phase noise after TDI (convention leftover_lpn). */
 double spectra_lpn_leftover(double f, const georeport_params *p);
 
+/* The TDI noise transfer of equal arms L, 2 sqrt2 |sin(pi f/f_c)| (or
+ * sin(2 pi f/f_c) under tdi_noise = published), f_c = c/2L: the factor
+ * fig:noise_spec divides TDI spectra by. */
+double spectra_tdi_noise_factor(double f, double L, const georeport_params *p);
+
 /* Upper end of the band where the signal lives: 2 pi f h / v0 = 45, or
  * p->fmax when that is set. */
 double spectra_band_fmax(const georeport_params *p);

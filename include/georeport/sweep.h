@@ -14,6 +14,7 @@ typedef enum {
   QUANTITY_L_OPT,          /* optimal separation [m]                      */
   QUANTITY_TDI_GAIN,       /* MDM(ref) / MDM(formation): ref normally O2  */
   QUANTITY_TDI_GAIN_OPT,   /* the same with both at their optimal L       */
+  QUANTITY_TDI_GAIN_ND,    /* max(1, TDI_GAIN): non-destructive (fig4new) */
   QUANTITY_SNR_RATIO,      /* SNR density ratio formation / ref at freq   */
   QUANTITY_DELTA_QN,       /* delta_QN of the formation's light at L12    */
   QUANTITY_EFF_SQUEEZING,  /* effective squeezing at L12 [dB]             */

@@ -81,6 +81,11 @@ double spectra_lpn_leftover(double f, const georeport_params *p) {
   }
 }
 
+double spectra_tdi_noise_factor(double f, double L, const georeport_params *p) {
+  double k = p->tdi_noise == TDI_NOISE_PUBLISHED ? 2.0 : 1.0;
+  return 2.0 * M_SQRT2 * fabs(sin(k * 2.0 * M_PI * f * L / GR_C_LIGHT));
+}
+
 double spectra_band_fmax(const georeport_params *p) {
   if (p->fmax > 0.0) return p->fmax;
   return GR_K0_CUTOFF * p->v0 / (2.0 * M_PI * p->h);

@@ -20,6 +20,7 @@ static const struct {
     [QUANTITY_L_OPT] = {"l_opt", "m"},
     [QUANTITY_TDI_GAIN] = {"tdi_gain", ""},
     [QUANTITY_TDI_GAIN_OPT] = {"tdi_gain_opt", ""},
+    [QUANTITY_TDI_GAIN_ND] = {"tdi_gain_nondestructive", ""},
     [QUANTITY_SNR_RATIO] = {"snr_ratio", ""},
     [QUANTITY_DELTA_QN] = {"delta_qn", "m Hz^-1/2"},
     [QUANTITY_EFF_SQUEEZING] = {"eff_squeezing", "dB"},
@@ -114,6 +115,10 @@ int sweep_point(const sweep_spec *s, const georeport_params *p, double *out) {
     case QUANTITY_TDI_GAIN:
     case QUANTITY_TDI_GAIN_OPT:
       return gain(s, p, s->quantity == QUANTITY_TDI_GAIN_OPT, out);
+    case QUANTITY_TDI_GAIN_ND:
+      status = gain(s, p, 0, out);
+      *out = fmax(1.0, *out); /* T3 keeps O2's measurement */
+      return status;
     case QUANTITY_SNR_RATIO:
       if (!s->ref) return GSL_EINVAL;
       return analysis_snr_ratio(s->f, s->ref, p,
