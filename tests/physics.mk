@@ -26,3 +26,10 @@ tests_test_mdm_LDADD = $(TEST_LDADD)
 tests_test_paper_numbers_SOURCES = tests/test_paper_numbers.c $(PHYSICS_REF)
 tests_test_paper_numbers_CFLAGS = $(TEST_CFLAGS)
 tests_test_paper_numbers_LDADD = $(TEST_LDADD)
+
+# Sweeps (sweep.h): parallel runs and the paper's trends along them.
+check_PROGRAMS += tests/test_sweep
+TESTS += tests/test_sweep
+tests_test_sweep_SOURCES = tests/test_sweep.c
+tests_test_sweep_CFLAGS = $(TEST_CFLAGS)
+tests_test_sweep_LDADD = $(TEST_LDADD)

@@ -1,6 +1,7 @@
 # Parameter registry, units, mission files, presets and formation files.
 libgeoreport_a_SOURCES += \
 	src/config/config_internal.h \
+	include/georeport/datadir.h \
 	src/config/cnum.c \
 	src/config/suggest.c \
 	src/config/registry.c \
@@ -8,6 +9,7 @@ libgeoreport_a_SOURCES += \
 	src/config/cfgdoc.c \
 	src/config/mission.c \
 	src/config/mission_save.c \
+	src/config/datadir.c \
 	src/config/preset.c \
 	src/config/formation_file.c
 

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "config_internal.h"
+#include "georeport/datadir.h"
 #include "georeport/mission.h"
 
 static const struct {
@@ -46,27 +47,10 @@ static int valid_name(const char *name) {
   return 1;
 }
 
-/* The directories searched, in order; NULL entries are unset. */
-static void search_dirs(const char *dirs[4]) {
-  dirs[0] = getenv("GEOREPORT_DATADIR");
-#ifdef PKGDATADIR
-  dirs[1] = PKGDATADIR;
-#else
-  dirs[1] = NULL;
-#endif
-  dirs[2] = getenv("srcdir");
-  dirs[3] = ".";
-}
-
 static int find_preset(const char *name, char *path, size_t len) {
-  const char *dirs[4];
-  search_dirs(dirs);
-  for (int i = 0; i < 4; i++) {
-    if (!dirs[i] || !dirs[i][0]) continue;
-    snprintf(path, len, "%s/presets/%s.cfg", dirs[i], name);
-    if (access(path, R_OK) == 0) return 1;
-  }
-  return 0;
+  char file[96];
+  snprintf(file, sizeof file, "%s.cfg", name);
+  return datadir_find("presets", file, path, len);
 }
 
 static int not_found(const char *name, char *err, size_t errlen) {
@@ -87,15 +71,8 @@ static int not_found(const char *name, char *err, size_t errlen) {
 }
 
 static int builtin_missing(const char *name, char *err, size_t errlen) {
-  const char *dirs[4];
-  search_dirs(dirs);
-  char where[512] = "";
-  for (int i = 0; i < 4; i++) {
-    if (!dirs[i] || !dirs[i][0]) continue;
-    size_t n = strlen(where);
-    snprintf(where + n, sizeof where - n, "%s%s/presets", n ? ", " : "",
-             dirs[i]);
-  }
+  char where[512];
+  datadir_describe("presets", where, sizeof where);
   snprintf(err, errlen,
            "preset '%s' is not installed (looked in %s; set "
            "GEOREPORT_DATADIR)",
