@@ -16,10 +16,17 @@ presetsdir = $(pkgdatadir)/presets
 dist_presets_DATA =
 formationsdir = $(pkgdatadir)/formations
 dist_formations_DATA =
+themesdir = $(pkgdatadir)/themes
+dist_themes_DATA =
+reportsdir = $(pkgdatadir)/reports
+dist_reports_DATA =
 CLEANFILES =
 
 include src/model/local.mk
 include src/config/local.mk
+include src/plot/local.mk
+include src/report/local.mk
+include src/tui/local.mk
 include src/cli/local.mk
 include tests/local.mk
 

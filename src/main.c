@@ -9,6 +9,7 @@
 
 #include <errno.h>
 #include <getopt.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -34,7 +35,27 @@ enum {
   OPT_LIST_FORMATIONS,
   OPT_LIST_PRESETS,
   OPT_BENCH,
-  OPT_VERSION
+  OPT_VERSION,
+  OPT_BATCH,
+  OPT_FORMAT,
+  OPT_THEME,
+  OPT_DPI,
+  OPT_ONLY,
+  OPT_NO_COLOR,
+  /* --sim3d (issue 5) */
+  OPT_SIM3D,
+  OPT_COEFFICIENT,
+  OPT_DEGREE,
+  OPT_GRAVITY_FILE,
+  OPT_ARC,
+  OPT_STEP,
+  OPT_REALISATIONS,
+  OPT_NOISE_FREE,
+  OPT_SEED,
+  OPT_TDI,
+  OPT_SWEEP,
+  OPT_SHARD,
+  OPT_MERGE
 };
 
 static const struct option long_options[] = {
@@ -52,6 +73,27 @@ static const struct option long_options[] = {
     {"list-formations", no_argument, NULL, OPT_LIST_FORMATIONS},
     {"list-presets", no_argument, NULL, OPT_LIST_PRESETS},
     {"bench", no_argument, NULL, OPT_BENCH},
+    {"batch", no_argument, NULL, OPT_BATCH},
+    {"report", required_argument, NULL, 'r'},
+    {"output", required_argument, NULL, 'o'},
+    {"format", required_argument, NULL, OPT_FORMAT},
+    {"theme", required_argument, NULL, OPT_THEME},
+    {"dpi", required_argument, NULL, OPT_DPI},
+    {"only", required_argument, NULL, OPT_ONLY},
+    {"no-color", no_argument, NULL, OPT_NO_COLOR},
+    {"sim3d", no_argument, NULL, OPT_SIM3D},
+    {"coefficient", required_argument, NULL, OPT_COEFFICIENT},
+    {"degree", required_argument, NULL, OPT_DEGREE},
+    {"gravity-file", required_argument, NULL, OPT_GRAVITY_FILE},
+    {"arc", required_argument, NULL, OPT_ARC},
+    {"step", required_argument, NULL, OPT_STEP},
+    {"realisations", required_argument, NULL, OPT_REALISATIONS},
+    {"noise-free", no_argument, NULL, OPT_NOISE_FREE},
+    {"seed", required_argument, NULL, OPT_SEED},
+    {"tdi", no_argument, NULL, OPT_TDI},
+    {"sweep", required_argument, NULL, OPT_SWEEP},
+    {"shard", required_argument, NULL, OPT_SHARD},
+    {"merge", no_argument, NULL, OPT_MERGE},
     {"help", no_argument, NULL, 'h'},
     {"version", no_argument, NULL, OPT_VERSION},
     {NULL, 0, NULL, 0}};
@@ -62,22 +104,39 @@ typedef struct {
   const char *mode_name; /* the option that chose the mode */
   int help, version;
   int points_set;
+  int batch_option;       /* an option only --batch takes was given */
+  const char *sim3d_name; /* the first option only --sim3d takes */
 } parsed;
 
 static void print_help(void) {
   fputs(
-      "Usage: georeport [--print] [--json] [MISSION OPTIONS]\n"
+      "Usage: georeport [MISSION OPTIONS] [--theme NAME] [--no-color]\n"
+      "       georeport --batch [-r REPORT] [-o DIR] [--format pdf,png,svg]\n"
+      "                 [--theme NAME] [--dpi N] [--only ID]... [MISSION OPTIONS]\n"
+      "       georeport --print [--json] [MISSION OPTIONS]\n"
       "       georeport --spectrum ID [--csv] [--points N] [MISSION OPTIONS]\n"
       "       georeport --list-params | --list-formations | --list-presets\n"
       "       georeport --bench [MISSION OPTIONS]\n"
+      "       georeport --sim3d [--json] [SIM3D OPTIONS] [MISSION OPTIONS]\n"
+      "       georeport --sim3d --sweep aperture|tdi [--shard K/N] [SIM3D OPTIONS]\n"
+      "       georeport --merge FILE...\n"
       "Figures of merit of satellite-geodesy formations (Conlon et al.,\n"
       "\"Enhancing the precision limits of interferometric satellite geodesy\n"
       "missions\"): minimum detectable mass, SNR, optimal separation, noise\n"
       "budget, TDI gain and quantum-noise level.\n"
       "\n"
-      "Modes:\n"
-      "      --print             print the figures of merit (the default)\n"
-      "      --json              with --print: one JSON object, not a table\n"
+      "Modes (on a terminal, no mode starts the interactive view;\n"
+      "otherwise no mode means --print):\n"
+      "      --batch             render a report: PDF, figures, data as CSV\n"
+      "  -r, --report FILE       with --batch: the report (default paper)\n"
+      "  -o, --output DIR        with --batch: where (georeport-out)\n"
+      "      --format LIST       with --batch: pdf,png,svg (all three)\n"
+      "      --dpi N             with --batch: PNG resolution (150)\n"
+      "      --only ID           with --batch: this figure only (repeatable)\n"
+      "      --theme NAME|FILE   colours and fonts (themes/NAME.theme)\n"
+      "      --no-color          interactive view without colours\n"
+      "      --print             print the figures of merit\n"
+      "      --json              with --print, --sim3d: one JSON object\n"
       "      --spectrum ID       signal and noise ASDs of formation ID\n"
       "      --csv               with --spectrum: plain CSV\n"
       "      --points N          with --spectrum: N frequencies (200)\n"
@@ -85,6 +144,9 @@ static void print_help(void) {
       "      --list-formations   the built-in formations\n"
       "      --list-presets      the shipped mission presets\n"
       "      --bench             time the model and print the figures\n"
+      "      --sim3d             3D simulation: estimate one coefficient\n"
+      "                          from the noisy inter-satellite range\n"
+      "      --merge FILE...     join --sim3d --shard outputs into one sweep\n"
       "  -h, --help              show this help and exit\n"
       "      --version           show the version and exit\n"
       "\n"
@@ -96,6 +158,20 @@ static void print_help(void) {
       "      --formation ID      report formation ID (repeatable; default:\n"
       "                          the mission file's list, else all built-ins)\n"
       "      --formation-file FILE  report a formation defined in FILE\n"
+      "\n"
+      "SIM3D options (with --sim3d; see doc/sim3d.md):\n"
+      "      --coefficient C     changed coefficient: C55 (default), S31, C:12:3\n"
+      "      --degree N          field degree (10)\n"
+      "      --gravity-file FILE prior field from an ICGEM .gfc or CSV file\n"
+      "                          (default: built-in Earth J2 + Kaula field)\n"
+      "      --arc S             arc length [s] (86400)\n"
+      "      --step S            sampling interval [s] (5)\n"
+      "      --realisations K    noise realisations (10)\n"
+      "      --noise-free        no noise: the estimator's numerical floor\n"
+      "      --seed N            noise seed (1)\n"
+      "      --tdi               three satellites, TDI combination\n"
+      "      --sweep NAME        aperture (fig_3Dapersq) or tdi (Fig:TDI_SNlim)\n"
+      "      --shard K/N         with --sweep: part K (1..N) of N only\n"
       "\n"
       "Exit status: 0 success, 1 computation or write failure, 2 bad input.\n",
       stdout);
@@ -190,8 +266,79 @@ static int handle_mission_option(parsed *ps, int c, const char *arg) {
   }
 }
 
+static int parse_dpi(parsed *ps, const char *text) {
+  char msg[200];
+  char *end;
+  errno = 0;
+  long n = strtol(text, &end, 10);
+  if (errno || end == text || *end || n < CLI_DPI_MIN || n > CLI_DPI_MAX) {
+    snprintf(msg, sizeof msg, "--dpi: expected an integer from %d to %d, got '%.40s'",
+             CLI_DPI_MIN, CLI_DPI_MAX, text);
+    return usage_error(msg);
+  }
+  ps->o.dpi = (int)n;
+  return 0;
+}
+
+/* The options of --batch and of the interactive view. */
+static int handle_view_option(parsed *ps, int c, const char *arg) {
+  switch (c) {
+  case OPT_BATCH: return set_mode(ps, CLI_MODE_BATCH, "--batch");
+  case 'r': ps->batch_option = 1; return set_once(&ps->o.report, arg, "-r");
+  case 'o': ps->batch_option = 1; return set_once(&ps->o.outdir, arg, "-o");
+  case OPT_FORMAT:
+    ps->batch_option = 1;
+    return set_once(&ps->o.formats, arg, "--format");
+  case OPT_DPI: ps->batch_option = 1; return parse_dpi(ps, arg);
+  case OPT_ONLY: ps->batch_option = 1; ps->o.only[ps->o.nonly++] = arg; return 0;
+  case OPT_THEME: return set_once(&ps->o.theme, arg, "--theme");
+  case OPT_NO_COLOR: ps->o.no_color = 1; return 0;
+  default: return -1;
+  }
+}
+
+/* The options of --sim3d (issue 5); values are checked by sim3d_cmd.c. */
+static int handle_sim3d_option(parsed *ps, int c, const char *arg) {
+  static const struct {
+    int c;
+    const char *name;
+    size_t offset;
+  } text[] = {
+      {OPT_COEFFICIENT, "--coefficient", offsetof(cli_options, sim3d_coefficient)},
+      {OPT_DEGREE, "--degree", offsetof(cli_options, sim3d_degree)},
+      {OPT_GRAVITY_FILE, "--gravity-file", offsetof(cli_options, sim3d_gravity_file)},
+      {OPT_ARC, "--arc", offsetof(cli_options, sim3d_arc)},
+      {OPT_STEP, "--step", offsetof(cli_options, sim3d_step)},
+      {OPT_REALISATIONS, "--realisations", offsetof(cli_options, sim3d_realisations)},
+      {OPT_SEED, "--seed", offsetof(cli_options, sim3d_seed)},
+      {OPT_SWEEP, "--sweep", offsetof(cli_options, sim3d_sweep)},
+      {OPT_SHARD, "--shard", offsetof(cli_options, sim3d_shard)},
+  };
+  if (c == OPT_SIM3D) return set_mode(ps, CLI_MODE_SIM3D, "--sim3d");
+  if (c == OPT_MERGE) {
+    ps->o.sim3d_merge = 1;
+    return set_mode(ps, CLI_MODE_SIM3D, "--merge");
+  }
+  for (size_t i = 0; i < sizeof text / sizeof *text; i++)
+    if (text[i].c == c) {
+      if (!ps->sim3d_name) ps->sim3d_name = text[i].name;
+      ps->o.sim3d_option = 1;
+      return set_once((const char **)((char *)&ps->o + text[i].offset), arg,
+                      text[i].name);
+    }
+  if (c == OPT_NOISE_FREE || c == OPT_TDI) {
+    if (!ps->sim3d_name) ps->sim3d_name = c == OPT_TDI ? "--tdi" : "--noise-free";
+    ps->o.sim3d_option = 1;
+    *(c == OPT_TDI ? &ps->o.sim3d_tdi : &ps->o.sim3d_noise_free) = 1;
+    return 0;
+  }
+  return -1;
+}
+
 static int handle_option(parsed *ps, int c, const char *arg) {
   int r = handle_mission_option(ps, c, arg);
+  if (r < 0) r = handle_view_option(ps, c, arg);
+  if (r < 0) r = handle_sim3d_option(ps, c, arg);
   if (r >= 0) return r;
   switch (c) {
   case OPT_PRINT: return set_mode(ps, CLI_MODE_PRINT, "--print");
@@ -226,8 +373,15 @@ static int check_combinations(const parsed *ps) {
   int printing = m == CLI_MODE_DEFAULT || m == CLI_MODE_PRINT;
   int listing = m == CLI_MODE_LIST_PARAMS || m == CLI_MODE_LIST_FORMATIONS ||
                 m == CLI_MODE_LIST_PRESETS;
-  if (ps->o.json && !printing)
-    return reject("--json", "applies to --print only");
+  if (ps->o.json && !printing && m != CLI_MODE_SIM3D)
+    return reject("--json", "applies to --print and --sim3d only");
+  if (ps->o.sim3d_option && (m != CLI_MODE_SIM3D || ps->o.sim3d_merge))
+    return reject(ps->sim3d_name, "applies to --sim3d only");
+  if (ps->o.sim3d_merge && (ps->o.json || ps->o.config || ps->o.preset ||
+                            ps->o.nsets || ps->o.nforms))
+    return reject("--merge", "takes only shard files");
+  if (m == CLI_MODE_SIM3D && ps->o.nforms)
+    return reject("--formation", "does not apply to --sim3d");
   if (ps->o.csv && m != CLI_MODE_SPECTRUM)
     return reject("--csv", "applies to --spectrum only");
   if (ps->points_set && m != CLI_MODE_SPECTRUM)
@@ -239,16 +393,28 @@ static int check_combinations(const parsed *ps) {
       return reject("--formation", "applies to --print only");
   if (m == CLI_MODE_BENCH && ps->o.nforms)
     return reject("--formation-file", "does not apply to --bench");
+  if (ps->batch_option && m != CLI_MODE_BATCH)
+    return usage_error("-r, -o, --format, --dpi and --only apply to --batch only");
+  if (ps->o.theme && m != CLI_MODE_BATCH && m != CLI_MODE_DEFAULT)
+    return reject("--theme", "applies to --batch and the interactive view");
+  if (ps->o.no_color && m != CLI_MODE_DEFAULT)
+    return reject("--no-color", "applies to the interactive view only");
   return 0;
 }
 
 static int parse(int argc, char **argv, parsed *ps) {
   int c;
   opterr = 0;
-  while ((c = getopt_long(argc, argv, ":c:h", long_options, NULL)) != -1) {
+  while ((c = getopt_long(argc, argv, ":c:hr:o:", long_options, NULL)) != -1) {
     int r = (c == '?' || c == ':') ? bad_option(c, argv)
                                    : handle_option(ps, c, optarg);
     if (r) return r;
+  }
+  if (ps->o.sim3d_merge) {
+    /* --merge FILE...: the operands are the shard files. */
+    ps->o.operands = argv + optind;
+    ps->o.noperands = argc - optind;
+    optind = argc;
   }
   if (optind < argc) {
     char msg[160];
@@ -267,14 +433,17 @@ static int dispatch(const cli_options *o) {
   case CLI_MODE_LIST_FORMATIONS: return cli_cmd_list_formations();
   case CLI_MODE_LIST_PRESETS: return cli_cmd_list_presets();
   case CLI_MODE_BENCH: return cli_cmd_bench(o);
+  case CLI_MODE_BATCH: return cli_cmd_batch(o);
+  case CLI_MODE_SIM3D: return cli_cmd_sim3d(o);
   case CLI_MODE_DEFAULT: break;
   }
-  /* The interactive view arrives with a later issue; until then a
-   * terminal gets the --print table and a pointer to the other modes. */
+  /* No mode: the interactive view on a terminal, else the --print table
+   * with a hint (issue 4). */
+  if (isatty(STDIN_FILENO) && isatty(STDOUT_FILENO)) return cli_cmd_tui(o);
   int status = cli_cmd_print(o);
-  if (status == CLI_EXIT_OK && isatty(STDOUT_FILENO))
-    fputs("georeport: (no interactive view yet; see 'georeport --help' for "
-          "the other modes)\n",
+  if (status == CLI_EXIT_OK)
+    fputs("georeport: not a terminal, so no interactive view; "
+          "see 'georeport --help' for the other modes\n",
           stderr);
   return status;
 }
@@ -288,8 +457,10 @@ int main(int argc, char **argv) {
   /* argc bounds the number of repeated options. */
   ps.o.sets = calloc((size_t)argc, sizeof *ps.o.sets);
   ps.o.forms = calloc((size_t)argc, sizeof *ps.o.forms);
+  ps.o.only = calloc((size_t)argc, sizeof *ps.o.only);
+  ps.o.dpi = CLI_DPI_DEFAULT;
   int status;
-  if (!ps.o.sets || !ps.o.forms) {
+  if (!ps.o.sets || !ps.o.forms || !ps.o.only) {
     cli_error("out of memory");
     status = CLI_EXIT_FAILURE;
   } else if ((status = parse(argc, argv, &ps)) == 0) {
@@ -302,6 +473,7 @@ int main(int argc, char **argv) {
   }
   free(ps.o.sets);
   free(ps.o.forms);
+  free(ps.o.only);
   if (status == CLI_EXIT_OK && (fflush(stdout) || ferror(stdout))) {
     cli_error("write error: %s", strerror(errno));
     status = CLI_EXIT_FAILURE;

@@ -6,3 +6,7 @@ EXTRA_DIST += tests/testutil.h
 include tests/physics.mk
 include tests/config.mk
 include tests/cli.mk
+include tests/plot.mk
+include tests/report.mk
+include tests/tui.mk
+include tests/sim3d.mk

@@ -62,14 +62,14 @@ drift1 drift2 drift3 fmin fmax tdi_noise leftover_lpn drift_delay an_model"
 
 # --- help and version --------------------------------------------------
 if run 0 "--help" --help && grep -q '^Usage: georeport' "$out" &&
-   ! grep -q -- '--batch' "$out"; then pass "--help"; else fail "--help text"; fi
+   grep -q -- '--batch' "$out"; then pass "--help"; else fail "--help text"; fi
 if run 0 "--version" --version &&
    head -n 1 "$out" | grep -q '^georeport [0-9][0-9.]*$'; then
   pass "--version"; else fail "--version text"; fi
 
 # --- usage errors --------------------------------------------------------
 usage_error "unknown option" --no-such-option
-usage_error "--batch is not an option yet" --batch
+usage_error "--batch --only unknown figure" --batch --only no-such-figure -o "$tmp/batch"
 usage_error "stray argument" --print extra
 usage_error "missing argument" --set
 usage_error "two modes" --print --spectrum O2

@@ -17,6 +17,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "cli.h"
+#include "georeport/tui.h"
 #include "georeport/mdm.h"
 #include "georeport/spectra.h"
 
@@ -172,6 +173,19 @@ static int bench_table(FILE *out, bench_ctx *c) {
   return ferror(out) ? -1 : 0;
 }
 
+/* The interactive view's input path: keystroke to every number
+ * recomputed and the screen redrawn (issue 4: well under 30 ms). */
+static int bench_tui(const cli_setup *s) {
+  tui_config cfg = {s->m, s->forms, s->nforms, NULL, NULL, 1};
+  fputs("\ninteractive view (headless, 200 keystrokes on a0):\n", stdout);
+  fflush(stdout);
+  if (tui_bench(&cfg, 200, stdout) != 0) {
+    cli_error("--bench: the interactive view could not start curses");
+    return CLI_EXIT_FAILURE;
+  }
+  return CLI_EXIT_OK;
+}
+
 int cli_cmd_bench(const cli_options *o) {
   static bench_ctx c;
   cli_setup s;
@@ -189,6 +203,7 @@ int cli_cmd_bench(const cli_options *o) {
     if (!status) status = cli_output_close(&out, bench_table(out.fp, &c) == 0);
   }
   bench_release(&c);
+  if (!status) status = bench_tui(&s);
   cli_setup_free(&s);
   return status;
 }

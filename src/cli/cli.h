@@ -9,6 +9,7 @@
 #include "georeport/engine.h"
 #include "georeport/mission.h"
 #include "georeport/results.h"
+#include "georeport/sim3d.h"
 
 /* Exit statuses (DEVELOPERS): bad input is 2, a failed computation or
  * write is 1. */
@@ -27,8 +28,14 @@ typedef enum {
   CLI_MODE_LIST_PARAMS,
   CLI_MODE_LIST_FORMATIONS,
   CLI_MODE_LIST_PRESETS,
-  CLI_MODE_BENCH
+  CLI_MODE_BENCH,
+  CLI_MODE_BATCH,         /* --batch: render a report (issue 3)  */
+  CLI_MODE_SIM3D          /* --sim3d, --merge: 3D simulation (issue 5) */
 } cli_mode;
+
+#define CLI_DPI_DEFAULT 150
+#define CLI_DPI_MIN 30
+#define CLI_DPI_MAX 1200
 
 /* One --formation ID or --formation-file FILE, kept in command-line order. */
 typedef struct {
@@ -49,6 +56,25 @@ typedef struct {
   int nsets;
   cli_formation_arg *forms;   /* --formation / --formation-file   */
   int nforms;
+  /* --batch (issue 3) */
+  const char *report;         /* -r FILE                          */
+  const char *outdir;         /* -o DIR                           */
+  const char *formats;        /* --format pdf,png,svg             */
+  int dpi;                    /* --dpi                            */
+  const char **only;          /* --only ID, in order              */
+  int nonly;
+  /* --batch and the interactive view */
+  const char *theme;          /* --theme NAME or FILE             */
+  int no_color;               /* --no-color (interactive view)    */
+  /* --sim3d (issue 5): option text as given, parsed by sim3d_cmd.c */
+  const char *sim3d_coefficient, *sim3d_degree, *sim3d_gravity_file;
+  const char *sim3d_arc, *sim3d_step, *sim3d_realisations, *sim3d_seed;
+  const char *sim3d_sweep, *sim3d_shard;
+  int sim3d_noise_free, sim3d_tdi;
+  int sim3d_option;           /* an option only --sim3d takes was given */
+  int sim3d_merge;            /* --merge: the operands are shard files */
+  char **operands;            /* non-option arguments (--merge only) */
+  int noperands;
 } cli_options;
 
 /* setup.c: the mission and the formations the options select. */
@@ -95,6 +121,13 @@ int cli_cmd_print(const cli_options *o);
 int cli_cmd_spectrum(const cli_options *o);
 /* bench.c */
 int cli_cmd_bench(const cli_options *o);
+/* batch.c (issue 3): --batch */
+int cli_cmd_batch(const cli_options *o);
+/* tui_cmd.c (issue 4): the interactive view, started when no mode is
+ * given and stdin and stdout are terminals */
+int cli_cmd_tui(const cli_options *o);
+/* sim3d_cmd.c (issue 5): --sim3d one case or a sweep, --merge */
+int cli_cmd_sim3d(const cli_options *o);
 /* lists.c */
 int cli_cmd_list_params(void);
 int cli_cmd_list_formations(void);
@@ -109,5 +142,12 @@ int cli_print_json(FILE *out, const georeport_params *p,
 int cli_print_spectrum(FILE *out, const char *id, const engine_bound *b,
                        double fmin, double fmax, long points, int csv);
 int cli_print_params(FILE *out);
+/* print_sim3d.c (issue 5): one case as text or JSON; sweep points as CSV
+ * (index first, so that shards can be merged). */
+int cli_print_sim3d(FILE *out, const sim3d_config *c, const sim3d_result *r,
+                    int json);
+int cli_print_sim3d_csv_header(FILE *out, const char *sweep, size_t k,
+                               size_t nparts, size_t total);
+int cli_print_sim3d_csv_row(FILE *out, size_t index, const sim3d_sweep_point *pt);
 
 #endif

@@ -13,5 +13,12 @@ src_georeport_SOURCES = \
 	src/cli/json.c \
 	src/cli/print_table.c \
 	src/cli/print_json.c \
-	src/cli/print_spectrum.c
-src_georeport_LDADD = libgeoreport.a $(LIBCONFIG_LIBS) $(GSL_LIBS) -lm
+	src/cli/print_spectrum.c \
+	src/cli/sim3d_cmd.c \
+	src/cli/print_sim3d.c
+# batch.c (issue 3) and tui_cmd.c (issue 4) are listed by their issues'
+# fragments through these two variables.
+src_georeport_SOURCES += $(CLI_BATCH_SOURCES) $(CLI_TUI_SOURCES)
+src_georeport_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(NCURSES_CFLAGS)
+src_georeport_LDADD = libgrtui.a libgrreport.a libgrplot.a libgeoreport.a \
+	$(NCURSES_LIBS) $(CAIRO_LIBS) $(LIBCONFIG_LIBS) $(GSL_LIBS) -lm

@@ -22,3 +22,5 @@ dist_presets_DATA += \
 
 dist_formations_DATA += formations/example-t3.cfg
 EXTRA_DIST += formations/README.md
+# Gravity-field coefficient files of the 3D simulation (issue 5).
+libgeoreport_a_SOURCES += include/georeport/gravity_file.h src/config/gravity_file.c

@@ -15,9 +15,10 @@
 #define SCAN_POINTS 13
 #define SCAN_TOL 1e-4
 #define MAX_ITER 100
-/* ln L to 5e-4: near its minimum ln MDM is flat to second order, so an
- * objective good to 1e-7 cannot place the minimum much better. */
-#define OPT_LOG_TOL 5e-4
+/* ln L to 1e-3: near its minimum ln MDM is flat to second order, so an
+ * objective good to ~1e-6 (the quick rule) cannot place it much better;
+ * the MDM reported there is evaluated to ANALYSIS_TOL. */
+#define OPT_LOG_TOL 1e-3
 /* The requirements are design targets: four digits are plenty. */
 #define REQ_TOL MDM_QUICK_TOL
 
@@ -97,7 +98,6 @@ int analysis_optimal_separation(const engine_formation *f,
   }
   if (!out->at_bound) {
     double a = lo_i >= 0 ? u[lo_i] : u[best], b = hi_i >= 0 ? u[hi_i] : u[best];
-    c.tol = 1e-7; /* Brent needs a smooth objective near the minimum */
     int status = brent_min(&c, a, umin, b, &umin);
     if (status != GSL_SUCCESS) return status;
   }

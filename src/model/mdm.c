@@ -9,11 +9,12 @@
 
 #include "georeport/spectra.h"
 
-#define MDM_MAX_POINTS 160
-#define MDM_MAX_NULLS 24
+#define MDM_MAX_POINTS 420
+#define MDM_MAX_NULLS 150
 #define MDM_LIMIT 2000
 #define BUDGET_NODES 24
 #define QUICK_NODES 12
+#define QUICK_WAVES 4.0 /* oscillations per 12-point panel */
 
 /* Break points in ln f: a few wide intervals below the first signal null,
  * where the integrand is smooth in ln f and rises steeply, then every
@@ -54,18 +55,22 @@ static double snr_integrand(double u, void *vctx) {
   return f * s * s / total;
 }
 
-/* A fixed Gauss-Legendre rule on every break-point interval: enough for
- * the few digits of a scan (no interval holds more than a few
- * oscillations), at half the cost of the adaptive pass. */
+/* A fixed Gauss-Legendre rule, one panel per oscillation of the signal
+ * (an interval holds several once the break points are capped): enough
+ * for the few digits of a scan, at a fraction of the adaptive cost. */
 static int integrate_quick(const engine_bound *b, const double *u, int n,
                            gsl_function *fn, double *out) {
   gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(QUICK_NODES);
   if (!t) return GSL_ENOMEM;
   double sum = 0.0;
-  for (int i = 0; i + 1 < n; i++)
-    sum += gsl_integration_glfixed(fn, u[i], u[i + 1], t);
+  for (int i = 0; i + 1 < n; i++) {
+    double waves = (exp(u[i + 1]) - exp(u[i])) * b->longest_delay;
+    int panels = waves > QUICK_WAVES ? (int)ceil(waves / QUICK_WAVES) : 1;
+    double h = (u[i + 1] - u[i]) / panels;
+    for (int k = 0; k < panels; k++)
+      sum += gsl_integration_glfixed(fn, u[i] + k * h, u[i] + (k + 1) * h, t);
+  }
   gsl_integration_glfixed_table_free(t);
-  (void)b;
   *out = sum;
   return GSL_SUCCESS;
 }
@@ -84,6 +89,10 @@ static int integrate(const engine_bound *b, int kind, double rel_tol,
   int status = gsl_integration_qagp(&fn, u, (size_t)n, 0.0, rel_tol, MDM_LIMIT,
                                     ws, out, &err);
   gsl_integration_workspace_free(ws);
+  /* Rounding stopped the bisection near the goal: the value is good to
+   * the error qagp reports, so keep it when that is within reach. */
+  if (status == GSL_EROUND && err <= 100.0 * rel_tol * fabs(*out))
+    status = GSL_SUCCESS;
   return status;
 }
 

@@ -1,0 +1,26 @@
+/* Gravity-field coefficient files (config layer: the only sim3d code that
+ * reads files).  Two formats:
+ *   ICGEM .gfc: header keywords (earth_gravity_constant, radius,
+ *     max_degree, norm) up to end_of_head, then "gfc n m C S [sC sS]";
+ *   CSV (GGM03S_deg10.csv layout): "R, GM, omega, nmax, mmax, normalised
+ *     flag, 0, 0", then "n, m, C, S, sigma_C, sigma_S" per line.
+ * Only fully normalised coefficients are accepted.  Coefficients above
+ * nmax_wanted are checked and skipped; the field's degree is the smaller
+ * of nmax_wanted and the file's highest degree.  Missing coefficients are
+ * zero.  Errors: "FILE:LINE: problem" in err and status 2. */
+#ifndef GEOREPORT_GRAVITY_FILE_H
+#define GEOREPORT_GRAVITY_FILE_H
+#include <stddef.h>
+#include "georeport/sim3d.h"
+
+#define GRAVITY_FILE_EBADINPUT 2
+
+/* By extension: ".csv" is CSV, anything else ICGEM. */
+int gravity_file_load(const char *path, int nmax_wanted, sim3d_field *f,
+                      char *err, size_t errlen);
+int gravity_file_load_gfc(const char *path, int nmax_wanted, sim3d_field *f,
+                          char *err, size_t errlen);
+int gravity_file_load_csv(const char *path, int nmax_wanted, sim3d_field *f,
+                          char *err, size_t errlen);
+
+#endif

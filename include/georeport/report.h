@@ -1,0 +1,272 @@
+/* Reports (src/report): a report file is data — a title, optional mission
+ * overrides and a list of figures, each made of panels of a few generic
+ * types (spectrum, sweep, map, frequency, schematic, table).  report_load
+ * validates the whole file up front (every error names file, line and
+ * setting); report_compute turns a panel into numbers through the model
+ * (sweep_run, engine_eval, ...); report_draw_* render them with the plot
+ * layer; report_batch writes the PDF, the figure files, the CSV and the
+ * mission.  Status returns: 0, REPORT_EINVAL (bad input, exit status 2)
+ * or REPORT_EFAIL (computation or write failure, exit status 1). */
+#ifndef GEOREPORT_REPORT_H
+#define GEOREPORT_REPORT_H
+#include <stddef.h>
+#include "georeport/formation.h"
+#include "georeport/mission.h"
+#include "georeport/registry.h"
+
+#define REPORT_OK 0
+#define REPORT_EFAIL 1
+#define REPORT_EINVAL 2
+
+#define REPORT_STR 160 /* = PLOT_LABEL_LEN */
+#define REPORT_CAPTION_LEN 2048
+#define REPORT_ID_LEN 48
+#define REPORT_UNIT_LEN 32
+#define REPORT_SET_LEN 96
+#define REPORT_MAX_SETS 12
+#define REPORT_MAX_FIGURES 48
+#define REPORT_MAX_PANELS 6
+#define REPORT_MAX_CURVES 12
+#define REPORT_MAX_MARKS 8
+#define REPORT_MAX_ROWS 16
+#define REPORT_MAX_POINTS 2000
+#define REPORT_FORMAT_VERSION 1
+
+typedef enum {
+  REPORT_SPECTRUM = 0,
+  REPORT_SWEEP,
+  REPORT_MAP,
+  REPORT_FREQUENCY,
+  REPORT_SCHEMATIC,
+  REPORT_TABLE,
+  REPORT_TYPE_COUNT
+} report_type;
+
+const char *report_type_name(int type);
+
+/* "name=value" overrides in registry syntax, with their source lines. */
+typedef struct {
+  int n;
+  char s[REPORT_MAX_SETS][REPORT_SET_LEN];
+  int line[REPORT_MAX_SETS];
+} report_sets;
+
+/* An axis.  Swept axes name a registry parameter (param) or the
+ * frequency (param NULL, unit Hz); values are SI, the display unit only
+ * scales labels. */
+typedef struct {
+  const registry_param *param;
+  double from, to;            /* range swept / shown [SI]              */
+  int points;                 /* swept points                          */
+  int log;                    /* 1: logarithmic                         */
+  double lo, hi;              /* shown range [SI], NaN: from the data   */
+  char unit_si[REPORT_UNIT_LEN]; /* SI unit of the values              */
+  char unit[REPORT_UNIT_LEN]; /* display unit, "" = SI                  */
+  double factor;              /* SI value of one display unit           */
+  char label[REPORT_STR];     /* Pango markup; "" = automatic           */
+  int line;
+} report_axis;
+
+/* One curve of a sweep/frequency panel, one formation of a spectrum, one
+ * column of a table. */
+typedef struct {
+  char label[REPORT_STR];           /* legend, Pango markup            */
+  char formation[FORMATION_ID_LEN]; /* "" = the panel's                 */
+  char ref[FORMATION_ID_LEN];       /* "" = the panel's                 */
+  int quantity;                     /* quantity_t, -1 = the panel's     */
+  report_sets set;
+  int color;                        /* palette index, -1 = automatic    */
+  int dash;                         /* plot_dash, -1 = automatic        */
+  int tdi_rescale;                  /* spectrum: divide by the TDI factor */
+  int line;
+} report_curve;
+
+typedef struct {
+  double at;                  /* [SI] */
+  char label[REPORT_STR];
+  int dash;                   /* plot_dash                             */
+  char color[32];             /* theme colour name or #rrggbb, "" = foreground */
+} report_vline;
+
+typedef struct {
+  double from, to;            /* [SI], NaN = edge of the axes */
+  char label[REPORT_STR];
+} report_hatch;
+
+/* One headline number: a quantity of a formation under overrides. */
+typedef struct {
+  char label[REPORT_STR];
+  char paper[64];             /* the paper's value, as printed         */
+  char formation[FORMATION_ID_LEN];
+  char ref[FORMATION_ID_LEN];
+  int quantity;
+  double freq;
+  report_sets set;
+  char unit[REPORT_UNIT_LEN]; /* display unit                          */
+  double factor;
+  int line;
+} report_row;
+
+/* Spectrum curves */
+#define REPORT_NOISE_TOTAL 0  /* signal and total noise                */
+#define REPORT_NOISE_EACH 1   /* signal, each noise kind and the total */
+
+typedef struct {
+  int type;                   /* report_type                           */
+  int line;
+  char tag[16];               /* "a)"                                  */
+  char title[REPORT_STR];
+  report_sets set;
+  report_axis x, y, z;        /* z: colour scale of a map              */
+  int quantity;               /* quantity_t (sweep, map, frequency)    */
+  char formation[FORMATION_ID_LEN];
+  char ref[FORMATION_ID_LEN];
+  double freq;                /* snr_ratio frequency, 0 = v0/2L        */
+  double lmin, lmax;          /* optimal-separation search [m], 0 = model's */
+  int ncurves;
+  report_curve curves[REPORT_MAX_CURVES];
+  int nvlines;
+  report_vline vlines[REPORT_MAX_MARKS];
+  int nhatch;
+  report_hatch hatch[REPORT_MAX_MARKS];
+  int noises;                 /* REPORT_NOISE_*                        */
+  int shade;                  /* signal above total noise              */
+  int ng_reference;           /* spectrum: NGfreqspec at the link length */
+  int legend;                 /* plot_legend_pos                       */
+  int contours;               /* map: contour lines (0 none)           */
+  char kind[32];              /* schematic kind                        */
+  int nrows;
+  report_row rows[REPORT_MAX_ROWS];
+} report_panel;
+
+typedef struct {
+  char id[REPORT_ID_LEN];
+  int line;
+  char title[REPORT_STR];
+  char caption[REPORT_CAPTION_LEN];
+  report_sets set;
+  int columns;                /* panel grid columns, 0 = automatic     */
+  int npanels;
+  report_panel panels[REPORT_MAX_PANELS];
+} report_figure;
+
+typedef struct {
+  char path[4096];
+  char name[REPORT_ID_LEN];   /* file name without directory and .cfg */
+  char title[REPORT_STR];
+  char subtitle[REPORT_STR];
+  report_sets mission;        /* applied over the defaults             */
+  int nfig;
+  report_figure *fig;         /* nfig figures                          */
+} report;
+
+/* Loads and validates a report file.  Returns 0, or REPORT_EINVAL with
+ * "FILE:LINE: SETTING: problem" in err. */
+int report_load(const char *path, report *out, char *err, size_t errlen);
+void report_free(report *r);
+/* The figure with that id, or NULL. */
+const report_figure *report_find_figure(const report *r, const char *id);
+
+/* Where the default report lives: $GEOREPORT_DATADIR/reports,
+ * PKGDATADIR/reports, $srcdir/reports, the source tree, ./reports and the
+ * executable's ../reports.  Returns 1 with the path, else 0 (with the
+ * directories searched in path). */
+int report_find_default(const char *file, char *path, size_t len);
+
+/* Applies overrides to p; REPORT_EINVAL with "FILE:LINE: ..." in err. */
+int report_apply_sets(const report *r, const report_sets *s,
+                      georeport_params *p, char *err, size_t errlen);
+/* The parameters of curve c of panel pn of figure f over base. */
+int report_curve_params(const report *r, const report_figure *f,
+                        const report_panel *pn, const report_curve *c,
+                        const georeport_params *base, georeport_params *out,
+                        char *err, size_t errlen);
+/* The SI value of one `display` unit of a quantity in SI unit `si`, via
+ * the registry's unit parser; NaN if display is not a unit of si. */
+double report_unit_factor(const char *si, const char *display);
+/* Parses "200 km" (or a bare number) as a value in SI unit si. */
+int report_parse_value(const char *si, const char *text, double *out,
+                       char *err, size_t errlen);
+/* Value i of n of a swept axis [SI]. */
+double report_axis_value(const report_axis *a, int i, int n);
+
+/* ---- computed data ------------------------------------------------- */
+typedef enum {
+  REPORT_COL_X = 0,    /* abscissa of the following curves        */
+  REPORT_COL_Y,        /* a curve                                  */
+  REPORT_COL_MAP_X,    /* heat map, long format                    */
+  REPORT_COL_MAP_Y,
+  REPORT_COL_MAP_Z,
+  REPORT_COL_TEXT      /* table text column                        */
+} report_col_role;
+
+/* Column roles of spectrum curves. */
+#define REPORT_KIND_SIGNAL (-1)
+#define REPORT_KIND_TOTAL (-2)
+#define REPORT_KIND_NG_REF (-3)
+
+typedef struct {
+  int role;                   /* report_col_role                       */
+  int curve;                  /* index into the panel's curves / rows  */
+  int kind;                   /* spectrum: noise_kind_t or KIND_*      */
+  char name[REPORT_STR];      /* plain text for the CSV header         */
+  char unit[REPORT_UNIT_LEN]; /* SI                                    */
+  size_t n;
+  double *v;
+  char **text;                /* REPORT_COL_TEXT                       */
+} report_column;
+
+#define REPORT_MAX_COLUMNS 64
+typedef struct {
+  int panel;                  /* index in the figure                   */
+  size_t nx, ny;              /* map dimensions                        */
+  int ncols;
+  report_column col[REPORT_MAX_COLUMNS];
+} report_panel_data;
+
+typedef struct {
+  int npanels;
+  report_panel_data p[REPORT_MAX_PANELS];
+  size_t failed;              /* points the model could not compute   */
+} report_figure_data;
+
+/* Compiled formations shared by the panels of a run. */
+typedef struct report_formations report_formations;
+report_formations *report_formations_new(void);
+void report_formations_free(report_formations *fs);
+
+/* Computes every panel of f (sweeps through sweep_run on all cores).
+ * points_scale (0 < s <= 1) thins swept axes, for quick tests. */
+int report_compute(const report *r, const report_figure *f,
+                   const georeport_params *base, report_formations *fs,
+                   double points_scale, report_figure_data *out, char *err,
+                   size_t errlen);
+void report_figure_data_free(report_figure_data *d);
+
+/* Writes the figure's data as CSV (temporary file + rename). */
+int report_write_csv(const report_figure_data *d, const report_figure *f,
+                     const char *path, char *err, size_t errlen);
+
+/* ---- the batch ------------------------------------------------------ */
+typedef struct {
+  const char *report_path;    /* NULL: the default report             */
+  const char *outdir;         /* NULL: georeport-out                  */
+  unsigned formats;           /* 1 << plot_format                     */
+  const char *theme;          /* NULL: the built-in paper theme       */
+  int dpi;
+  const char *const *only;    /* figure ids, nonly of them            */
+  int nonly;
+  /* The mission: defaults, the report's mission overrides, then the
+   * command line: --preset (a complete mission), -c FILE, each --set. */
+  const char *preset;
+  const char *config;
+  const char *const *sets;
+  int nsets;
+  double points_scale;        /* 1: as the report says                */
+} report_batch_options;
+
+/* Renders the report; progress on stderr.  Returns an exit status
+ * (0, 1, 2) with a message in err. */
+int report_batch(const report_batch_options *o, char *err, size_t errlen);
+
+#endif

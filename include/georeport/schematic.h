@@ -1,0 +1,65 @@
+/* Schematic drawings (src/plot/schematic_*.c): the paper's diagrams, drawn
+ * into a rectangle of a cairo_t with a theme.  "formation" and
+ * "multscheme" are generated from formation definitions (formation.h);
+ * the others are fixed diagrams labelled from the parameters when given.
+ *
+ * Kinds:
+ *   formation          one formation: satellites along track with masses,
+ *                      lasers, links (round trip <->, one way ->),
+ *                      accelerometers, the point mass M and the height h
+ *   multscheme         fig:multscheme: O2, T3, T3-DM, T6-DM, S2 with the
+ *                      noises each removes
+ *   geometry           fig:scheme a: two satellites over a point mass
+ *   measurement-chain  fig:scheme b: the GRACE-FO chain, noises coloured
+ *   tdi-paths          fig:tdisuper a: true / one-laser / TDI paths
+ *   optical-loss       fig:sn_mech: diverging beam, aperture, offset d(L)
+ *   six-sat-drift      fig:sixsatdrift: three A-B pairs drifting */
+#ifndef GEOREPORT_SCHEMATIC_H
+#define GEOREPORT_SCHEMATIC_H
+#include <stddef.h>
+#include <cairo.h>
+#include "georeport/formation.h"
+#include "georeport/params.h"
+#include "georeport/theme.h"
+
+/* flags */
+#define SCHEMATIC_NOISES 1u      /* formation: list the noises it removes */
+#define SCHEMATIC_NO_GROUND 2u   /* formation: no point mass / height     */
+#define SCHEMATIC_NO_LABELS 4u   /* formation: no symbol label            */
+
+typedef struct {
+  const formation_def *formation; /* "formation": required               */
+  const georeport_params *p;      /* optional: values in labels (h, L12) */
+  unsigned flags;
+} schematic_args;
+
+/* Noises a formation removes (bits), derived from its data:
+ * tdi -> laser phase noise; accelerometers on every satellite -> both
+ * NG terms (measured, at the price of a0); no accelerometers and
+ * satellites of different mass -> a0 and the stationary NG; a
+ * measurement whose ng_residual is a short distance (not "arm": the close
+ * pairs of T6-DM) -> the non-stationary NG too; squeezed -> quantum noise
+ * reduced (never removed). */
+#define SCHEMATIC_RM_LASER 1u
+#define SCHEMATIC_RM_A0 2u
+#define SCHEMATIC_RM_NG_STAT 4u
+#define SCHEMATIC_RM_NG_NONSTAT 8u
+#define SCHEMATIC_RM_QN 16u
+unsigned schematic_removed_noises(const formation_def *f);
+
+/* Draws kind into the rectangle (x, y, w, h) [pt].  Returns 0, or
+ * PLOT_EINVAL (2) for an unknown kind, a missing formation or a
+ * formation that does not compile, with a message in err. */
+int schematic_draw(cairo_t *cr, const theme *t, const char *kind,
+                   const schematic_args *a, double x, double y, double w,
+                   double h, char *err, size_t errlen);
+/* 1 if kind is one of the names above. */
+int schematic_kind_valid(const char *kind);
+/* Kinds by index (0 .. count-1), and a one-line description. */
+int schematic_kind_count(void);
+const char *schematic_kind_name(int i);
+const char *schematic_kind_title(int i);
+/* Natural aspect ratio (width / height) of a kind, for page layout. */
+double schematic_kind_aspect(const char *kind);
+
+#endif

@@ -1,0 +1,243 @@
+/* The 3D simulation of appendix apen:phaseestSNL: satellites in a
+ * spherical-harmonic gravity field (eq:grav_pot), the inter-satellite
+ * range with quantum noise, and the least-squares estimate of one
+ * coefficient.  Pure model code: no I/O, no globals; every function that
+ * can fail returns a GSL status (GSL_SUCCESS = 0).
+ *
+ * Conventions: fully normalised coefficients in geodesy's 4 pi
+ * normalisation (the mean square of P_nm(sin lat) cos(m lon) over the
+ * sphere is 1); coefficient (n, m) is stored at sim3d_index(n, m).
+ * Positions in metres, inertial frame = Earth-fixed frame at t = 0, Earth
+ * rotating about z at omega. */
+#ifndef GEOREPORT_SIM3D_H
+#define GEOREPORT_SIM3D_H
+#include <stddef.h>
+#include "georeport/params.h"
+
+/* Default Earth (GGM03S / EGM conventions). */
+#define SIM3D_GM 3.986004415e14        /* m^3 s^-2 */
+#define SIM3D_RADIUS 6378136.3         /* m        */
+#define SIM3D_OMEGA 7.2921150e-5       /* rad/s    */
+#define SIM3D_C20 (-4.841692638330e-4) /* normalised, = -J2/sqrt5 */
+#define SIM3D_KAULA 1e-5               /* sigma_n = SIM3D_KAULA / n^2 */
+#define SIM3D_MAX_DEGREE 360
+
+/* ---- gravity field ------------------------------------------------ */
+typedef struct {
+  int nmax;              /* maximum degree                        */
+  double gm, radius, omega;
+  double *c, *s;         /* sim3d_index(n, m), n <= nmax          */
+} sim3d_field;
+
+static inline size_t sim3d_index(int n, int m) {
+  return (size_t)n * (size_t)(n + 1) / 2 + (size_t)m;
+}
+static inline size_t sim3d_ncoef(int nmax) { return sim3d_index(nmax + 1, 0); }
+
+/* All coefficients zero except C00 = 1; Earth GM, R, omega. */
+int sim3d_field_init(sim3d_field *f, int nmax);
+void sim3d_field_free(sim3d_field *f);
+/* dst (uninitialised) = src truncated or zero-padded to degree nmax. */
+int sim3d_field_copy(sim3d_field *dst, const sim3d_field *src, int nmax);
+/* Built-in field: C20 of the Earth and, for every other (n >= 2, m)
+ * coefficient, a Gaussian of standard deviation SIM3D_KAULA / n^2 from
+ * mt19937 seeded with seed, drawn in (n, m, C then S) order so that the
+ * low degrees do not depend on nmax. */
+int sim3d_field_default(sim3d_field *f, int nmax, unsigned long seed);
+
+/* A coefficient name: "Cnm"/"Snm" with one digit each for degree and
+ * order ("C55", "S31"), or "C:n:m" for any degree ("C:12:3").  Returns
+ * GSL_SUCCESS or GSL_EINVAL (bad name, m > n, n < 2, S with m = 0). */
+typedef struct {
+  int is_s, n, m;
+} sim3d_coef;
+int sim3d_coef_parse(const char *text, sim3d_coef *out);
+/* "C55" or "C:12:3" into buf. */
+void sim3d_coef_format(const sim3d_coef *k, char *buf, size_t len);
+double *sim3d_coef_slot(sim3d_field *f, const sim3d_coef *k);
+
+/* ---- Legendre functions ------------------------------------------- */
+/* Scaled functions q_nm(t) = P_nm(t) / (1 - t^2)^(m/2) for n <= nmax by
+ * the forward column recursion; the scaling keeps the sectoral seed and
+ * everything near the poles finite.  q has sim3d_ncoef(nmax) entries. */
+void sim3d_legendre_scaled(int nmax, double t, double *q);
+/* P_nm(sin lat) = cos(lat)^m q_nm. */
+void sim3d_legendre(int nmax, double lat, double *p);
+
+/* ---- potential and acceleration ----------------------------------- */
+typedef struct sim3d_workspace sim3d_workspace;
+sim3d_workspace *sim3d_workspace_alloc(int nmax);
+void sim3d_workspace_free(sim3d_workspace *w);
+/* V and grad V at Earth-fixed position x (degrees above the workspace's
+ * nmax are ignored). */
+double sim3d_potential(const sim3d_field *f, sim3d_workspace *w,
+                       const double x[3]);
+void sim3d_gravity(const sim3d_field *f, sim3d_workspace *w,
+                   const double x[3], double a[3]);
+
+/* ---- orbits --------------------------------------------------------- */
+#define SIM3D_MAX_SAT 3
+/* rk8pd at 10 s on a 95 min orbit: truncation ~(n h)^9 ~ 1e-18. */
+#define SIM3D_FIXED_STEP 10.0
+typedef struct {
+  double epsabs, epsrel;   /* odeiv2 tolerances (m, m/s)           */
+  double hstart;           /* first step [s]                       */
+  int substeps;            /* > 0: fixed steps, this many per sample;
+                              0: sim3d_propagate adaptive, deviations
+                              fixed at <= SIM3D_FIXED_STEP; < 0: adaptive */
+} sim3d_tolerance;
+void sim3d_tolerance_default(sim3d_tolerance *t);
+
+/* Samples of nsat states (x, y, z, vx, vy, vz; inertial) at t = k step. */
+typedef struct {
+  size_t n;
+  int nsat;
+  double step;
+  double *y;               /* n * nsat * 6                          */
+} sim3d_track;
+void sim3d_track_free(sim3d_track *t);
+static inline const double *sim3d_track_state(const sim3d_track *t, size_t k,
+                                              int sat) {
+  return t->y + (k * (size_t)t->nsat + (size_t)sat) * 6;
+}
+
+/* Circular orbits of radius R + height and inclination incl (node at
+ * x, satellite 0 at the node), the others trailing along track with
+ * chords sep[0] (0-1) and sep[1] (1-2). */
+void sim3d_initial_states(const sim3d_field *f, double height, double incl,
+                          int nsat, const double sep[2], double *y0);
+/* Integrates with rk8pd (gsl_odeiv2_driver), samples every step for arc
+ * seconds (n = floor(arc/step) + 1 samples, t = 0 included). */
+int sim3d_propagate(const sim3d_field *f, int nsat, const double *y0,
+                    double arc, double step, const sim3d_tolerance *tol,
+                    sim3d_track *out);
+
+/* Encke's method (sim3d_encke.c): the orbits in the field prior + dc x
+ * (coefficient k = 1), as the prior (reference) orbit ref and the
+ * deviation dev = orbit - ref, integrated together, so that the change
+ * of the range is not lost in the rounding of absolute positions (~1e-6 m
+ * over a day).  Fixed rk8pd steps of <= SIM3D_FIXED_STEP unless
+ * tol->substeps says otherwise. */
+int sim3d_propagate_deviation(const sim3d_field *prior, const sim3d_coef *k,
+                              double dc, int nsat, const double *y0, double arc,
+                              double step, const sim3d_tolerance *tol,
+                              sim3d_track *ref, sim3d_track *dev);
+
+/* ---- measurement ---------------------------------------------------- */
+typedef enum {
+  SIM3D_OBS_RANGE = 0,     /* |x1 - x0|                              */
+  SIM3D_OBS_RANGE_RATE = 1,/* d/dt |x1 - x0|                         */
+  SIM3D_OBS_TDI = 2        /* three satellites, see sim3d_observe    */
+} sim3d_obs;
+/* The noise-free series (n values).  TDI: the combination TDIcomb of
+ * the two links 1-0 and 1-2 measured at the middle satellite 1 (0-based;
+ * the paper's 2-1 and 2-3),
+ * X(t) = [r10 - r12](t) - [r10(t - 2 tau12) - r12(t - 2 tau10)], with the
+ * light-time delays 2 tau < 1 ms applied by first-order Taylor expansion
+ * (r(t - d) = r(t) - d r'(t); the neglected d^2 r''/2 is < 1e-12 m),
+ * then summed over samples (S_k = sum_{j<=k} X_j), which whitens the
+ * differenced noise: see sim3d_noise. */
+int sim3d_observe(const sim3d_track *t, sim3d_obs obs, double *out);
+/* The change of that series from orbits ref to ref + dev, computed
+ * without cancellation. */
+int sim3d_observe_change(const sim3d_track *ref, const sim3d_track *dev,
+                         sim3d_obs obs, double *out);
+/* Range noise of white phase noise delta [m/sqrt(Hz), one-sided] sampled
+ * at fs = 1/step: sigma = delta sqrt(fs / 2). */
+double sim3d_range_sigma(double delta_qn, double step);
+
+/* ---- estimation ----------------------------------------------------- */
+typedef struct {
+  sim3d_coef coef;         /* the changed coefficient (C55)          */
+  double change;           /* relative change of the truth (0.01)    */
+  int degree;              /* field degree used                      */
+  double arc, step;        /* [s]                                    */
+  int realisations;        /* K                                      */
+  int noise_free;
+  unsigned long seed;
+  int nsat;                /* 2, or 3 for TDI                         */
+  sim3d_obs obs;
+  int squeezed;            /* squeezing_db applies                   */
+  double inclination;      /* [rad]                                  */
+  sim3d_tolerance tol;
+} sim3d_config;
+void sim3d_config_default(sim3d_config *c);
+
+typedef struct {
+  double truth, prior, estimate;  /* estimate: realisation 0 (noise-free
+                                     estimate with noise_free)       */
+  double noise_free_estimate;
+  double relative_error;          /* mean over K of |C - C^|/|C|       */
+  double precision;               /* 1 / relative_error               */
+  double rms_relative_error;      /* sqrt(mean ((C - C^)/C)^2)         */
+  double noise_relative_error;    /* rms of the noise part (C^ - C^0)/C:
+                                     the total minus the noise-free floor */
+  double formal_relative_error;   /* sigma_C / |C| from the normal matrix */
+  double noise_free_relative_error;
+  double partial_rms;             /* rms of d obs / d(C/C_truth) [m]    */
+  double sep12, sep23;            /* [m]                               */
+  double delta_qn[2];             /* per link [m Hz^-1/2]              */
+  double range_noise[2];          /* per link [m]                      */
+  double obs_noise;               /* sigma of one fitted sample [m]    */
+  size_t samples;
+  int degree, iterations, realisations;
+} sim3d_result;
+
+/* The geometry part of a case (propagations, partial, noise-free fit):
+ * independent of the noise level, so a sweep over apertures and squeezing
+ * computes it once per separation. */
+typedef struct {
+  size_t n;
+  int npar;                /* 1 (coefficient) or 2 (+ TDI offset)     */
+  double *jac;             /* n * npar, columns d obs / d(C / C_truth) */
+  double truth, prior, estimate;
+  int iterations, degree;
+  double sep12, sep23;
+} sim3d_solution;
+void sim3d_solution_free(sim3d_solution *s);
+
+/* prior: the known field (degree >= c->degree is truncated to it);
+ * separations from p->L12 (and p->L23), height from p->h. */
+int sim3d_solve(const georeport_params *p, const sim3d_field *prior,
+                const sim3d_config *c, sim3d_solution *out);
+/* Noise of the fitted series for a link noise level; K realisations. */
+int sim3d_solution_noise(const sim3d_solution *s, const georeport_params *p,
+                         const sim3d_config *c, sim3d_result *r);
+/* solve + noise. */
+int sim3d_run(const georeport_params *p, const sim3d_field *prior,
+              const sim3d_config *c, sim3d_result *r);
+
+/* ---- sweeps ---------------------------------------------------------- */
+/* Points in separation-major order: index = (isep * nap + iap) * nsq + isq. */
+typedef struct {
+  const double *separations; size_t nsep;   /* L12 = L23 = separation */
+  const double *apertures; size_t nap;      /* receiving aperture radius */
+  const int *squeezed; size_t nsq;          /* 0 / 1                  */
+} sim3d_sweep_spec;
+typedef struct {
+  double separation, aperture;
+  int squeezed;
+  int status;                               /* GSL status of the point */
+  sim3d_result r;
+} sim3d_sweep_point;
+size_t sim3d_sweep_count(const sim3d_sweep_spec *s);
+/* Part k of nparts (0-based): points [*first, *first + *count). */
+void sim3d_sweep_shard(const sim3d_sweep_spec *s, size_t k, size_t nparts,
+                       size_t *first, size_t *count);
+/* Computes points first .. first + count - 1 into out[0 .. count-1] on
+ * threads threads (0: all cores), one separation per task; progress as
+ * in parallel_for (done and total count separations). Returns the first
+ * failing point's status or GSL_SUCCESS. */
+int sim3d_sweep(const georeport_params *p, const sim3d_field *prior,
+                const sim3d_config *c, const sim3d_sweep_spec *s,
+                size_t first, size_t count, int threads,
+                void (*progress)(size_t done, size_t total, void *),
+                void *pctx, sim3d_sweep_point *out);
+/* The paper's grids, 15 separations log-spaced from 1 km to 1000 km:
+ * fig_3Dapersq (x apertures 5, 15, 25 cm x squeezing off/on) and
+ * Fig:TDI_SNlim (aperture 25 cm, no squeezing; needs c->nsat = 3 and
+ * SIM3D_OBS_TDI). */
+void sim3d_sweep_aperture_spec(sim3d_sweep_spec *s);
+void sim3d_sweep_tdi_spec(sim3d_sweep_spec *s);
+
+#endif

@@ -1,0 +1,75 @@
+/* --batch: render a report (src/report) with the command line's mission,
+ * formats, theme and figure selection.  GEOREPORT_POINTS_SCALE (0 < s <=
+ * 1) thins every swept axis, for quick test runs. */
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "georeport/plot.h"
+#include "georeport/report.h"
+
+/* "pdf,png,svg" -> bit mask of plot formats. */
+static int parse_formats(const char *list, unsigned *mask) {
+  char buf[128];
+  *mask = 0;
+  if (!list) {
+    *mask = (1u << PLOT_FMT_PDF) | (1u << PLOT_FMT_SVG) | (1u << PLOT_FMT_PNG);
+    return 0;
+  }
+  snprintf(buf, sizeof buf, "%s", list);
+  for (char *save = NULL, *tok = strtok_r(buf, ",", &save); tok;
+       tok = strtok_r(NULL, ",", &save)) {
+    int f;
+    if (plot_format_parse(tok, &f)) {
+      cli_error("--format: unknown format '%s' (expected pdf, png, svg)", tok);
+      return CLI_EXIT_USAGE;
+    }
+    *mask |= 1u << f;
+  }
+  if (!*mask) {
+    cli_error("--format: expected a list such as pdf,png,svg");
+    return CLI_EXIT_USAGE;
+  }
+  return 0;
+}
+
+static double points_scale(void) {
+  const char *s = getenv("GEOREPORT_POINTS_SCALE");
+  if (!s || !*s) return 1.0;
+  char *end;
+  double v = strtod(s, &end);
+  return (*end == '\0' && v > 0 && v <= 1) ? v : 1.0;
+}
+
+int cli_cmd_batch(const cli_options *o) {
+  report_batch_options b;
+  char err[1024];
+  memset(&b, 0, sizeof b);
+  if (o->nforms) {
+    cli_error("--formation-file does not apply to --batch (reports name "
+              "built-in formations)");
+    return CLI_EXIT_USAGE;
+  }
+  int rc = parse_formats(o->formats, &b.formats);
+  if (rc) return rc;
+  b.report_path = o->report;
+  b.outdir = o->outdir;
+  b.theme = o->theme;
+  b.dpi = o->dpi;
+  b.only = o->only;
+  b.nonly = o->nonly;
+  b.preset = o->preset;
+  b.config = o->config;
+  b.sets = o->sets;
+  b.nsets = o->nsets;
+  b.points_scale = points_scale();
+  rc = report_batch(&b, err, sizeof err);
+  if (rc) cli_error("%s", err);
+  return rc == REPORT_EINVAL ? CLI_EXIT_USAGE
+         : rc             ? CLI_EXIT_FAILURE
+                          : CLI_EXIT_OK;
+}

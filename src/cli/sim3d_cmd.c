@@ -1,0 +1,302 @@
+/* --sim3d: one case of the 3D simulation, a sweep (whole or one shard),
+ * and --merge of shard files.  Option values arrive as text from main.c
+ * and are checked here; bad input exits 2 with one line. */
+#include "config.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "cli.h"
+#include "georeport/gravity_file.h"
+#include "georeport/sim3d.h"
+
+/* The built-in field's seed: fixed, so the default prior never changes
+ * (--seed is the noise's). */
+#define SIM3D_FIELD_SEED 1UL
+#define MAX_SAMPLES 10000000.0
+#define MAX_REALISATIONS 1000000L
+
+static int parse_real(const char *opt, const char *text, double lo, double *out) {
+  char *end;
+  errno = 0;
+  double v = strtod(text, &end);
+  if (errno || end == text || *end || !isfinite(v) || !(v > lo)) {
+    cli_error("%s: expected a number above %g, got '%.40s'", opt, lo, text);
+    return CLI_EXIT_USAGE;
+  }
+  *out = v;
+  return 0;
+}
+
+static int parse_long(const char *opt, const char *text, long lo, long hi, long *out) {
+  char *end;
+  errno = 0;
+  long v = strtol(text, &end, 10);
+  if (errno || end == text || *end || v < lo || v > hi) {
+    cli_error("%s: expected an integer from %ld to %ld, got '%.40s'", opt, lo, hi, text);
+    return CLI_EXIT_USAGE;
+  }
+  *out = v;
+  return 0;
+}
+
+/* The simulation settings of the command line over the defaults. */
+static int build_config(const cli_options *o, sim3d_config *c) {
+  long v;
+  int st = 0;
+  sim3d_config_default(c);
+  if (o->sim3d_coefficient && sim3d_coef_parse(o->sim3d_coefficient, &c->coef)) {
+    cli_error("--coefficient: expected Cnm or Snm (n >= 2, m <= n, S needs m >= 1; "
+              "C:n:m for n >= 10), got '%.40s'",
+              o->sim3d_coefficient);
+    return CLI_EXIT_USAGE;
+  }
+  if (o->sim3d_degree) {
+    if ((st = parse_long("--degree", o->sim3d_degree, 2, SIM3D_MAX_DEGREE, &v))) return st;
+    c->degree = (int)v;
+  }
+  if (o->sim3d_arc && (st = parse_real("--arc", o->sim3d_arc, 0, &c->arc))) return st;
+  if (o->sim3d_step && (st = parse_real("--step", o->sim3d_step, 0, &c->step))) return st;
+  if (c->arc < 2 * c->step || c->arc / c->step > MAX_SAMPLES) {
+    cli_error("--arc/--step: need at least 2 and at most %g samples", MAX_SAMPLES);
+    return CLI_EXIT_USAGE;
+  }
+  if (o->sim3d_realisations) {
+    if ((st = parse_long("--realisations", o->sim3d_realisations, 1, MAX_REALISATIONS, &v)))
+      return st;
+    c->realisations = (int)v;
+  }
+  if (o->sim3d_seed) {
+    if ((st = parse_long("--seed", o->sim3d_seed, 0, 4294967295L, &v))) return st;
+    c->seed = (unsigned long)v;
+  }
+  c->noise_free = o->sim3d_noise_free;
+  if (o->sim3d_tdi || (o->sim3d_sweep && strcmp(o->sim3d_sweep, "tdi") == 0)) {
+    c->nsat = 3;
+    c->obs = SIM3D_OBS_TDI;
+  }
+  if (c->coef.n > c->degree) {
+    cli_error("--coefficient: degree %d is above the field degree %d (--degree)",
+              c->coef.n, c->degree);
+    return CLI_EXIT_USAGE;
+  }
+  return 0;
+}
+
+static int build_field(const cli_options *o, int degree, sim3d_field *f) {
+  char err[1024];
+  if (o->sim3d_gravity_file) {
+    if (gravity_file_load(o->sim3d_gravity_file, degree, f, err, sizeof err)) {
+      cli_error("%s", err);
+      return CLI_EXIT_USAGE;
+    }
+    return 0;
+  }
+  if (sim3d_field_default(f, degree, SIM3D_FIELD_SEED)) {
+    cli_error("out of memory");
+    return CLI_EXIT_FAILURE;
+  }
+  return 0;
+}
+
+static void progress(size_t done, size_t total, void *ctx) {
+  (void)ctx;
+  fprintf(stderr, "\rgeoreport: sim3d sweep %zu/%zu separations%s", done, total,
+          done == total ? "\n" : "");
+}
+
+static int parse_shard(const char *text, size_t *k, size_t *n) {
+  unsigned long a, b;
+  char tail;
+  if (!text) {
+    *k = *n = 1;
+    return 0;
+  }
+  if (sscanf(text, "%lu/%lu%c", &a, &b, &tail) != 2 || b < 1 || a < 1 || a > b ||
+      b > 100000) {
+    cli_error("--shard: expected K/N with 1 <= K <= N, got '%.40s'", text);
+    return CLI_EXIT_USAGE;
+  }
+  *k = a;
+  *n = b;
+  return 0;
+}
+
+static int run_sweep(const cli_options *o, const georeport_params *p,
+                     const sim3d_field *f, const sim3d_config *c) {
+  sim3d_sweep_spec spec;
+  if (strcmp(o->sim3d_sweep, "aperture") == 0) {
+    sim3d_sweep_aperture_spec(&spec);
+  } else if (strcmp(o->sim3d_sweep, "tdi") == 0) {
+    sim3d_sweep_tdi_spec(&spec);
+  } else {
+    cli_error("--sweep: expected aperture or tdi, got '%.40s'", o->sim3d_sweep);
+    return CLI_EXIT_USAGE;
+  }
+  size_t k, nparts, first, count, total = sim3d_sweep_count(&spec);
+  int st = parse_shard(o->sim3d_shard, &k, &nparts);
+  if (st) return st;
+  sim3d_sweep_shard(&spec, k - 1, nparts, &first, &count);
+  sim3d_sweep_point *pts = calloc(count ? count : 1, sizeof *pts);
+  if (!pts) {
+    cli_error("out of memory");
+    return CLI_EXIT_FAILURE;
+  }
+  int tty = isatty(STDERR_FILENO);
+  int status = sim3d_sweep(p, f, c, &spec, first, count, 0, tty ? progress : NULL,
+                           NULL, pts);
+  if (status) {
+    cli_error("sim3d sweep failed: %s", gsl_strerror(status));
+    free(pts);
+    return CLI_EXIT_FAILURE;
+  }
+  cli_output out;
+  if (cli_output_open(&out)) {
+    free(pts);
+    return CLI_EXIT_FAILURE;
+  }
+  int ok = cli_print_sim3d_csv_header(out.fp, o->sim3d_sweep, k, nparts, total) == 0;
+  for (size_t i = 0; ok && i < count; i++)
+    ok = cli_print_sim3d_csv_row(out.fp, first + i, &pts[i]) == 0;
+  free(pts);
+  return cli_output_close(&out, ok);
+}
+
+/* --merge: shard files of one sweep, in any order, into the whole
+ * sweep.  Every point must appear exactly once. */
+typedef struct {
+  char sweep[32];
+  size_t nparts, total;
+  char **rows;              /* by index */
+  char header[2048];
+} merge_state;
+
+static int merge_fail(const char *path, long line, const char *what) {
+  cli_error("%s:%ld: %s", path, line, what);
+  return CLI_EXIT_USAGE;
+}
+
+static int merge_file(const char *path, merge_state *ms) {
+  FILE *fp = fopen(path, "r");
+  if (!fp) {
+    cli_error("%s: %s", path, strerror(errno));
+    return CLI_EXIT_USAGE;
+  }
+  char line[2048], sweep[32];
+  long no;
+  size_t k, n, total;
+  int st = 0;
+  if (!fgets(line, sizeof line, fp) ||
+      sscanf(line, "# georeport sim3d sweep %31s shard %zu/%zu points %zu", sweep, &k, &n,
+             &total) != 4) {
+    st = merge_fail(path, 1, "not a georeport --sim3d --shard file");
+  } else if (!ms->rows) {
+    snprintf(ms->sweep, sizeof ms->sweep, "%s", sweep);
+    ms->nparts = n;
+    ms->total = total;
+    ms->rows = calloc(total ? total : 1, sizeof *ms->rows);
+    if (!ms->rows) st = merge_fail(path, 1, "out of memory");
+  } else if (strcmp(sweep, ms->sweep) != 0 || total != ms->total) {
+    st = merge_fail(path, 1, "shard of a different sweep");
+  }
+  no = 2;
+  if (!st && (!fgets(line, sizeof line, fp) || strncmp(line, "index,", 6) != 0))
+    st = merge_fail(path, 2, "missing the CSV header line");
+  if (!st) snprintf(ms->header, sizeof ms->header, "%s", line);
+  while (!st && fgets(line, sizeof line, fp)) {
+    no++;
+    char *end;
+    errno = 0;
+    unsigned long idx = strtoul(line, &end, 10);
+    if (end == line || *end != ',' || errno)
+      st = merge_fail(path, no, "row does not start with an index");
+    else if (idx >= ms->total)
+      st = merge_fail(path, no, "index beyond the sweep's points");
+    else if (ms->rows[idx])
+      st = merge_fail(path, no, "point given twice (overlapping shards?)");
+    else if (!(ms->rows[idx] = strdup(line)))
+      st = merge_fail(path, no, "out of memory");
+  }
+  fclose(fp);
+  return st;
+}
+
+static int cli_cmd_sim3d_merge(const cli_options *o) {
+  if (o->noperands < 1) {
+    cli_error("--merge: give the shard files; try 'georeport --help'");
+    return CLI_EXIT_USAGE;
+  }
+  merge_state ms;
+  memset(&ms, 0, sizeof ms);
+  int st = 0;
+  for (int i = 0; !st && i < o->noperands; i++) st = merge_file(o->operands[i], &ms);
+  for (size_t i = 0; !st && i < ms.total; i++)
+    if (!ms.rows[i]) {
+      cli_error("--merge: point %zu of %zu is in none of the files (missing shard?)", i,
+                ms.total);
+      st = CLI_EXIT_USAGE;
+    }
+  cli_output out;
+  if (!st && !(st = cli_output_open(&out))) {
+    fprintf(out.fp, "# georeport sim3d sweep %s shard 1/1 points %zu\n%s", ms.sweep,
+            ms.total, ms.header);
+    for (size_t i = 0; i < ms.total; i++) fputs(ms.rows[i], out.fp);
+    st = cli_output_close(&out, !ferror(out.fp));
+  }
+  for (size_t i = 0; ms.rows && i < ms.total; i++) free(ms.rows[i]);
+  free(ms.rows);
+  return st;
+}
+
+int cli_cmd_sim3d(const cli_options *o) {
+  if (o->sim3d_merge) return cli_cmd_sim3d_merge(o);
+  char err[1024];
+  mission m;
+  if (cli_mission_build(o, &m, err, sizeof err)) {
+    cli_error("%s", err);
+    return CLI_EXIT_USAGE;
+  }
+  sim3d_config c;
+  int st = build_config(o, &c);
+  if (st) return st;
+  if (o->sim3d_shard && !o->sim3d_sweep) {
+    cli_error("--shard applies to --sweep only; try 'georeport --help'");
+    return CLI_EXIT_USAGE;
+  }
+  if (o->sim3d_sweep && o->json) {
+    cli_error("--json applies to one --sim3d case, not to --sweep (CSV)");
+    return CLI_EXIT_USAGE;
+  }
+  sim3d_field f;
+  if ((st = build_field(o, c.degree, &f))) return st;
+  if (c.coef.n > f.nmax) {
+    cli_error("--coefficient: degree %d is above the file's degree %d", c.coef.n, f.nmax);
+    sim3d_field_free(&f);
+    return CLI_EXIT_USAGE;
+  }
+  if (o->sim3d_sweep) {
+    st = run_sweep(o, &m.p, &f, &c);
+    sim3d_field_free(&f);
+    return st;
+  }
+  sim3d_result r;
+  int status = sim3d_run(&m.p, &f, &c, &r);
+  sim3d_field_free(&f);
+  if (status == GSL_EDOM) {
+    cli_error("--coefficient: the prior value is 0, so E = |C - C^|/C is undefined");
+    return CLI_EXIT_USAGE;
+  }
+  if (status) {
+    cli_error("sim3d failed: %s", gsl_strerror(status));
+    return CLI_EXIT_FAILURE;
+  }
+  cli_output out;
+  if (cli_output_open(&out)) return CLI_EXIT_FAILURE;
+  return cli_output_close(&out, cli_print_sim3d(out.fp, &c, &r, o->json) == 0);
+}

@@ -1,0 +1,21 @@
+/* The interactive view: build the mission from the options like every
+ * other command, then hand it to the view (src/tui). */
+#include "config.h"
+
+#include "cli.h"
+#include "georeport/tui.h"
+
+int cli_cmd_tui(const cli_options *o) {
+  static cli_setup s; /* the mission and compiled formations: large */
+  char err[512];
+  int status = cli_setup_init(o, &s, err, sizeof err);
+  if (status) {
+    cli_error("%s", err);
+    return status;
+  }
+  tui_config cfg = {s.m, s.nforms ? s.forms : NULL, s.nforms, o->config, o->theme,
+                    o->no_color};
+  status = tui_run(&cfg);
+  cli_setup_free(&s);
+  return status;
+}

@@ -1,0 +1,103 @@
+/* The measured series of sim3d_observe and the range noise level. */
+#include "georeport/sim3d.h"
+
+#include <gsl/gsl_errno.h>
+#include <math.h>
+
+#include "georeport/constants.h"
+
+static double link_range(const double *a, const double *b, double *rate) {
+  double d[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  double v[3] = {b[3] - a[3], b[4] - a[4], b[5] - a[5]};
+  double r = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  if (rate) *rate = (d[0] * v[0] + d[1] * v[1] + d[2] * v[2]) / r;
+  return r;
+}
+
+int sim3d_observe(const sim3d_track *t, sim3d_obs obs, double *out) {
+  if (obs == SIM3D_OBS_TDI && t->nsat != 3) return GSL_EINVAL;
+  if (obs != SIM3D_OBS_TDI && t->nsat < 2) return GSL_EINVAL;
+  double sum = 0.0;
+  for (size_t k = 0; k < t->n; k++) {
+    const double *s0 = sim3d_track_state(t, k, 0);
+    const double *s1 = sim3d_track_state(t, k, 1);
+    double rate10, r10 = link_range(s1, s0, &rate10);
+    if (obs == SIM3D_OBS_RANGE) {
+      out[k] = r10;
+    } else if (obs == SIM3D_OBS_RANGE_RATE) {
+      out[k] = rate10;
+    } else {
+      double rate12, r12 = link_range(s1, sim3d_track_state(t, k, 2), &rate12);
+      /* Round-trip light times of the two arms at this sample. */
+      double d10 = 2.0 * r10 / GR_C_LIGHT, d12 = 2.0 * r12 / GR_C_LIGHT;
+      sum += d12 * rate10 - d10 * rate12;
+      out[k] = sum;
+    }
+  }
+  return GSL_SUCCESS;
+}
+
+/* White noise of one-sided PSD delta^2 sampled at fs carries its power
+ * from 0 to the Nyquist frequency fs/2: variance delta^2 fs / 2. */
+double sim3d_range_sigma(double delta_qn, double step) {
+  return delta_qn * sqrt(0.5 / step);
+}
+
+/* Range and range rate of link a -> b and their changes when the states
+ * move by da, db, without forming the absolute values twice. */
+typedef struct {
+  double r, rate, dr, drate;
+} link_delta;
+
+static link_delta link_change(const double *a, const double *b, const double *da,
+                              const double *db) {
+  double d[3], v[3], e[3], w[3];
+  for (int j = 0; j < 3; j++) {
+    d[j] = b[j] - a[j];
+    v[j] = b[3 + j] - a[3 + j];
+    e[j] = db[j] - da[j];
+    w[j] = db[3 + j] - da[3 + j];
+  }
+  link_delta L;
+  double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  double de = d[0] * e[0] + d[1] * e[1] + d[2] * e[2];
+  double ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+  double dv = d[0] * v[0] + d[1] * v[1] + d[2] * v[2];
+  double dw = d[0] * w[0] + d[1] * w[1] + d[2] * w[2];
+  double ev = e[0] * v[0] + e[1] * v[1] + e[2] * v[2];
+  double ew = e[0] * w[0] + e[1] * w[1] + e[2] * w[2];
+  L.r = sqrt(dd);
+  L.rate = dv / L.r;
+  /* |d + e| - |d| = (2 d.e + e.e) / (|d + e| + |d|) */
+  double r2 = sqrt(dd + 2.0 * de + ee);
+  L.dr = (2.0 * de + ee) / (r2 + L.r);
+  /* (d+e).(v+w)/r2 - d.v/r = [(d.w + e.v + e.w) r - d.v dr] / (r r2) */
+  L.drate = ((dw + ev + ew) * L.r - dv * L.dr) / (L.r * r2);
+  return L;
+}
+
+int sim3d_observe_change(const sim3d_track *ref, const sim3d_track *dev,
+                         sim3d_obs obs, double *out) {
+  if (ref->n != dev->n || ref->nsat != dev->nsat) return GSL_EINVAL;
+  if (obs == SIM3D_OBS_TDI && ref->nsat != 3) return GSL_EINVAL;
+  if (obs != SIM3D_OBS_TDI && ref->nsat < 2) return GSL_EINVAL;
+  double sum = 0.0, k2 = 2.0 / GR_C_LIGHT;
+  for (size_t k = 0; k < ref->n; k++) {
+    link_delta a = link_change(sim3d_track_state(ref, k, 1), sim3d_track_state(ref, k, 0),
+                               sim3d_track_state(dev, k, 1), sim3d_track_state(dev, k, 0));
+    if (obs == SIM3D_OBS_RANGE) {
+      out[k] = a.dr;
+    } else if (obs == SIM3D_OBS_RANGE_RATE) {
+      out[k] = a.drate;
+    } else {
+      link_delta b = link_change(sim3d_track_state(ref, k, 1), sim3d_track_state(ref, k, 2),
+                                 sim3d_track_state(dev, k, 1), sim3d_track_state(dev, k, 2));
+      /* Change of d12 rate10 - d10 rate12 (see sim3d_observe). */
+      double p = b.r * a.drate + b.dr * a.rate + b.dr * a.drate;
+      double q = a.r * b.drate + a.dr * b.rate + a.dr * b.drate;
+      sum += k2 * (p - q);
+      out[k] = sum;
+    }
+  }
+  return GSL_SUCCESS;
+}

@@ -1,0 +1,144 @@
+/* Quantum noise on the fitted series, the noise realisations and the
+ * formal (Cramer-Rao) error of a solved case.
+ *
+ * Range: white range noise of sigma = delta_QN sqrt(fs/2) per sample.
+ * TDI: each link's phase noise n_k is white; the delayed copy in TDIcomb,
+ * n(t_k - 2 tau), is taken by linear interpolation between samples, so the
+ * combination carries (2 tau / dt)(n_k - n_k-1) per link and its running
+ * sum (sim3d_observe) carries (2 tau / dt)(n_k - n_-1): white, plus one
+ * constant that the fit absorbs in its offset parameter. */
+#include "georeport/sim3d.h"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+#include <math.h>
+#include <stdlib.h>
+
+#include "georeport/constants.h"
+#include "georeport/optics.h"
+
+/* Inverse of the (npar <= 2) normal matrix J^T J. */
+static int normal_inverse(const sim3d_solution *s, double inv[4]) {
+  double a = 0, b = 0, d = 0;
+  size_t np = (size_t)s->npar;
+  for (size_t k = 0; k < s->n; k++) {
+    double j0 = s->jac[k * np];
+    a += j0 * j0;
+    if (np > 1) {
+      b += j0 * s->jac[k * np + 1];
+      d += s->jac[k * np + 1] * s->jac[k * np + 1];
+    }
+  }
+  if (np == 1) {
+    if (!(a > 0)) return GSL_ESING;
+    inv[0] = 1.0 / a;
+    return GSL_SUCCESS;
+  }
+  double det = a * d - b * b;
+  if (!(det > 0)) return GSL_ESING;
+  inv[0] = d / det;
+  inv[1] = inv[2] = -b / det;
+  inv[3] = a / det;
+  return GSL_SUCCESS;
+}
+
+/* Relative coefficient error of the least-squares fit of noise alone. */
+static double fit_noise(const sim3d_solution *s, const double inv[4],
+                        const double *noise) {
+  size_t np = (size_t)s->npar;
+  double g0 = 0, g1 = 0;
+  for (size_t k = 0; k < s->n; k++) {
+    g0 += s->jac[k * np] * noise[k];
+    if (np > 1) g1 += s->jac[k * np + 1] * noise[k];
+  }
+  return np > 1 ? inv[0] * g0 + inv[1] * g1 : inv[0] * g0;
+}
+
+static void draw_noise(const sim3d_solution *s, const sim3d_config *c,
+                       const double amp[2], gsl_rng *rng, double *noise) {
+  if (c->obs != SIM3D_OBS_TDI) {
+    for (size_t k = 0; k < s->n; k++) noise[k] = gsl_ran_gaussian(rng, amp[0]);
+    return;
+  }
+  double first0 = gsl_ran_gaussian(rng, 1.0), first1 = gsl_ran_gaussian(rng, 1.0);
+  for (size_t k = 0; k < s->n; k++) {
+    double g0 = gsl_ran_gaussian(rng, 1.0), g1 = gsl_ran_gaussian(rng, 1.0);
+    noise[k] = amp[0] * (g0 - first0) - amp[1] * (g1 - first1);
+  }
+}
+
+int sim3d_solution_noise(const sim3d_solution *s, const georeport_params *p,
+                         const sim3d_config *c, sim3d_result *r) {
+  double inv[4] = {0, 0, 0, 0};
+  int status = normal_inverse(s, inv);
+  if (status) return status;
+  *r = (sim3d_result){.truth = s->truth, .prior = s->prior,
+                      .noise_free_estimate = s->estimate, .sep12 = s->sep12,
+                      .sep23 = c->nsat == 3 ? s->sep23 : 0.0,
+                      .samples = s->n, .degree = s->degree,
+                      .iterations = s->iterations};
+  r->noise_free_relative_error = fabs(s->truth - s->estimate) / fabs(s->truth);
+  double jj = 0;
+  for (size_t k = 0; k < s->n; k++) jj += s->jac[k * (size_t)s->npar] * s->jac[k * (size_t)s->npar];
+  r->partial_rms = sqrt(jj / (double)s->n);
+  int nlink = c->nsat == 3 ? 2 : 1;
+  double seps[2] = {s->sep12, s->sep23};
+  for (int i = 0; i < nlink; i++) {
+    r->delta_qn[i] = optics_delta_qn(seps[i], c->squeezed, p);
+    r->range_noise[i] = sim3d_range_sigma(r->delta_qn[i], c->step);
+  }
+  /* Amplitudes of the two white terms of one fitted sample. */
+  double amp[2] = {r->range_noise[0], 0.0};
+  if (c->obs == SIM3D_OBS_TDI) {
+    /* Link 1-0 is delayed by the other arm's light time and vice versa. */
+    amp[0] = 2.0 * s->sep23 / GR_C_LIGHT / c->step * r->range_noise[0];
+    amp[1] = 2.0 * s->sep12 / GR_C_LIGHT / c->step * r->range_noise[1];
+  }
+  r->obs_noise = hypot(amp[0], amp[1]);
+  /* The unknown is C / C_truth: its sigma is the relative error. */
+  r->formal_relative_error = r->obs_noise * sqrt(inv[0]);
+  if (c->noise_free || c->realisations < 1) {
+    r->estimate = s->estimate;
+    r->relative_error = r->rms_relative_error = r->noise_free_relative_error;
+    r->precision = 1.0 / r->relative_error;
+    return GSL_SUCCESS;
+  }
+  double *noise = malloc(s->n * sizeof *noise);
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  if (!noise || !rng) {
+    free(noise);
+    if (rng) gsl_rng_free(rng);
+    return GSL_ENOMEM;
+  }
+  gsl_rng_set(rng, c->seed);
+  double sum = 0, sum2 = 0, sumn = 0;
+  for (int k = 0; k < c->realisations; k++) {
+    draw_noise(s, c, amp, rng, noise);
+    double dn = fit_noise(s, inv, noise);
+    double est = s->estimate + dn * s->truth;
+    sumn += dn * dn;
+    double e = (est - s->truth) / s->truth;
+    if (k == 0) r->estimate = est;
+    sum += fabs(e);
+    sum2 += e * e;
+  }
+  r->realisations = c->realisations;
+  r->relative_error = sum / c->realisations;
+  r->rms_relative_error = sqrt(sum2 / c->realisations);
+  r->noise_relative_error = sqrt(sumn / c->realisations);
+  r->precision = 1.0 / r->relative_error;
+  free(noise);
+  gsl_rng_free(rng);
+  return GSL_SUCCESS;
+}
+
+int sim3d_run(const georeport_params *p, const sim3d_field *prior,
+              const sim3d_config *c, sim3d_result *r) {
+  sim3d_solution s;
+  int status = sim3d_solve(p, prior, c, &s);
+  if (status) return status;
+  status = sim3d_solution_noise(&s, p, c, r);
+  sim3d_solution_free(&s);
+  return status;
+}

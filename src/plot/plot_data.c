@@ -1,0 +1,266 @@
+/* Curves, filled bands, hatched regions and reference lines. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "plot_internal.h"
+
+/* Page coordinates are kept within this distance of the box so that huge
+ * values do not reach cairo's fixed-point limits. */
+#define FAR 2000.0
+
+static double clampf(double v, double lo, double hi) {
+  return v < lo ? lo : v > hi ? hi : v;
+}
+
+static int page_point(const plot_axes *ax, double x, double y, double *X,
+                      double *Y) {
+  double fx = plot_axis_frac(&ax->xa, x), fy = plot_axis_frac(&ax->ya, y);
+  if (!isfinite(fx) || !isfinite(fy)) return 0;
+  *X = clampf(ax->px + fx * ax->pw, ax->px - FAR, ax->px + ax->pw + FAR);
+  *Y = clampf(ax->py + ax->ph - fy * ax->ph, ax->py - FAR,
+              ax->py + ax->ph + FAR);
+  return 1;
+}
+
+static void clip_box(const plot_axes *ax) {
+  cairo_rectangle(ax->cr, ax->px, ax->py, ax->pw, ax->ph);
+  cairo_clip(ax->cr);
+}
+
+int plot_line(plot_axes *ax, const double *x, const double *y, size_t n,
+              const plot_style *s) {
+  if (!ax->laid_out || !x || !y || !s) return PLOT_EINVAL;
+  cairo_t *cr = ax->cr;
+  cairo_save(cr);
+  clip_box(ax);
+  plot_apply_style(cr, ax->t, s);
+  int open = 0;
+  double px = 0, py = 0;
+  for (size_t i = 0; i < n; i++) {
+    double X, Y;
+    if (!page_point(ax, x[i], y[i], &X, &Y)) {
+      open = 0;
+      continue;
+    }
+    if (open) {
+      cairo_line_to(cr, X, Y);
+      plot_occ_segment(ax, px, py, X, Y, 1);
+    } else {
+      cairo_move_to(cr, X, Y);
+      plot_occ_point(ax, X, Y, 1);
+    }
+    open = 1;
+    px = X;
+    py = Y;
+  }
+  cairo_stroke(cr);
+  cairo_restore(cr);
+  plot_legend_add(ax, 0, s, s->label);
+  return PLOT_OK;
+}
+
+/* Fractions along x and the two edges at point i; 0 if not drawable. */
+static int band_point(const plot_axes *ax, const double *x, const double *y0,
+                      const double *y1, size_t i, double *fx, double *f0,
+                      double *f1) {
+  *fx = plot_axis_frac(&ax->xa, x[i]);
+  *f0 = y0 ? plot_axis_frac(&ax->ya, y0[i]) : 0.0;
+  *f1 = plot_axis_frac(&ax->ya, y1[i]);
+  return isfinite(*fx) && isfinite(*f0) && isfinite(*f1);
+}
+
+static double PX(const plot_axes *ax, double fx) {
+  return clampf(ax->px + fx * ax->pw, ax->px - FAR, ax->px + ax->pw + FAR);
+}
+static double PY(const plot_axes *ax, double fy) {
+  return clampf(ax->py + ax->ph - fy * ax->ph, ax->py - FAR,
+                ax->py + ax->ph + FAR);
+}
+
+/* The crossing of the edges between points a and b (both drawable), as
+ * a fraction t in [0,1] from a; -1 if the edge gap does not change sign. */
+static double crossing(double a0, double a1, double b0, double b1) {
+  double da = a1 - a0, db = b1 - b0;
+  if ((da > 0) == (db > 0) || da == db) return -1;
+  return da / (da - db);
+}
+
+static void fill_run(plot_axes *ax, const double *x, const double *y0,
+                     const double *y1, size_t n, const unsigned char *mask,
+                     size_t i0, size_t i1) {
+  cairo_t *cr = ax->cr;
+  double fx[2], fa[2], fb[2];
+  /* left end: crossing with the previous (unmasked) point */
+  double lx = (double)NAN, ly = (double)NAN, rx = (double)NAN, ry = (double)NAN;
+  band_point(ax, x, y0, y1, i0, &fx[1], &fa[1], &fb[1]);
+  if (mask && i0 > 0 && band_point(ax, x, y0, y1, i0 - 1, &fx[0], &fa[0], &fb[0])) {
+    double t = crossing(fa[0], fb[0], fa[1], fb[1]);
+    if (t >= 0) {
+      lx = fx[0] + t * (fx[1] - fx[0]);
+      ly = fa[0] + t * (fa[1] - fa[0]);
+    }
+  }
+  band_point(ax, x, y0, y1, i1, &fx[0], &fa[0], &fb[0]);
+  if (mask && i1 + 1 < n &&
+      band_point(ax, x, y0, y1, i1 + 1, &fx[1], &fa[1], &fb[1])) {
+    double t = crossing(fa[0], fb[0], fa[1], fb[1]);
+    if (t >= 0) {
+      rx = fx[0] + t * (fx[1] - fx[0]);
+      ry = fa[0] + t * (fa[1] - fa[0]);
+    }
+  }
+  int first = 1;
+  if (isfinite(lx)) {
+    cairo_move_to(cr, PX(ax, lx), PY(ax, ly));
+    first = 0;
+  }
+  for (size_t i = i0; i <= i1; i++) {
+    double a, b, c;
+    band_point(ax, x, y0, y1, i, &a, &b, &c);
+    if (first) cairo_move_to(cr, PX(ax, a), PY(ax, c));
+    else cairo_line_to(cr, PX(ax, a), PY(ax, c));
+    first = 0;
+  }
+  if (isfinite(rx)) cairo_line_to(cr, PX(ax, rx), PY(ax, ry));
+  for (size_t i = i1 + 1; i-- > i0;) {
+    double a, b, c;
+    band_point(ax, x, y0, y1, i, &a, &b, &c);
+    cairo_line_to(cr, PX(ax, a), PY(ax, b));
+  }
+  cairo_close_path(cr);
+}
+
+int plot_fill_between(plot_axes *ax, const double *x, const double *y0,
+                      const double *y1, size_t n, const unsigned char *mask,
+                      theme_color fill, const char *label) {
+  if (!ax->laid_out || !x || !y1) return PLOT_EINVAL;
+  cairo_t *cr = ax->cr;
+  cairo_save(cr);
+  clip_box(ax);
+  size_t i = 0;
+  while (i < n) {
+    double a, b, c;
+    if ((mask && !mask[i]) || !band_point(ax, x, y0, y1, i, &a, &b, &c)) {
+      i++;
+      continue;
+    }
+    size_t j = i;
+    while (j + 1 < n && (!mask || mask[j + 1]) &&
+           band_point(ax, x, y0, y1, j + 1, &a, &b, &c))
+      j++;
+    fill_run(ax, x, y0, y1, n, mask, i, j);
+    i = j + 1;
+  }
+  plot_set_color(cr, fill);
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+  plot_occ_path(ax, 1);
+  cairo_fill(cr);
+  cairo_restore(cr);
+  plot_style s = {fill, 0, PLOT_DASH_SOLID, NULL};
+  plot_legend_add(ax, 1, &s, label);
+  return PLOT_OK;
+}
+
+void plot_hatch_fill(cairo_t *cr, double x, double y, double w, double h,
+                     theme_color c, double sp, double lw) {
+  cairo_save(cr);
+  cairo_rectangle(cr, x, y, w, h);
+  cairo_clip(cr);
+  theme_color light = c;
+  light.a *= 0.10;
+  plot_set_color(cr, light);
+  cairo_paint(cr);
+  plot_set_color(cr, c);
+  cairo_set_line_width(cr, lw);
+  cairo_set_dash(cr, NULL, 0, 0);
+  /* lines x - y = const at 45 degrees, anchored to the page origin so
+   * neighbouring regions line up */
+  double k0 = floor((x - (y + h)) / sp), k1 = ceil((x + w - y) / sp);
+  for (double k = k0; k <= k1; k++) {
+    double c0 = k * sp; /* X - Y = c0 */
+    cairo_move_to(cr, y + c0, y);
+    cairo_line_to(cr, y + h + c0, y + h);
+  }
+  cairo_stroke(cr);
+  cairo_restore(cr);
+}
+
+int plot_hatch_region(plot_axes *ax, double x0, double x1, double y0,
+                      double y1, const char *label) {
+  if (!ax->laid_out) return PLOT_EINVAL;
+  double fx0 = isnan(x0) ? 0 : plot_axis_frac(&ax->xa, x0);
+  double fx1 = isnan(x1) ? 1 : plot_axis_frac(&ax->xa, x1);
+  double fy0 = isnan(y0) ? 0 : plot_axis_frac(&ax->ya, y0);
+  double fy1 = isnan(y1) ? 1 : plot_axis_frac(&ax->ya, y1);
+  if (!isfinite(fx0) || !isfinite(fx1) || !isfinite(fy0) || !isfinite(fy1))
+    return PLOT_EINVAL;
+  double X0 = clampf(PX(ax, fmin(fx0, fx1)), ax->px, ax->px + ax->pw);
+  double X1 = clampf(PX(ax, fmax(fx0, fx1)), ax->px, ax->px + ax->pw);
+  double Y0 = clampf(PY(ax, fmax(fy0, fy1)), ax->py, ax->py + ax->ph);
+  double Y1 = clampf(PY(ax, fmin(fy0, fy1)), ax->py, ax->py + ax->ph);
+  if (X1 > X0 && Y1 > Y0) {
+    plot_hatch_fill(ax->cr, X0, Y0, X1 - X0, Y1 - Y0, ax->t->hatch, 4.0,
+                    0.7);
+    cairo_new_path(ax->cr);
+    cairo_rectangle(ax->cr, X0, Y0, X1 - X0, Y1 - Y0);
+    plot_occ_path(ax, 1);
+    cairo_new_path(ax->cr);
+  }
+  plot_style s = {ax->t->hatch, 0, PLOT_DASH_SOLID, NULL};
+  plot_legend_add(ax, 2, &s, label);
+  return PLOT_OK;
+}
+
+static int ref_line(plot_axes *ax, int vertical, double v, const plot_style *s,
+                    const char *text) {
+  if (!ax->laid_out || !s) return PLOT_EINVAL;
+  double f = plot_axis_frac(vertical ? &ax->xa : &ax->ya, v);
+  if (!isfinite(f)) return PLOT_EINVAL;
+  if (f < -1e-9 || f > 1 + 1e-9) return PLOT_OK; /* outside: nothing */
+  cairo_t *cr = ax->cr;
+  cairo_save(cr);
+  clip_box(ax);
+  plot_apply_style(cr, ax->t, s);
+  double X0, Y0, X1, Y1;
+  if (vertical) {
+    X0 = X1 = PX(ax, f);
+    Y0 = ax->py;
+    Y1 = ax->py + ax->ph;
+  } else {
+    Y0 = Y1 = PY(ax, f);
+    X0 = ax->px;
+    X1 = ax->px + ax->pw;
+  }
+  cairo_move_to(cr, X0, Y0);
+  cairo_line_to(cr, X1, Y1);
+  cairo_stroke(cr);
+  cairo_restore(cr);
+  plot_occ_segment(ax, X0, Y0, X1, Y1, 1);
+  if (text && *text) {
+    /* beside the line, on the side that stays inside the box */
+    if (vertical && f > 0.9)
+      plot_text(cr, ax->t, X0 - 2, ax->py + 4, text, ax->t->font_legend,
+                s->color, PLOT_ANCHOR_SE, M_PI / 2, 0);
+    else if (vertical)
+      plot_text(cr, ax->t, X0 + 2, ax->py + 4, text, ax->t->font_legend,
+                s->color, PLOT_ANCHOR_NE, M_PI / 2, 0);
+    else if (f > 0.9)
+      plot_text(cr, ax->t, ax->px + ax->pw - 4, Y0 + 1.5, text,
+                ax->t->font_legend, s->color, PLOT_ANCHOR_NE, 0, 0);
+    else
+      plot_text(cr, ax->t, ax->px + ax->pw - 4, Y0 - 1.5, text,
+                ax->t->font_legend, s->color, PLOT_ANCHOR_SE, 0, 0);
+  }
+  plot_legend_add(ax, 0, s, s->label);
+  return PLOT_OK;
+}
+
+int plot_vline(plot_axes *ax, double x, const plot_style *s,
+               const char *text) {
+  return ref_line(ax, 1, x, s, text);
+}
+
+int plot_hline(plot_axes *ax, double y, const plot_style *s,
+               const char *text) {
+  return ref_line(ax, 0, y, s, text);
+}

@@ -1,0 +1,38 @@
+/* Helpers shared by the files of src/plot (not part of the API). */
+#ifndef GEOREPORT_PLOT_INTERNAL_H
+#define GEOREPORT_PLOT_INTERNAL_H
+#include <stddef.h>
+#include <stdio.h>
+
+#include "georeport/plot.h"
+
+/* snprintf in the "C" numeric locale, whatever the process locale. */
+int plot_cfmt(char *buf, size_t len, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+/* Writes a message into a caller buffer (NULL or 0 length: nothing). */
+void plot_seterr(char *err, size_t errlen, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+/* Marks the occupancy grid of the axes' legend placement with the page
+ * point (px, py) (weight w), and the segment between two points. */
+void plot_occ_point(plot_axes *ax, double px, double py, unsigned w);
+void plot_occ_segment(plot_axes *ax, double x0, double y0, double x1,
+                      double y1, unsigned w);
+/* Marks the cells whose centres lie inside cr's current path (filled
+ * areas weigh less than lines). */
+void plot_occ_path(plot_axes *ax, unsigned w);
+/* Adds a legend entry (kind 0 line, 1 box, 2 hatch); ignores NULL/"". */
+void plot_legend_add(plot_axes *ax, int kind, const plot_style *s,
+                     const char *label);
+/* Draws the legend (plot_axes_finish). */
+void plot_legend_draw(plot_axes *ax);
+/* Draws the colour bar recorded by plot_heatmap (plot_axes_finish). */
+void plot_colorbar_draw(plot_axes *ax);
+/* Width reserved right of the box for a colour bar [pt]. */
+double plot_colorbar_width(const plot_axes *ax);
+/* Hatch pattern of spacing sp [pt] over the current path (fills it). */
+void plot_hatch_fill(cairo_t *cr, double x, double y, double w, double h,
+                     theme_color c, double sp, double lw);
+
+#endif

@@ -1,0 +1,324 @@
+/* "formation" and "multscheme": drawings generated from formation data.
+ * Positions and masses are the definitions' expressions evaluated with
+ * the parameters (layout only; no physics is computed here). */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "georeport/expr.h"
+#include "georeport/registry.h"
+#include "plot_internal.h"
+#include "schematic_internal.h"
+
+static int resolve(const char *name, void *ctx) {
+  (void)ctx;
+  for (size_t i = 0; i < registry_count(); i++) {
+    const registry_param *r = registry_at(i);
+    if (r->kind == PARAM_REAL && strcmp(r->name, name) == 0) return (int)i;
+  }
+  return -1;
+}
+
+/* Evaluates text with the parameters; 0 on success. */
+static int eval(const char *text, double empty, const double *sym,
+                double *out) {
+  expr_program prog;
+  char err[128];
+  if (expr_compile(text, empty, resolve, NULL, &prog, err, sizeof err) != 0)
+    return -1;
+  *out = expr_eval(&prog, sym);
+  return isfinite(*out) ? 0 : -1;
+}
+
+static void sat_label(const char *id, char *buf, size_t len) {
+  /* "1" -> S_1, "A2" -> A_2 */
+  if (id[0] >= '0' && id[0] <= '9')
+    snprintf(buf, len, "S<sub>%s</sub>", id);
+  else if (id[0] && id[1])
+    snprintf(buf, len, "%c<sub>%s</sub>", id[0], id + 1);
+  else
+    snprintf(buf, len, "%s", id);
+}
+
+static int sat_index(const formation_def *f, const char *id) {
+  for (int i = 0; i < f->nsats; i++)
+    if (strcmp(f->sats[i].id, id) == 0) return i;
+  return -1;
+}
+
+int sch_formation(const sch_ctx *c, const formation_def *f, double x,
+                  double y, double w, double h, unsigned flags, char *err,
+                  size_t errlen) {
+  if (!f || f->nsats < 1 || f->nsats > FORMATION_MAX_SATS) {
+    plot_seterr(err, errlen, "schematic formation: no satellites");
+    return PLOT_EINVAL;
+  }
+  const theme *t = c->t;
+  georeport_params p;
+  if (c->a->p) p = *c->a->p;
+  else registry_defaults(&p);
+  double sym[256];
+  size_t nreg = registry_count();
+  if (nreg > 256) nreg = 256;
+  for (size_t i = 0; i < nreg; i++) sym[i] = registry_get(&p, registry_at(i));
+
+  double pos[FORMATION_MAX_SATS] = {0}, mass[FORMATION_MAX_SATS] = {0};
+  int exact = 1;
+  for (int i = 0; i < f->nsats; i++) {
+    if (eval(f->sats[i].position, 0.0, sym, &pos[i]) != 0) {
+      exact = 0;
+      pos[i] = i;
+    }
+    if (eval(f->sats[i].mass, 1.0, sym, &mass[i]) != 0 || !(mass[i] > 0))
+      mass[i] = 1.0;
+  }
+  if (!exact) /* layout by definition order */
+    for (int i = 0; i < f->nsats; i++) pos[i] = i;
+  double pmin = pos[0], pmax = pos[0];
+  for (int i = 1; i < f->nsats; i++) {
+    pmin = fmin(pmin, pos[i]);
+    pmax = fmax(pmax, pos[i]);
+  }
+  int ground = !(flags & SCHEMATIC_NO_GROUND);
+  int labels = !(flags & SCHEMATIC_NO_LABELS);
+  double left = x + (ground ? 128 : labels ? 78 : 30), right = x + w - 40;
+  double ysat = y + (ground ? h * 0.50 : h * 0.62);
+  /* satellites at the same position form a close pair, side by side */
+  double X[FORMATION_MAX_SATS];
+  int maxn = 1;
+  for (int i = 0; i < f->nsats; i++) {
+    int n = 0;
+    for (int j = 0; j < f->nsats; j++)
+      n += fabs(pos[j] - pos[i]) <= 1e-9 * (1 + fabs(pos[i]));
+    if (n > maxn) maxn = n;
+  }
+  /* close pairs are stacked across track, labels to their right */
+  if (maxn > 1) right -= 44;
+  double Y[FORMATION_MAX_SATS];
+  int stacked[FORMATION_MAX_SATS];
+  for (int i = 0; i < f->nsats; i++) {
+    double fr = pmax > pmin ? (pos[i] - pmin) / (pmax - pmin) : 0.5;
+    /* pos[] runs behind the leader: the leader (0) on the right, the
+     * direction of flight */
+    X[i] = right - fr * (right - left);
+  }
+  for (int i = 0; i < f->nsats; i++) {
+    int k = 0, n = 0;
+    for (int j = 0; j < f->nsats; j++)
+      if (fabs(pos[j] - pos[i]) <= 1e-9 * (1 + fabs(pos[i]))) {
+        if (j < i) k++;
+        n++;
+      }
+    Y[i] = ysat + (n > 1 ? (k - (n - 1) / 2.0) * 22 : 0);
+    stacked[i] = n > 1;
+  }
+  if (labels) {
+    char sym_m[160];
+    plot_markup_from_ascii(f->symbol, sym_m, sizeof sym_m);
+    char lab[200];
+    snprintf(lab, sizeof lab, "<b>%s</b>", sym_m);
+    if (ground)
+      sch_text(c, x + 4, y + 4, lab, t->font_title + 1, t->foreground,
+               PLOT_ANCHOR_NW);
+    else
+      sch_text(c, x + 4, ysat, lab, t->font_title + 1, t->foreground,
+               PLOT_ANCHOR_W);
+  }
+  /* ground, point mass and height */
+  if (ground) {
+    double yg = y + h - 24;
+    sch_ground(c, x + 4, x + w - 4, yg);
+    sch_point_mass(c, (left + right) / 2, yg + 2, 7);
+    char hl[96] = "h", v[64];
+    if (c->a->p) {
+      sch_value(v, sizeof v, p.h, 1e3, "km");
+      snprintf(hl, sizeof hl, "h = %s", v);
+    }
+    double xh = x + 24;
+    sch_dimension(c, xh, yg - 2, xh, ysat, "", PLOT_ANCHOR_W);
+    sch_text(c, xh + 5, (yg + ysat) / 2, hl, t->font_label, t->foreground,
+             PLOT_ANCHOR_W);
+    sch_line(c, xh, ysat, left - 24, ysat,
+             sch_mix(t->foreground, t->background, 0.6), 0.5,
+             PLOT_DASH_DASHED);
+    /* flight direction */
+    sch_arrow(c, x + 10, y + 40, x + 40, y + 40, t->foreground, 0.7, 1, 0);
+    sch_text(c, x + 44, y + 40, "v<sub>0</sub>", t->font_tick,
+             t->foreground, PLOT_ANCHOR_W);
+  }
+  /* links above the satellites, stacked so that they do not overlap */
+  double level_end[FORMATION_MAX_MEAS][2];
+  int nlevels = 0, li = 0;
+  for (int m = 0; m < f->nmeas; m++) {
+    const formation_measurement *me = &f->meas[m];
+    if (me->kind == MEAS_DERIVED) continue;
+    int a = sat_index(f, me->at), b = sat_index(f, me->from);
+    if (a < 0 || b < 0) continue;
+    double x0 = fmin(X[a], X[b]), x1 = fmax(X[a], X[b]);
+    int lv = 0;
+    for (; lv < nlevels; lv++)
+      if (x1 < level_end[lv][0] - 2 || x0 > level_end[lv][1] + 2) break;
+    if (lv == nlevels && nlevels < FORMATION_MAX_MEAS) {
+      level_end[nlevels][0] = x0;
+      level_end[nlevels][1] = x1;
+      nlevels++;
+    } else if (lv < nlevels) {
+      level_end[lv][0] = fmin(level_end[lv][0], x0);
+      level_end[lv][1] = fmax(level_end[lv][1], x1);
+    }
+    double yl = ysat - 16 - (maxn - 1) * 11 - lv * 8;
+    theme_color col = theme_palette(t, (li++) % 4 == 0 ? 1 : 5 + li % 3);
+    col = sch_mix(col, theme_palette(t, 1), 0.6);
+    sch_line(c, X[a], Y[a] - 7, X[a], yl, sch_alpha(col, 0.5), 0.4,
+             PLOT_DASH_DOTTED);
+    sch_line(c, X[b], Y[b] - 7, X[b], yl, sch_alpha(col, 0.5), 0.4,
+             PLOT_DASH_DOTTED);
+    if (me->kind == MEAS_ROUND_TRIP)
+      sch_arrow(c, X[a], yl, X[b], yl, col, 0.9, 1, 1);
+    else /* remote laser received at "at" */
+      sch_arrow(c, X[b], yl, X[a], yl, col, 0.9, 1, 0);
+  }
+  /* satellites, lasers, accelerometers, labels */
+  for (int i = 0; i < f->nsats; i++) {
+    const formation_satellite *s = &f->sats[i];
+    double sz = 16 * (0.8 + 0.2 * log2(mass[i]) + 0.2);
+    if (sz < 12) sz = 12;
+    if (sz > 26) sz = 26;
+    theme_color body = {0.82, 0.82, 0.80, 1};
+    double ys = Y[i];
+    sch_satellite(c, X[i], ys, sz, body);
+    if (s->laser[0]) {
+      cairo_save(c->cr);
+      plot_set_color(c->cr, sch_noise_color(c, SCH_LASER));
+      cairo_arc(c->cr, X[i], ys, 2.6, 0, 2 * M_PI);
+      cairo_fill(c->cr);
+      cairo_restore(c->cr);
+    }
+    if (s->accelerometer) {
+      cairo_save(c->cr);
+      plot_set_color(c->cr, sch_noise_color(c, SCH_ACCEL));
+      cairo_rectangle(c->cr, X[i] + sz / 2 - 5, ys + sz * 0.31 - 5, 4, 4);
+      cairo_fill(c->cr);
+      cairo_restore(c->cr);
+    }
+    char lab[64], ml[160], mv[48];
+    sat_label(s->id, lab, sizeof lab);
+    plot_format_number(mass[i], 3, 1, mv, sizeof mv);
+    snprintf(ml, sizeof ml, "%s", lab);
+    if (stacked[i]) {
+      /* beside the satellite; compact rows (no ground) leave the mass to
+       * the drawn size */
+      if (mass[i] != 1.0 && ground)
+        snprintf(ml, sizeof ml, "%s <small>\xc3\x97%s</small>", lab, mv);
+      sch_text(c, X[i] + sz * 1.3 + 2, ys, ml, t->font_tick, t->foreground,
+               PLOT_ANCHOR_W);
+    } else {
+      if (mass[i] != 1.0)
+        snprintf(ml, sizeof ml, "%s\n<small>mass \xc3\x97%s</small>", lab,
+                 mv);
+      sch_text(c, X[i], ys + sz * 0.35 + 2, ml, t->font_tick, t->foreground,
+               PLOT_ANCHOR_N);
+    }
+    if (s->laser[0]) {
+      char ll[64], esc[48];
+      plot_markup_escape(s->laser, esc, sizeof esc);
+      snprintf(ll, sizeof ll, "<small>%s</small>", esc);
+      sch_text(c, X[i] - sz / 2 - 1, ys - sz * 0.31 - 1, ll,
+               t->font_tick, sch_noise_color(c, SCH_LASER), PLOT_ANCHOR_SE);
+    }
+  }
+  if (flags & SCHEMATIC_NOISES) {
+    unsigned r = schematic_removed_noises(f);
+    char buf[256] = "";
+    static const char *const nm[] = {
+        "\xce\x94\xcf\x86", "a<sub>0</sub>", "a<sub>s</sub><sup>ng</sup>",
+        "a<sub>ns</sub><sup>ng</sup>", "\xce\xb4<sub>QN</sub> reduced"};
+    size_t n = 0;
+    for (int k = 0; k < 5; k++)
+      if (r & (1u << k)) {
+        n += (size_t)snprintf(buf + n, sizeof buf - n, "%s%s", n ? ", " : "",
+                              nm[k]);
+        if (n >= sizeof buf) break;
+      }
+    char line[320];
+    snprintf(line, sizeof line, "removes: %s", n ? buf : "none");
+    sch_text(c, x + w - 4, y + 4, line, t->font_tick, t->foreground,
+             PLOT_ANCHOR_NE);
+  }
+  return PLOT_OK;
+}
+
+/* A small key of the symbols used in the formation drawings. */
+static void key(const sch_ctx *c, double x, double y) {
+  const theme *t = c->t;
+  double fs = t->font_tick * 0.95;
+  cairo_save(c->cr);
+  plot_set_color(c->cr, sch_noise_color(c, SCH_LASER));
+  cairo_arc(c->cr, x + 3, y, 2.6, 0, 2 * M_PI);
+  cairo_fill(c->cr);
+  plot_set_color(c->cr, sch_noise_color(c, SCH_ACCEL));
+  cairo_rectangle(c->cr, x + 58, y - 2, 4, 4);
+  cairo_fill(c->cr);
+  cairo_restore(c->cr);
+  sch_text(c, x + 9, y, "laser", fs, t->foreground, PLOT_ANCHOR_W);
+  sch_text(c, x + 66, y, "accelerometer", fs, t->foreground, PLOT_ANCHOR_W);
+  theme_color lc = theme_palette(t, 1);
+  sch_arrow(c, x + 140, y, x + 162, y, lc, 0.9, 1, 1);
+  sch_text(c, x + 166, y, "round-trip link", fs, t->foreground,
+           PLOT_ANCHOR_W);
+  sch_arrow(c, x + 240, y, x + 262, y, lc, 0.9, 1, 0);
+  sch_text(c, x + 266, y, "one-way link", fs, t->foreground, PLOT_ANCHOR_W);
+}
+
+int sch_multscheme(const sch_ctx *c, char *err, size_t errlen) {
+  static const char *const ids[] = {"O2", "T3", "T3-DM", "T6-DM", "S2"};
+  static const char *const heads[] = {
+      "\xce\x94\xcf\x86", "a<sub>0</sub>", "a<sub>s</sub><sup>ng</sup>",
+      "a<sub>ns</sub><sup>ng</sup>", "\xce\xb4<sub>QN</sub>"};
+  const theme *t = c->t;
+  double top = 30, bottom = 26, rowh = (c->H - top - bottom) / 5;
+  double dw = 320, cx0 = dw + 8, cw = (c->W - cx0 - 4) / 5;
+  for (int k = 0; k < 5; k++)
+    sch_text(c, cx0 + cw * (k + 0.5), top - 6, heads[k], t->font_label,
+             t->foreground, PLOT_ANCHOR_S);
+  sch_text(c, 4, top - 6, "<b>formation</b>", t->font_label, t->foreground,
+           PLOT_ANCHOR_SW);
+  sch_line(c, 2, top - 2, c->W - 2, top - 2, t->foreground, 0.6, 0);
+  for (int r = 0; r < 5; r++) {
+    const formation_def *f = formation_builtin_find(ids[r]);
+    double y0 = top + r * rowh;
+    if (r > 0)
+      sch_line(c, 2, y0, c->W - 2, y0, t->grid, 0.5, 0);
+    if (!f) {
+      plot_seterr(err, errlen, "multscheme: built-in formation %s missing",
+                  ids[r]);
+      return PLOT_EINVAL;
+    }
+    char tag[16];
+    snprintf(tag, sizeof tag, "<b>%c)</b>", 'a' + r);
+    sch_text(c, 4, y0 + 4, tag, t->font_label, t->foreground, PLOT_ANCHOR_NW);
+    int st = sch_formation(c, f, 14, y0, dw - 14, rowh, SCHEMATIC_NO_GROUND,
+                           err, errlen);
+    if (st) return st;
+    unsigned rm = schematic_removed_noises(f);
+    for (int k = 0; k < 5; k++) {
+      double xc = cx0 + cw * (k + 0.5), yc = y0 + rowh / 2;
+      int on = (rm >> k) & 1u;
+      const char *mark = !on ? "\xe2\x80\x93" /* en dash */
+                         : k == 4 ? "\xe2\x86\x93" /* reduced */
+                                  : "\xe2\x9c\x93";
+      theme_color col = on ? (k == 4 ? theme_palette(t, 2)
+                                     : theme_palette(t, 3))
+                           : sch_mix(t->foreground, t->background, 0.55);
+      char m[64];
+      snprintf(m, sizeof m, "<b>%s</b>", mark);
+      sch_text(c, xc, yc, m, t->font_title + 3, col, PLOT_ANCHOR_C);
+    }
+  }
+  sch_line(c, cx0 - 4, top - 2, cx0 - 4, c->H - bottom, t->grid, 0.5, 0);
+  key(c, 8, c->H - bottom / 2);
+  sch_text(c, c->W - 4, c->H - bottom / 2,
+           "\xe2\x9c\x93 removed  \xe2\x86\x93 reduced", t->font_tick * 0.95,
+           t->foreground, PLOT_ANCHOR_E);
+  return PLOT_OK;
+}

@@ -1,0 +1,237 @@
+/* The batch: check every input first (report, --only, theme, mission,
+ * output directory), then compute and write figure by figure with a
+ * progress line each, then the report PDF and the mission file. */
+#define _POSIX_C_SOURCE 200809L /* clock_gettime, mkdir */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "report_render.h"
+
+typedef struct {
+  const report_batch_options *o;
+  report r;
+  theme t;
+  mission m;
+  char dir[4096];
+  int n;
+  int *which;
+  report_figure_data *data;
+} batch;
+
+static double now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int load_report(batch *b, char *err, size_t errlen) {
+  char path[4096];
+  const char *p = b->o->report_path;
+  if (!p) {
+    if (!report_find_default("paper.cfg", path, sizeof path)) {
+      snprintf(err, errlen, "default report paper.cfg not found in %s", path);
+      return REPORT_EINVAL;
+    }
+    p = path;
+  }
+  return report_load(p, &b->r, err, errlen);
+}
+
+static int unknown_only(const batch *b, const char *id, char *err,
+                        size_t errlen) {
+  cfg_suggestion s;
+  char known[1024] = "";
+  cfg_suggest_init(&s);
+  for (int i = 0; i < b->r.nfig; i++) {
+    size_t n = strlen(known);
+    cfg_suggest_try(&s, id, b->r.fig[i].id);
+    snprintf(known + n, sizeof known - n, "%s%s", i ? ", " : "",
+             b->r.fig[i].id);
+  }
+  const char *best = cfg_suggest_result(&s, id);
+  if (best)
+    snprintf(err, errlen, "--only: %s has no figure '%s'; did you mean '%s'?",
+             b->r.path, id, best);
+  else
+    snprintf(err, errlen, "--only: %s has no figure '%s' (figures: %s)",
+             b->r.path, id, known);
+  return REPORT_EINVAL;
+}
+
+static int select_figures(batch *b, char *err, size_t errlen) {
+  b->which = calloc((size_t)(b->r.nfig ? b->r.nfig : 1), sizeof *b->which);
+  b->data = calloc((size_t)(b->r.nfig ? b->r.nfig : 1), sizeof *b->data);
+  if (!b->which || !b->data) {
+    snprintf(err, errlen, "out of memory");
+    return REPORT_EFAIL;
+  }
+  for (int k = 0; k < b->o->nonly; k++)
+    if (!report_find_figure(&b->r, b->o->only[k]))
+      return unknown_only(b, b->o->only[k], err, errlen);
+  for (int i = 0; i < b->r.nfig; i++) {
+    int take = b->o->nonly == 0;
+    for (int k = 0; k < b->o->nonly && !take; k++)
+      take = strcmp(b->o->only[k], b->r.fig[i].id) == 0;
+    if (take) b->which[b->n++] = i;
+  }
+  return 0;
+}
+
+static int build_mission(batch *b, char *err, size_t errlen) {
+  mission_defaults(&b->m);
+  int rc = report_apply_sets(&b->r, &b->r.mission, &b->m.p, err, errlen);
+  if (!rc && b->o->preset &&
+      mission_load_preset(b->o->preset, &b->m, err, errlen))
+    rc = REPORT_EINVAL;
+  if (!rc && b->o->config && mission_load(b->o->config, &b->m, err, errlen))
+    rc = REPORT_EINVAL;
+  for (int i = 0; !rc && i < b->o->nsets; i++) {
+    char why[256];
+    if (registry_apply_override(&b->m.p, b->o->sets[i], why, sizeof why)) {
+      snprintf(err, errlen, "--set: %s", why);
+      rc = REPORT_EINVAL;
+    }
+  }
+  return rc;
+}
+
+static int load_theme(batch *b, char *err, size_t errlen) {
+  if (!b->o->theme) {
+    theme_default(&b->t);
+    return 0;
+  }
+  char why[512];
+  if (theme_load(b->o->theme, &b->t, why, sizeof why) == THEME_OK) return 0;
+  snprintf(err, errlen, "--theme: %s", why);
+  return REPORT_EINVAL;
+}
+
+static int make_dir(const char *path, char *err, size_t errlen) {
+  struct stat st;
+  if (mkdir(path, 0777) != 0 && errno != EEXIST) {
+    snprintf(err, errlen, "cannot create the output directory %s: %s", path,
+             strerror(errno));
+    return REPORT_EINVAL;
+  }
+  if (stat(path, &st) != 0 || !S_ISDIR(st.st_mode) ||
+      access(path, W_OK | X_OK) != 0) {
+    snprintf(err, errlen, "cannot write to the output directory %s: %s", path,
+             errno ? strerror(errno) : "not a directory");
+    return REPORT_EINVAL;
+  }
+  return 0;
+}
+
+static int prepare_dirs(batch *b, char *err, size_t errlen) {
+  char sub[4200];
+  snprintf(b->dir, sizeof b->dir, "%s", b->o->outdir ? b->o->outdir
+                                                     : "georeport-out");
+  int rc = make_dir(b->dir, err, errlen);
+  snprintf(sub, sizeof sub, "%s/figures", b->dir);
+  if (!rc) rc = make_dir(sub, err, errlen);
+  snprintf(sub, sizeof sub, "%s/data", b->dir);
+  if (!rc) rc = make_dir(sub, err, errlen);
+  return rc;
+}
+
+static int one_figure(batch *b, report_formations *fs, int k, char *err,
+                      size_t errlen) {
+  const report_figure *f = &b->r.fig[b->which[k]];
+  char path[4400];
+  int rc = report_compute(&b->r, f, &b->m.p, fs, b->o->points_scale,
+                          &b->data[k], err, errlen);
+  snprintf(path, sizeof path, "%s/data/%s.csv", b->dir, f->id);
+  if (!rc) rc = report_write_csv(&b->data[k], f, path, err, errlen);
+  report_draw_ctx c = {&b->r, f, &b->data[k], &b->m.p, &b->t, NULL};
+  for (int fmt = 0; !rc && fmt < 3; fmt++) {
+    if (!(b->o->formats & (1u << fmt))) continue;
+    snprintf(path, sizeof path, "%s/figures/%s.%s", b->dir, f->id,
+             plot_format_ext(fmt));
+    rc = report_render_figure(&c, path, fmt, b->o->dpi, err, errlen);
+  }
+  return rc;
+}
+
+static int run_figures(batch *b, char *err, size_t errlen) {
+  report_formations *fs = report_formations_new();
+  if (!fs) {
+    snprintf(err, errlen, "out of memory");
+    return REPORT_EFAIL;
+  }
+  int rc = 0;
+  for (int k = 0; k < b->n && !rc; k++) {
+    double t0 = now();
+    fprintf(stderr, "[%d/%d] %s ... ", k + 1, b->n, b->r.fig[b->which[k]].id);
+    fflush(stderr);
+    rc = one_figure(b, fs, k, err, errlen);
+    if (rc)
+      fputs("failed\n", stderr);
+    else if (b->data[k].failed)
+      fprintf(stderr, "%.2f s (%zu point%s not computed: gaps)\n",
+              now() - t0, b->data[k].failed, b->data[k].failed > 1 ? "s" : "");
+    else
+      fprintf(stderr, "%.2f s\n", now() - t0);
+  }
+  report_formations_free(fs);
+  return rc;
+}
+
+static int write_pdf_and_mission(batch *b, char *err, size_t errlen) {
+  char path[4400];
+  int rc = 0;
+  if (b->o->formats & (1u << PLOT_FMT_PDF)) {
+    double t0 = now();
+    report_doc doc = {{&b->r, NULL, NULL, &b->m.p, &b->t, NULL},
+                      &b->m, b->n, b->which, b->data};
+    snprintf(path, sizeof path, "%s/%s.pdf", b->dir, b->r.name);
+    rc = report_render_pdf(&doc, path, err, errlen);
+    if (!rc)
+      fprintf(stderr, "report: %s (%d pages) %.2f s\n", path, b->n + 2,
+              now() - t0);
+  }
+  snprintf(path, sizeof path, "%s/mission.cfg", b->dir);
+  if (!rc && mission_save(path, &b->m, err, errlen)) rc = REPORT_EFAIL;
+  return rc;
+}
+
+static void where(const batch *b, double seconds) {
+  const char *ext[3] = {"pdf", "svg", "png"};
+  char list[32] = "";
+  for (int f = 0; f < 3; f++)
+    if (b->o->formats & (1u << f)) {
+      size_t n = strlen(list);
+      snprintf(list + n, sizeof list - n, "%s%s", n ? "," : "", ext[f]);
+    }
+  fprintf(stderr, "figures: %s/figures/<id>.{%s} (%d figures)\n", b->dir, list,
+          b->n);
+  fprintf(stderr, "data:    %s/data/<id>.csv\n", b->dir);
+  fprintf(stderr, "mission: %s/mission.cfg\n", b->dir);
+  fprintf(stderr, "done in %.2f s\n", seconds);
+}
+
+int report_batch(const report_batch_options *o, char *err, size_t errlen) {
+  batch b;
+  double t0 = now();
+  memset(&b, 0, sizeof b);
+  b.o = o;
+  err[0] = '\0';
+  int rc = load_report(&b, err, errlen);
+  if (rc) return rc;
+  rc = select_figures(&b, err, errlen);
+  if (!rc) rc = load_theme(&b, err, errlen);
+  if (!rc) rc = build_mission(&b, err, errlen);
+  if (!rc) rc = prepare_dirs(&b, err, errlen);
+  if (!rc) rc = run_figures(&b, err, errlen);
+  if (!rc) rc = write_pdf_and_mission(&b, err, errlen);
+  if (!rc) where(&b, now() - t0);
+  for (int k = 0; k < b.n && b.data; k++) report_figure_data_free(&b.data[k]);
+  free(b.data);
+  free(b.which);
+  report_free(&b.r);
+  return rc;
+}

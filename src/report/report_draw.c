@@ -1,0 +1,132 @@
+/* A figure's panels laid out in a grid of cells, each drawn by its type;
+ * schematics go straight to schematic_draw. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "report_internal.h"
+#include "georeport/schematic.h"
+
+#define CELL_W 400.0
+#define CELL_H 290.0
+#define TABLE_ROW_H 24.0
+
+static int columns_of(const report_figure *f) {
+  if (f->columns > 0) return f->columns < f->npanels ? f->columns : f->npanels;
+  if (f->npanels <= 3) return f->npanels;
+  return f->npanels == 4 ? 2 : 3;
+}
+
+static double cell_height(const report_panel *pn) {
+  if (pn->type == REPORT_TABLE) return 70.0 + TABLE_ROW_H * pn->nrows;
+  if (pn->type == REPORT_SCHEMATIC) {
+    double a = schematic_kind_aspect(pn->kind);
+    double h = a > 0 ? CELL_W / a : CELL_H;
+    return h < 120 ? 120 : h > 2 * CELL_H ? 2 * CELL_H : h;
+  }
+  return CELL_H;
+}
+
+void report_figure_size(const report_figure *f, double *w, double *h) {
+  int cols = columns_of(f), rows = (f->npanels + cols - 1) / cols;
+  double cw = CELL_W;
+  if (f->npanels == 1 && f->panels[0].type == REPORT_TABLE) cw = 2 * CELL_W;
+  double hmax = 0;
+  for (int i = 0; i < f->npanels; i++)
+    if (cell_height(&f->panels[i]) > hmax) hmax = cell_height(&f->panels[i]);
+  *w = cw * cols;
+  *h = hmax * rows;
+}
+
+void report_setup_axis(plot_axis *pa, const report_axis *a,
+                       const char *default_label, const char *si_unit) {
+  char unit[PLOT_LABEL_LEN];
+  pa->scale = a->log ? PLOT_LOG : PLOT_LINEAR;
+  report_unit_markup(a->unit[0] ? a->unit : si_unit, unit, sizeof unit);
+  plot_axis_set_label(pa, a->label[0] ? a->label : default_label,
+                      unit[0] ? unit : NULL);
+}
+
+void report_axes_init(plot_axes *ax, const report_draw_ctx *c,
+                      const report_panel *pn, double x, double y, double w,
+                      double h) {
+  plot_axes_init(ax, c->cr, c->t, x, y, w, h);
+  snprintf(ax->title, sizeof ax->title, "%s", pn->title);
+  snprintf(ax->panel, sizeof ax->panel, "%s",
+           c->f->npanels > 1 ? pn->tag : "");
+  ax->legend_pos = pn->legend;
+}
+
+int report_axes_layout(plot_axes *ax, const report_draw_ctx *c,
+                       const report_panel *pn, char *err, size_t errlen) {
+  char why[256];
+  if (plot_axes_layout(ax, why, sizeof why))
+    return report_fail(c->r, pn->line, REPORT_EFAIL, err, errlen,
+                       "figure %s: %s", c->f->id, why);
+  plot_axes_draw(ax);
+  return 0;
+}
+
+static const report_panel_data *data_of(const report_figure_data *d, int i) {
+  for (int k = 0; d && k < d->npanels; k++)
+    if (d->p[k].panel == i) return &d->p[k];
+  return NULL;
+}
+
+static int draw_schematic(const report_draw_ctx *c, const report_panel *pn,
+                          double x, double y, double w, double h, char *err,
+                          size_t errlen) {
+  schematic_args a;
+  georeport_params p;
+  int rc = report_curve_params(c->r, c->f, pn, NULL, c->base, &p, err, errlen);
+  if (rc) return rc;
+  memset(&a, 0, sizeof a);
+  a.formation = pn->formation[0] ? formation_builtin_find(pn->formation) : NULL;
+  a.p = &p;
+  a.flags = SCHEMATIC_NOISES;
+  double top = 0;
+  if (pn->tag[0] || pn->title[0]) {
+    char head[REPORT_STR + 40];
+    snprintf(head, sizeof head, "<b>%s</b> %s", c->f->npanels > 1 ? pn->tag : "",
+             pn->title);
+    plot_text(c->cr, c->t, x + 6, y + 4, head, c->t->font_label,
+              c->t->foreground, PLOT_ANCHOR_NW, 0, w - 12);
+    top = c->t->font_label * 1.8;
+  }
+  rc = schematic_draw(c->cr, c->t, pn->kind, &a, x + 4, y + 4 + top, w - 8,
+                      h - 8 - top, err, errlen);
+  return rc ? REPORT_EFAIL : 0;
+}
+
+static int draw_panel(const report_draw_ctx *c, int i, double x, double y,
+                      double w, double h, char *err, size_t errlen) {
+  const report_panel *pn = &c->f->panels[i];
+  const report_panel_data *d = data_of(c->d, i);
+  if (pn->type == REPORT_SCHEMATIC)
+    return draw_schematic(c, pn, x, y, w, h, err, errlen);
+  if (!d)
+    return report_fail(c->r, pn->line, REPORT_EFAIL, err, errlen,
+                       "panel %d of %s has no data", i, c->f->id);
+  switch (pn->type) {
+    case REPORT_SPECTRUM:
+      return report_draw_spectrum(c, pn, d, x, y, w, h, err, errlen);
+    case REPORT_MAP: return report_draw_map(c, pn, d, x, y, w, h, err, errlen);
+    case REPORT_TABLE:
+      return report_draw_table(c, pn, d, x, y, w, h, err, errlen);
+    default: return report_draw_xy(c, pn, d, x, y, w, h, err, errlen);
+  }
+}
+
+int report_draw_figure(const report_draw_ctx *c, double x, double y,
+                       double w, double h, char *err, size_t errlen) {
+  int cols = columns_of(c->f), rows = (c->f->npanels + cols - 1) / cols;
+  double cw = w / cols, ch = h / rows;
+  for (int i = 0; i < c->f->npanels; i++) {
+    double cx = x + cw * (i % cols), cy = y + ch * (i / cols);
+    cairo_save(c->cr);
+    int rc = draw_panel(c, i, cx, cy, cw, ch, err, errlen);
+    cairo_restore(c->cr);
+    if (rc) return rc;
+  }
+  return 0;
+}

@@ -1,0 +1,120 @@
+/* Map panels: a quantity over two parameters as a heat map with a colour
+ * bar and labelled contour lines. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "report_internal.h"
+#include "georeport/sweep.h"
+
+#define MAX_LEVELS 40
+
+/* Up to pn->contours levels inside the data: on a log scale the 1-2-5
+ * (or, when too many, decade) values, else evenly spaced. */
+static size_t contour_levels(const report_panel *pn, const double *z,
+                             size_t n, double *levels) {
+  double lo = INFINITY, hi = -INFINITY;
+  int lg = pn->z.log;
+  for (size_t i = 0; i < n; i++)
+    if (isfinite(z[i]) && (!lg || z[i] > 0)) {
+      lo = fmin(lo, z[i]);
+      hi = fmax(hi, z[i]);
+    }
+  size_t want = (size_t)(pn->contours < MAX_LEVELS ? pn->contours : MAX_LEVELS);
+  if (!isfinite(lo) || hi <= lo || want == 0) return 0;
+  if (!lg) {
+    for (size_t k = 0; k < want; k++)
+      levels[k] = lo + (hi - lo) * (double)(k + 1) / (double)(want + 1);
+    return want;
+  }
+  static const double steps[2][3] = {{1, 2, 5}, {1, 0, 0}};
+  size_t m = 0;
+  for (int pass = 0; pass < 2; pass++) {
+    m = 0;
+    for (double d = floor(log10(lo)); d <= ceil(log10(hi)); d++)
+      for (int s = 0; s < 3; s++) {
+        double v = steps[pass][s] * pow(10.0, d);
+        if (v > lo && v < hi && m < MAX_LEVELS) levels[m++] = v;
+      }
+    if (m <= want) break;
+  }
+  return m;
+}
+
+typedef struct {
+  double *x, *y, *z;
+} map_arrays;
+
+static int arrays(const report_panel *pn, const report_panel_data *d,
+                  map_arrays *a) {
+  size_t nx = d->nx, ny = d->ny, n = nx * ny;
+  a->x = malloc(nx * sizeof *a->x);
+  a->y = malloc(ny * sizeof *a->y);
+  a->z = malloc(n * sizeof *a->z);
+  if (!a->x || !a->y || !a->z || d->ncols < 3) return REPORT_EFAIL;
+  for (size_t i = 0; i < nx; i++) a->x[i] = d->col[0].v[i] / pn->x.factor;
+  for (size_t j = 0; j < ny; j++)
+    a->y[j] = d->col[1].v[j * nx] / pn->y.factor;
+  for (size_t i = 0; i < n; i++) a->z[i] = d->col[2].v[i] / pn->z.factor;
+  return 0;
+}
+
+static int draw_data(const report_draw_ctx *c, const report_panel *pn,
+                     plot_axes *ax, const report_panel_data *d,
+                     const map_arrays *a, char *why, size_t wlen) {
+  char unit[PLOT_LABEL_LEN];
+  int q = pn->quantity;
+  plot_grid g = {d->nx, d->ny, a->x, a->y, a->z};
+  report_unit_markup(pn->z.unit[0] ? pn->z.unit : sweep_quantity_unit(q), unit,
+                     sizeof unit);
+  plot_heatmap_opts o = {pn->z.log,
+                         isfinite(pn->z.lo) ? pn->z.lo / pn->z.factor
+                                            : (double)NAN,
+                         isfinite(pn->z.hi) ? pn->z.hi / pn->z.factor
+                                            : (double)NAN,
+                         pn->z.label[0] ? pn->z.label
+                                        : report_quantity_label(q),
+                         unit, NULL};
+  if (plot_heatmap(ax, &g, &o, why, wlen)) return REPORT_EFAIL;
+  double levels[MAX_LEVELS];
+  size_t m = contour_levels(pn, a->z, d->nx * d->ny, levels);
+  plot_style s = plot_style_palette(c->t, 0, NULL);
+  s.color = c->t->foreground;
+  s.width = 0.6;
+  if (m && plot_contours(ax, &g, levels, m, &s, 1, why, wlen))
+    return REPORT_EFAIL;
+  return 0;
+}
+
+int report_draw_map(const report_draw_ctx *c, const report_panel *pn,
+                    const report_panel_data *d, double x, double y, double w,
+                    double h, char *err, size_t errlen) {
+  plot_axes ax;
+  map_arrays a = {NULL, NULL, NULL};
+  char why[256] = "out of memory";
+  int rc = arrays(pn, d, &a);
+  report_axes_init(&ax, c, pn, x, y, w, h);
+  report_setup_axis(&ax.xa, &pn->x, pn->x.param->symbol, pn->x.unit_si);
+  report_setup_axis(&ax.ya, &pn->y, pn->y.param->symbol, pn->y.unit_si);
+  report_axis_range(&ax.xa, &pn->x, pn->x.from / pn->x.factor,
+                    pn->x.to / pn->x.factor);
+  report_axis_range(&ax.ya, &pn->y, pn->y.from / pn->y.factor,
+                    pn->y.to / pn->y.factor);
+  ax.colorbar = 1;
+  ax.legend_pos = PLOT_LEGEND_NONE;
+  ax.grid = 0;
+  if (!rc && plot_axes_layout(&ax, why, sizeof why)) rc = REPORT_EFAIL;
+  if (!rc) {
+    plot_axes_draw(&ax);
+    rc = draw_data(c, pn, &ax, d, &a, why, sizeof why);
+    plot_axes_finish(&ax);
+  }
+  free(a.x);
+  free(a.y);
+  free(a.z);
+  if (rc)
+    return report_fail(c->r, pn->line, REPORT_EFAIL, err, errlen,
+                       "figure %s: %s", c->f->id, why);
+  return 0;
+}

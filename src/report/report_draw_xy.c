@@ -1,0 +1,124 @@
+/* Curves against a swept parameter or the frequency (sweep and frequency
+ * panels), with reference lines and hatched infeasible regions. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "report_internal.h"
+#include "georeport/sweep.h"
+
+void report_data_range(const report_panel_data *d, int role, double factor,
+                       int log_scale, double *lo, double *hi) {
+  *lo = INFINITY;
+  *hi = -INFINITY;
+  for (int k = 0; k < d->ncols; k++) {
+    const report_column *c = &d->col[k];
+    if (c->role != role || !c->v) continue;
+    for (size_t i = 0; i < c->n; i++) {
+      double v = c->v[i] / factor;
+      if (!isfinite(v) || (log_scale && v <= 0)) continue;
+      if (v < *lo) *lo = v;
+      if (v > *hi) *hi = v;
+    }
+  }
+  if (!isfinite(*lo)) {
+    *lo = log_scale ? 0.1 : 0.0;
+    *hi = log_scale ? 10.0 : 1.0;
+  } else if (log_scale) {
+    *lo /= 1.5;
+    *hi *= 1.5;
+  } else {
+    double m = 0.05 * (*hi - *lo);
+    *lo -= m;
+    *hi += m;
+  }
+}
+
+void report_axis_range(plot_axis *pa, const report_axis *a, double lo,
+                       double hi) {
+  pa->min = isfinite(a->lo) ? a->lo / a->factor : lo;
+  pa->max = isfinite(a->hi) ? a->hi / a->factor : hi;
+}
+
+double *report_scaled(const report_column *c, double factor) {
+  double *v = malloc((c->n ? c->n : 1) * sizeof *v);
+  for (size_t i = 0; v && i < c->n; i++) v[i] = c->v[i] / factor;
+  return v;
+}
+
+void report_draw_marks(plot_axes *ax, const report_panel *pn, int lines) {
+  for (int i = 0; !lines && i < pn->nhatch; i++) {
+    const report_hatch *h = &pn->hatch[i];
+    plot_hatch_region(ax, h->from / pn->x.factor, h->to / pn->x.factor,
+                      (double)NAN, (double)NAN, h->label[0] ? h->label : NULL);
+  }
+  for (int i = 0; lines && i < pn->nvlines; i++) {
+    const report_vline *v = &pn->vlines[i];
+    plot_style s = plot_style_palette(ax->t, 0, NULL);
+    s.color = ax->t->foreground;
+    if (v->color[0]) theme_color_parse(v->color, &s.color);
+    s.dash = v->dash;
+    plot_vline(ax, v->at / pn->x.factor, &s, v->label[0] ? v->label : NULL);
+  }
+}
+
+static void default_label(const report_panel *pn, int q, char *out,
+                          size_t len) {
+  if (pn->type == REPORT_FREQUENCY)
+    snprintf(out, len, "%s", report_fq_label(q));
+  else
+    snprintf(out, len, "%s", report_quantity_label(q));
+}
+
+static int draw_curves(plot_axes *ax, const report_panel *pn,
+                       const report_panel_data *d, const double *x) {
+  for (int k = 0; k < d->ncols; k++) {
+    const report_column *c = &d->col[k];
+    if (c->role != REPORT_COL_Y) continue;
+    const report_curve *cv = &pn->curves[c->curve];
+    char label[REPORT_STR];
+    if (cv->label[0])
+      snprintf(label, sizeof label, "%s", cv->label);
+    else
+      report_formation_markup(report_curve_formation(pn, cv), label,
+                              sizeof label);
+    plot_style s = plot_style_palette(
+        ax->t, cv->color >= 0 ? cv->color : c->curve,
+        pn->ncurves > 1 || cv->label[0] ? label : NULL);
+    if (cv->dash >= 0) s.dash = cv->dash;
+    double *y = report_scaled(c, pn->y.factor);
+    if (!y) return REPORT_EFAIL;
+    plot_line(ax, x, y, c->n, &s);
+    free(y);
+  }
+  return 0;
+}
+
+int report_draw_xy(const report_draw_ctx *c, const report_panel *pn,
+                   const report_panel_data *d, double x, double y, double w,
+                   double h, char *err, size_t errlen) {
+  plot_axes ax;
+  char ylabel[REPORT_STR];
+  const char *xname = pn->x.param ? pn->x.param->symbol : "Frequency";
+  int q = report_curve_quantity(pn, &pn->curves[0]);
+  report_axes_init(&ax, c, pn, x, y, w, h);
+  default_label(pn, q, ylabel, sizeof ylabel);
+  report_setup_axis(&ax.xa, &pn->x, xname, pn->x.unit_si);
+  report_setup_axis(&ax.ya, &pn->y, ylabel,
+                    pn->type == REPORT_FREQUENCY ? "" : sweep_quantity_unit(q));
+  double lo, hi;
+  report_data_range(d, REPORT_COL_Y, pn->y.factor, pn->y.log, &lo, &hi);
+  report_axis_range(&ax.ya, &pn->y, lo, hi);
+  ax.xa.min = pn->x.from / pn->x.factor;
+  ax.xa.max = pn->x.to / pn->x.factor;
+  report_axis_range(&ax.xa, &pn->x, ax.xa.min, ax.xa.max);
+  if (report_axes_layout(&ax, c, pn, err, errlen)) return REPORT_EFAIL;
+  report_draw_marks(&ax, pn, 0);
+  double *xs = report_scaled(&d->col[0], pn->x.factor);
+  int rc = xs ? draw_curves(&ax, pn, d, xs) : REPORT_EFAIL;
+  free(xs);
+  report_draw_marks(&ax, pn, 1);
+  plot_axes_finish(&ax);
+  return rc;
+}

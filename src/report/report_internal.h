@@ -1,0 +1,154 @@
+/* Helpers shared by the sources of src/report; not part of the API. */
+#ifndef GEOREPORT_REPORT_INTERNAL_H
+#define GEOREPORT_REPORT_INTERNAL_H
+#include <stddef.h>
+
+#include "../config/config_internal.h"
+#include "georeport/engine.h"
+#include "georeport/plot.h"
+#include "georeport/report.h"
+
+/* ---- loading (report_load*.c) ---- */
+typedef struct {
+  const cfg_doc *d;
+  char *err;
+  size_t errlen;
+} rl_ctx;
+
+/* Optional members: absent leaves *out untouched. */
+int rl_string(rl_ctx *c, const config_setting_t *g, const char *name,
+              char *out, size_t len);
+int rl_bool(rl_ctx *c, const config_setting_t *g, const char *name,
+            int *out);
+int rl_int(rl_ctx *c, const config_setting_t *g, const char *name, int lo,
+           int hi, int *out);
+/* A number, or a string with a unit of the SI unit si ("200 km"). */
+int rl_value(rl_ctx *c, const config_setting_t *g, const char *name,
+             const char *si, double *out);
+int rl_sets(rl_ctx *c, const config_setting_t *g, const char *name,
+            report_sets *out);
+int rl_formation(rl_ctx *c, const config_setting_t *g, const char *name,
+                 char *out);
+int rl_quantity(rl_ctx *c, const config_setting_t *g, const char *name,
+                int frequency, int *out);
+int rl_dash(rl_ctx *c, const config_setting_t *g, const char *name,
+            int *out);
+int rl_axis(rl_ctx *c, const config_setting_t *g, const char *name,
+            int swept, report_axis *a);
+/* extra: further keys allowed in g (figure-level ones), NULL-terminated. */
+int rl_panel(rl_ctx *c, const config_setting_t *g, int type,
+             const char *const *extra, report_panel *pn);
+
+/* ---- quantities of frequency panels ---- */
+typedef enum {
+  REPORT_FQ_SNR_RATIO = 0,     /* analysis_snr_ratio(f, ref)       */
+  REPORT_FQ_SIGNAL_TRANSFER,   /* |H(f)| of the signal combination */
+  REPORT_FQ_TDI_NOISE_FACTOR,  /* spectra_tdi_noise_factor         */
+  REPORT_FQ_COUNT
+} report_fq;
+const char *report_fq_name(int q);
+int report_fq_find(const char *name);
+
+/* ---- units and labels (report_units.c) ---- */
+/* "m s^-2 Hz^-1/2" -> "m s<sup>-2</sup> Hz<sup>-1/2</sup>" */
+void report_unit_markup(const char *unit, char *out, size_t len);
+/* Three significant digits as markup: "51.2", "5.12×10<sup>4</sup>". */
+void report_format_value(double v, char *out, size_t len);
+/* Plain text of Pango markup, for CSV headers. */
+void report_markup_plain(const char *markup, char *out, size_t len);
+/* Axis / legend text of a quantity ("Minimum detectable mass"). */
+const char *report_quantity_label(int q);
+const char *report_fq_label(int q);
+/* Legend symbol of a formation: "α<sup>T</sup><sub>3</sub>". */
+void report_formation_markup(const char *id, char *out, size_t len);
+
+/* ---- formations ---- */
+const engine_formation *report_formations_get(report_formations *fs,
+                                              const char *id, char *err,
+                                              size_t errlen);
+
+/* ---- data ---- */
+report_column *report_data_add(report_panel_data *d, int role, int curve,
+                               int kind, const char *name, const char *unit,
+                               size_t n);
+void report_panel_data_free(report_panel_data *d);
+int report_compute_spectrum(const report *r, const report_figure *f,
+                            const report_panel *pn,
+                            const georeport_params *base,
+                            report_formations *fs, int npoints,
+                            report_panel_data *d, char *err, size_t errlen);
+int report_compute_table(const report *r, const report_figure *f,
+                         const report_panel *pn, const georeport_params *base,
+                         report_formations *fs, report_panel_data *d,
+                         char *err, size_t errlen);
+/* Points of axis a after thinning by scale (at least 3). */
+int report_axis_points(const report_axis *a, double scale);
+/* "FILE:LINE: " + message into err; returns status. */
+int report_fail(const report *r, int line, int status, char *err,
+                size_t errlen, const char *fmt, ...)
+    __attribute__((format(printf, 6, 7)));
+/* The effective formation / reference / quantity of curve c. */
+const char *report_curve_formation(const report_panel *pn,
+                                   const report_curve *c);
+const char *report_curve_ref(const report_panel *pn, const report_curve *c);
+int report_curve_quantity(const report_panel *pn, const report_curve *c);
+
+/* ---- drawing (report_draw*.c) ---- */
+typedef struct {
+  const report *r;
+  const report_figure *f;
+  const report_figure_data *d;
+  const georeport_params *base;
+  const theme *t;
+  cairo_t *cr;
+} report_draw_ctx;
+/* Panels of the figure in the rectangle. */
+int report_draw_figure(const report_draw_ctx *c, double x, double y,
+                       double w, double h, char *err, size_t errlen);
+int report_draw_xy(const report_draw_ctx *c, const report_panel *pn,
+                   const report_panel_data *d, double x, double y, double w,
+                   double h, char *err, size_t errlen);
+int report_draw_spectrum(const report_draw_ctx *c, const report_panel *pn,
+                         const report_panel_data *d, double x, double y,
+                         double w, double h, char *err, size_t errlen);
+int report_draw_map(const report_draw_ctx *c, const report_panel *pn,
+                    const report_panel_data *d, double x, double y, double w,
+                    double h, char *err, size_t errlen);
+int report_draw_table(const report_draw_ctx *c, const report_panel *pn,
+                      const report_panel_data *d, double x, double y,
+                      double w, double h, char *err, size_t errlen);
+/* Range of the columns of a role in display units (finite, > 0 on log
+ * axes), with a margin. */
+void report_data_range(const report_panel_data *d, int role, double factor,
+                       int log_scale, double *lo, double *hi);
+/* The axis's own min/max where given, else lo/hi [display units]. */
+void report_axis_range(plot_axis *pa, const report_axis *a, double lo,
+                       double hi);
+/* c->v / factor, malloc'ed. */
+double *report_scaled(const report_column *c, double factor);
+/* Hatched regions (lines = 0, under the data) or reference lines. */
+void report_draw_marks(plot_axes *ax, const report_panel *pn, int lines);
+/* plot_axes_init with the panel's title, tag and legend position. */
+void report_axes_init(plot_axes *ax, const report_draw_ctx *c,
+                      const report_panel *pn, double x, double y, double w,
+                      double h);
+/* plot_axes_layout (errors name the figure) and plot_axes_draw. */
+int report_axes_layout(plot_axes *ax, const report_draw_ctx *c,
+                       const report_panel *pn, char *err, size_t errlen);
+/* Axis setup from a report axis (display unit applied). */
+void report_setup_axis(plot_axis *pa, const report_axis *a,
+                       const char *default_label, const char *si_unit);
+/* Natural size of a figure drawn alone [pt]. */
+void report_figure_size(const report_figure *f, double *w, double *h);
+
+/* ---- pages (report_pages.c) ---- */
+int report_page_title(cairo_t *cr, const theme *t, const report *r,
+                      const mission *m, double w, double h);
+int report_page_summary(const report_draw_ctx *c, const report_figure *table,
+                        const report_figure_data *td, const double *seconds,
+                        const int *which, int n, double w, double h,
+                        char *err, size_t errlen);
+int report_page_figure(const report_draw_ctx *c, int number, double w,
+                       double h, char *err, size_t errlen);
+
+#endif

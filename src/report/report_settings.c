@@ -1,0 +1,163 @@
+/* Typed, optional settings of a report file, each checked where it is
+ * read so that the message names the file, the line and the setting. */
+#include <math.h>
+#include <string.h>
+
+#include "report_internal.h"
+#include "georeport/sweep.h"
+
+static const config_setting_t *member(const config_setting_t *g,
+                                      const char *name) {
+  return g ? config_setting_get_member(g, name) : NULL;
+}
+
+int rl_string(rl_ctx *c, const config_setting_t *g, const char *name,
+              char *out, size_t len) {
+  const config_setting_t *s = member(g, name);
+  if (!s) return 0;
+  return cfg_get_string(c->d, s, name, out, len, c->err, c->errlen);
+}
+
+int rl_bool(rl_ctx *c, const config_setting_t *g, const char *name,
+            int *out) {
+  const config_setting_t *s = member(g, name);
+  if (!s) return 0;
+  if (config_setting_type(s) != CONFIG_TYPE_BOOL)
+    return cfg_fail(c->d, s, name, c->err, c->errlen,
+                    "wrong type: expected true or false, got %s",
+                    cfg_type_name(config_setting_type(s)));
+  *out = config_setting_get_bool(s);
+  return 0;
+}
+
+int rl_int(rl_ctx *c, const config_setting_t *g, const char *name, int lo,
+           int hi, int *out) {
+  const config_setting_t *s = member(g, name);
+  if (!s) return 0;
+  double v;
+  if (cfg_get_number(c->d, s, name, &v, c->err, c->errlen)) return 2;
+  if (v != floor(v) || v < lo || v > hi)
+    return cfg_fail(c->d, s, name, c->err, c->errlen,
+                    "expected an integer from %d to %d", lo, hi);
+  *out = (int)v;
+  return 0;
+}
+
+int rl_value(rl_ctx *c, const config_setting_t *g, const char *name,
+             const char *si, double *out) {
+  const config_setting_t *s = member(g, name);
+  if (!s) return 0;
+  if (config_setting_type(s) != CONFIG_TYPE_STRING)
+    return cfg_get_number(c->d, s, name, out, c->err, c->errlen);
+  char why[200];
+  if (report_parse_value(si, config_setting_get_string(s), out, why,
+                         sizeof why))
+    return cfg_fail(c->d, s, name, c->err, c->errlen, "%s", why);
+  return 0;
+}
+
+/* Each override is checked against the defaults now, so that a bad name
+ * or value is reported with its line before anything is computed. */
+int rl_sets(rl_ctx *c, const config_setting_t *g, const char *name,
+            report_sets *out) {
+  const config_setting_t *s = member(g, name);
+  if (!s) return 0;
+  int type = config_setting_type(s);
+  if (type != CONFIG_TYPE_ARRAY && type != CONFIG_TYPE_LIST)
+    return cfg_fail(c->d, s, name, c->err, c->errlen,
+                    "expected a list of \"name=value\" strings, got %s",
+                    cfg_type_name(type));
+  int n = config_setting_length(s);
+  if (n > REPORT_MAX_SETS)
+    return cfg_fail(c->d, s, name, c->err, c->errlen,
+                    "at most %d overrides", REPORT_MAX_SETS);
+  for (int i = 0; i < n; i++) {
+    const config_setting_t *e = config_setting_get_elem(s, (unsigned)i);
+    if (cfg_get_string(c->d, e, name, out->s[i], REPORT_SET_LEN, c->err,
+                       c->errlen))
+      return 2;
+    georeport_params p;
+    char why[256];
+    registry_defaults(&p);
+    if (registry_apply_override(&p, out->s[i], why, sizeof why))
+      return cfg_fail(c->d, e, name, c->err, c->errlen, "%s", why);
+    out->line[i] = config_setting_source_line(e);
+  }
+  out->n = n;
+  return 0;
+}
+
+int rl_formation(rl_ctx *c, const config_setting_t *g, const char *name,
+                 char *out) {
+  const config_setting_t *s = member(g, name);
+  if (!s) return 0;
+  char id[FORMATION_ID_LEN];
+  if (cfg_get_string(c->d, s, name, id, sizeof id, c->err, c->errlen))
+    return 2;
+  if (!formation_builtin_find(id)) {
+    char known[512] = "";
+    for (int i = 0; i < formation_builtin_count(); i++) {
+      size_t n = strlen(known);
+      snprintf(known + n, sizeof known - n, "%s%s", i ? ", " : "",
+               formation_builtin(i)->id);
+    }
+    return cfg_fail(c->d, s, name, c->err, c->errlen,
+                    "unknown formation '%s' (known: %s)", id, known);
+  }
+  strcpy(out, id);
+  return 0;
+}
+
+static int unknown_name(rl_ctx *c, const config_setting_t *s,
+                        const char *name, const char *word,
+                        const char *(*list)(int), int count) {
+  cfg_suggestion sg;
+  char known[640] = "";
+  cfg_suggest_init(&sg);
+  for (int i = 0; i < count; i++) {
+    size_t n = strlen(known);
+    cfg_suggest_try(&sg, word, list(i));
+    snprintf(known + n, sizeof known - n, "%s%s", i ? ", " : "", list(i));
+  }
+  const char *best = cfg_suggest_result(&sg, word);
+  if (best)
+    return cfg_fail(c->d, s, name, c->err, c->errlen,
+                    "unknown '%s'; did you mean '%s'?", word, best);
+  return cfg_fail(c->d, s, name, c->err, c->errlen, "unknown '%s' (known: %s)",
+                  word, known);
+}
+
+int rl_quantity(rl_ctx *c, const config_setting_t *g, const char *name,
+                int frequency, int *out) {
+  const config_setting_t *s = member(g, name);
+  if (!s) return 0;
+  char q[64];
+  if (cfg_get_string(c->d, s, name, q, sizeof q, c->err, c->errlen)) return 2;
+  int v = frequency ? report_fq_find(q) : sweep_quantity_find(q);
+  if (v < 0)
+    return frequency ? unknown_name(c, s, name, q, report_fq_name,
+                                    REPORT_FQ_COUNT)
+                     : unknown_name(c, s, name, q, sweep_quantity_name,
+                                    QUANTITY_COUNT);
+  *out = v;
+  return 0;
+}
+
+static const char *const dash_names[] = {"solid", "dashed", "dotted",
+                                         "dashdot"};
+static const char *dash_name(int i) { return dash_names[i]; }
+
+int rl_dash(rl_ctx *c, const config_setting_t *g, const char *name,
+            int *out) {
+  const config_setting_t *s = member(g, name);
+  if (!s) return 0;
+  char word[32];
+  if (cfg_get_string(c->d, s, name, word, sizeof word, c->err, c->errlen))
+    return 2;
+  for (int i = 0; i < 4; i++)
+    if (strcmp(word, dash_names[i]) == 0) {
+      *out = i;
+      return 0;
+    }
+  return unknown_name(c, s, name, word, dash_name, 4);
+}

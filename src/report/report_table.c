@@ -1,0 +1,87 @@
+/* Table panels: headline numbers, each row a quantity of a formation
+ * under its overrides, each column a convention (a further override). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "report_internal.h"
+#include "georeport/sweep.h"
+
+static char *dup_text(const char *s) {
+  size_t n = strlen(s) + 1;
+  char *t = malloc(n);
+  if (t) memcpy(t, s, n);
+  return t;
+}
+
+static int text_columns(report_panel_data *d, const report_panel *pn) {
+  size_t n = (size_t)pn->nrows;
+  report_column *label = report_data_add(d, REPORT_COL_TEXT, -1, 0, "case",
+                                         "", n);
+  report_column *paper = report_data_add(d, REPORT_COL_TEXT, -1, 0, "paper",
+                                         "", n);
+  report_column *unit = report_data_add(d, REPORT_COL_TEXT, -1, 0, "unit",
+                                        "", n);
+  if (!label || !paper || !unit) return REPORT_EFAIL;
+  for (size_t i = 0; i < n; i++) {
+    char plain[REPORT_STR];
+    report_markup_plain(pn->rows[i].label, plain, sizeof plain);
+    label->text[i] = dup_text(plain);
+    paper->text[i] = dup_text(pn->rows[i].paper);
+    unit->text[i] = dup_text(sweep_quantity_unit(pn->rows[i].quantity));
+    if (!label->text[i] || !paper->text[i] || !unit->text[i])
+      return REPORT_EFAIL;
+  }
+  return 0;
+}
+
+static int one_value(const report *r, const report_figure *f,
+                     const report_panel *pn, const report_curve *conv,
+                     const report_row *row, const georeport_params *base,
+                     report_formations *fs, double *out, char *err,
+                     size_t errlen) {
+  georeport_params p;
+  char why[300];
+  int rc = report_curve_params(r, f, pn, NULL, base, &p, err, errlen);
+  if (!rc) rc = report_apply_sets(r, &row->set, &p, err, errlen);
+  if (!rc && conv) rc = report_apply_sets(r, &conv->set, &p, err, errlen);
+  if (rc) return rc;
+  sweep_spec s;
+  memset(&s, 0, sizeof s);
+  s.quantity = row->quantity;
+  s.freq = row->freq;
+  s.f = report_formations_get(fs, row->formation, why, sizeof why);
+  if (s.f && row->ref[0])
+    s.ref = report_formations_get(fs, row->ref, why, sizeof why);
+  if (!s.f || (row->ref[0] && !s.ref))
+    return report_fail(r, row->line, REPORT_EFAIL, err, errlen, "%s", why);
+  if (sweep_point(&s, &p, out)) *out = (double)NAN;
+  return 0;
+}
+
+int report_compute_table(const report *r, const report_figure *f,
+                         const report_panel *pn, const georeport_params *base,
+                         report_formations *fs, report_panel_data *d,
+                         char *err, size_t errlen) {
+  int ncols = pn->ncurves ? pn->ncurves : 1;
+  if (text_columns(d, pn))
+    return report_fail(r, pn->line, REPORT_EFAIL, err, errlen,
+                       "out of memory");
+  for (int k = 0; k < ncols; k++) {
+    const report_curve *conv = pn->ncurves ? &pn->curves[k] : NULL;
+    report_column *c = report_data_add(
+        d, REPORT_COL_Y, k, 0,
+        conv && conv->label[0] ? conv->label : "georeport", "",
+        (size_t)pn->nrows);
+    if (!c)
+      return report_fail(r, pn->line, REPORT_EFAIL, err, errlen,
+                         "out of memory");
+    for (int i = 0; i < pn->nrows; i++) {
+      int rc = one_value(r, f, pn, conv, &pn->rows[i], base, fs, &c->v[i],
+                         err, errlen);
+      if (rc) return rc;
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,48 @@
+/* The application: a UI state, a results cache over the compiled
+ * formations, the theme, the batch job; app.c sets it up and restores
+ * the terminal, loop.c runs the events. */
+#ifndef GEOREPORT_TUI_APP_H
+#define GEOREPORT_TUI_APP_H
+#include "batch.h"
+#include "cache.h"
+#include "draw.h"
+#include "georeport/tui.h"
+#include "state.h"
+#include "themes.h"
+
+#define TUI_MAX_PRESETS 32
+
+typedef struct {
+  tui_state *st;
+  tui_cache cache;
+  engine_formation *owned;      /* built-ins compiled here, or NULL */
+  const engine_formation *forms;
+  int nforms;
+  mission m;                    /* formations list kept for saving  */
+  tui_theme_list themes;
+  int utf8, mono;
+  tui_batch batch;
+  char activity[300];
+  const char *preset_names[TUI_MAX_PRESETS];
+  const char *preset_help[TUI_MAX_PRESETS];
+  int npresets;
+  /* what the cache's spectrum was computed for */
+  unsigned long spec_gen;
+  int spec_row, spec_npts;
+} tui_app;
+
+/* Everything but the terminal; threaded = 0 for tests and no worker. */
+int tui_app_init(tui_app *a, const tui_config *cfg, int threaded, char *err,
+                 size_t errlen);
+void tui_app_free(tui_app *a);
+/* After a key: recompute what changed, for the current layout. */
+void tui_app_refresh(tui_app *a, const tui_layout *lay);
+/* Carries out st->request; returns 1 to quit. */
+int tui_app_request(tui_app *a);
+/* One key or mouse event through the state machine. */
+void tui_app_key(tui_app *a, int key, const tui_layout *lay);
+void tui_app_view(const tui_app *a, tui_view *v, int rows, int cols);
+/* Applies the current theme's colours (after initscr). */
+void tui_app_colors(tui_app *a, const char *theme_name);
+
+#endif

@@ -1,0 +1,49 @@
+/* Drawing: reads a UI state and a results cache, writes stdscr.  Nothing
+ * here changes either (the scroll position is fitted by the loop before
+ * a frame, tui_state_fit). */
+#ifndef GEOREPORT_TUI_DRAW_H
+#define GEOREPORT_TUI_DRAW_H
+#include "cache.h"
+#include "layout.h"
+#include "state.h"
+
+#define TUI_HIGHLIGHT_S 1.5 /* how long a changed number stays lit */
+
+typedef struct {
+  const tui_state *st;
+  const tui_cache *c;
+  tui_layout lay;
+  int utf8;              /* braille plots                       */
+  double now;            /* for the change highlights           */
+  const char *theme;     /* name shown in the title             */
+  const char *activity;  /* the batch job's line, or NULL       */
+  const char *const *presets; /* names and help of the presets */
+  const char *const *preset_help;
+  int npresets;
+} tui_view;
+
+void tui_draw(const tui_view *v);
+
+/* Panel painters (draw_*.c). */
+void tui_draw_params(const tui_view *v);
+void tui_draw_results(const tui_view *v);
+void tui_draw_headline(const tui_view *v);
+void tui_draw_spectrum(const tui_view *v);
+void tui_draw_budget(const tui_view *v);
+void tui_draw_dialog(const tui_view *v);
+
+/* Shared helpers (draw.c). */
+void tui_put(int y, int x, int w, int attr, const char *text);
+void tui_putf(int y, int x, int w, int attr, const char *fmt, ...)
+    __attribute__((format(printf, 5, 6)));
+void tui_fill(const tui_rect *r);
+/* "%.2e" or "-"; with a baseline "x0.123" (ratio). */
+void tui_format_value(double v, double base, int ratio, char *buf, size_t len);
+int tui_lit(const tui_view *v, int slot);
+/* Visible formation rows in display order. */
+int tui_visible_rows(const tui_state *st, int *rows);
+/* First visible row of a results table that shows `shown` rows: the
+ * table scrolls to keep the selected formation in view. */
+int tui_table_first(const tui_state *st, int shown);
+
+#endif

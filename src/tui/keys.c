@@ -1,0 +1,91 @@
+/* The key table (see keys.h).  Adding a key here adds it to the handler,
+ * the help screen and the man page at once. */
+#include "config.h"
+
+#include "keys.h"
+
+#include <curses.h>
+#include <string.h>
+
+#define CTRL(c) ((c) & 0x1f)
+
+static const tui_key table[] = {
+    {TUI_ACT_UP, {KEY_UP, 'k'}, "Up, k",
+     "select the previous parameter (or formation in the results panel)"},
+    {TUI_ACT_DOWN, {KEY_DOWN, 'j'}, "Down, j",
+     "select the next parameter (or formation in the results panel)"},
+    {TUI_ACT_PAGE_UP, {KEY_PPAGE}, "PgUp", "move the selection a page up"},
+    {TUI_ACT_PAGE_DOWN, {KEY_NPAGE}, "PgDn", "move the selection a page down"},
+    {TUI_ACT_STEP_UP, {KEY_RIGHT, '+', '='}, "Right, +",
+     "step the parameter up (log: a quarter decade; linear: its step; "
+     "choices: the next one)"},
+    {TUI_ACT_STEP_DOWN, {KEY_LEFT, '-'}, "Left, -", "step the parameter down"},
+    {TUI_ACT_DECADE_UP, {KEY_SRIGHT, '>'}, "Shift-Right, >",
+     "step up by a decade (linear: ten steps)"},
+    {TUI_ACT_DECADE_DOWN, {KEY_SLEFT, '<'}, "Shift-Left, <",
+     "step down by a decade (linear: ten steps)"},
+    {TUI_ACT_EDIT, {'\n', '\r', KEY_ENTER}, "Enter",
+     "type a value, with a unit if wanted (200 km, 25mW, 7 dB, 1e-12); "
+     "Esc cancels"},
+    {TUI_ACT_FIND, {'/'}, "/", "jump to a parameter by name"},
+    {TUI_ACT_RESET_PARAM, {'r'}, "r",
+     "reset the parameter to its value in the mission as opened"},
+    {TUI_ACT_RESET_ALL, {'R'}, "R", "reset the whole mission as opened"},
+    {TUI_ACT_UNDO, {'u'}, "u", "undo the last change"},
+    {TUI_ACT_REDO, {CTRL('r')}, "Ctrl-R", "redo"},
+    {TUI_ACT_PANEL, {'\t', KEY_BTAB}, "Tab",
+     "move between the parameters and the results panel"},
+    {TUI_ACT_FORMATION, {'f'}, "f",
+     "show the next formation in the spectrum and the noise budget"},
+    {TUI_ACT_HIDE_ROW, {'x'}, "x", "hide the selected formation's row"},
+    {TUI_ACT_SHOW_ROWS, {'X'}, "X", "show every formation's row again"},
+    {TUI_ACT_BASELINE, {'b'}, "b",
+     "pin the results as a baseline and show ratios to it; again: unpin"},
+    {TUI_ACT_OPTIMUM, {'o'}, "o",
+     "set the separation L to the selected formation's optimum"},
+    {TUI_ACT_HELP, {KEY_F(1), '?'}, "F1, ?", "this help"},
+    {TUI_ACT_SAVE, {KEY_F(2)}, "F2",
+     "save the mission (asks for a file name; atomic write)"},
+    {TUI_ACT_LOAD, {KEY_F(3)}, "F3",
+     "load a mission file (on an error the current mission is kept)"},
+    {TUI_ACT_PRESETS, {KEY_F(4)}, "F4", "pick a preset mission"},
+    {TUI_ACT_BATCH, {KEY_F(5)}, "F5",
+     "render the batch report of the mission in the background"},
+    {TUI_ACT_THEME, {KEY_F(7)}, "F7", "next colour theme"},
+    {TUI_ACT_QUIT, {KEY_F(10), 'q'}, "F10, q",
+     "quit (asks when there are unsaved changes)"},
+    {TUI_ACT_MOUSE, {KEY_MOUSE}, "mouse",
+     "click selects a parameter or formation; the wheel steps the "
+     "parameter"},
+};
+
+int tui_keys_count(void) { return (int)(sizeof table / sizeof table[0]); }
+
+const tui_key *tui_keys_at(int i) {
+  return i >= 0 && i < tui_keys_count() ? &table[i] : NULL;
+}
+
+int tui_keys_action(int key) {
+  for (int i = 0; i < tui_keys_count(); i++)
+    for (int k = 0; k < TUI_KEYS_PER_ACTION && table[i].keys[k]; k++)
+      if (table[i].keys[k] == key) return table[i].action;
+  return TUI_ACT_NONE;
+}
+
+/* roff: a hyphen must be \- to stay a hyphen in every output device. */
+static void roff_text(FILE *out, const char *s) {
+  for (; *s; s++) {
+    if (*s == '-' || *s == '\\') fputc('\\', out);
+    fputc(*s, out);
+  }
+}
+
+void tui_keys_man(FILE *out) {
+  for (int i = 0; i < tui_keys_count(); i++) {
+    fputs(".TP\n.B ", out);
+    roff_text(out, table[i].names);
+    fputc('\n', out);
+    roff_text(out, table[i].help);
+    fputc('\n', out);
+  }
+}

@@ -1,0 +1,24 @@
+/* Where each panel goes for a terminal size: a pure function, shared by
+ * the drawing code and the mouse handling. */
+#ifndef GEOREPORT_TUI_LAYOUT_H
+#define GEOREPORT_TUI_LAYOUT_H
+
+#define TUI_MIN_COLS 80
+#define TUI_MIN_ROWS 24
+#define TUI_TABLE_W 68   /* the results table's width */
+
+typedef struct {
+  int y, x, h, w;
+} tui_rect;
+
+typedef struct {
+  int rows, cols;
+  int too_small;
+  tui_rect title, headline, table, params, help, spectrum, budget, status, keys;
+  int headline_beside; /* headline figures right of the table (wide)  */
+} tui_layout;
+
+void tui_layout_compute(tui_layout *l, int rows, int cols, int table_rows);
+int tui_rect_has(const tui_rect *r, int y, int x);
+
+#endif

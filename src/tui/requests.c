@@ -1,0 +1,84 @@
+/* The requests a key leaves for the application (state.h): save, load,
+ * presets, the batch report, themes, quit.  Failures go to the status
+ * line; the mission being edited is kept. */
+#include "config.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#include "app.h"
+
+static void save(tui_app *a) {
+  tui_state *st = a->st;
+  char err[512];
+  mission m = a->m;
+  m.p = st->p;
+  if (mission_save(st->req_path, &m, err, sizeof err) != 0)
+    tui_state_message(st, 1, "save failed: %s", err);
+  else
+    tui_state_saved(st, st->req_path);
+}
+
+static void load(tui_app *a) {
+  tui_state *st = a->st;
+  char err[512];
+  static mission m; /* kept off the stack */
+  mission_defaults(&m);
+  if (mission_load(st->req_path, &m, err, sizeof err) != 0) {
+    tui_state_message(st, 1, "%s (mission kept)", err);
+    return;
+  }
+  tui_state_loaded(st, &m.p, st->req_path, st->req_path);
+}
+
+static void preset(tui_app *a) {
+  tui_state *st = a->st;
+  char err[512];
+  static mission m;
+  if (st->req_index < 0 || st->req_index >= a->npresets) return;
+  const char *name = a->preset_names[st->req_index];
+  mission_defaults(&m);
+  if (mission_load_preset(name, &m, err, sizeof err) != 0) {
+    tui_state_message(st, 1, "%s (mission kept)", err);
+    return;
+  }
+  char what[128];
+  snprintf(what, sizeof what, "preset %s", name);
+  tui_state_loaded(st, &m.p, "", what);
+}
+
+static void batch(tui_app *a) {
+  char err[512];
+  mission m = a->m;
+  m.p = a->st->p;
+  if (tui_batch_start(&a->batch, &m, err, sizeof err) != 0)
+    tui_state_message(a->st, 1, "%s", err);
+  else
+    tui_state_message(a->st, 0, "batch report of the mission started: %s/", a->batch.dir);
+}
+
+static void theme_next(tui_app *a) {
+  if (a->themes.n < 2) {
+    tui_state_message(a->st, 1, "no other theme installed");
+    return;
+  }
+  a->themes.current = (a->themes.current + 1) % a->themes.n;
+  const char *name = a->themes.names[a->themes.current];
+  tui_state_message(a->st, 0, "theme %s", name);
+  tui_app_colors(a, name);
+}
+
+int tui_app_request(tui_app *a) {
+  tui_request r = a->st->request;
+  a->st->request = TUI_REQ_NONE;
+  switch (r) {
+  case TUI_REQ_SAVE: save(a); break;
+  case TUI_REQ_LOAD: load(a); break;
+  case TUI_REQ_PRESET: preset(a); break;
+  case TUI_REQ_BATCH: batch(a); break;
+  case TUI_REQ_THEME: theme_next(a); break;
+  case TUI_REQ_QUIT: return 1;
+  case TUI_REQ_NONE: break;
+  }
+  return 0;
+}

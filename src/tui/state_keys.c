@@ -1,0 +1,218 @@
+/* Key events to state transitions: one function per mode, the main view
+ * dispatched through the key table (keys.h). */
+#include "config.h"
+
+#include <curses.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "georeport/registry.h"
+#include "keys.h"
+#include "state.h"
+
+#define KEY_ESC 27
+#define PAGE 10
+
+static int is_enter(int key) {
+  return key == '\n' || key == '\r' || key == KEY_ENTER;
+}
+
+static void open_line(tui_state *st, tui_mode mode, const char *text) {
+  st->mode = mode;
+  snprintf(st->buf, sizeof st->buf, "%s", text);
+  st->len = strlen(st->buf);
+  st->edit_err[0] = '\0';
+}
+
+/* The line editor shared by EDIT, FIND, SAVE and LOAD: returns 1 when
+ * Enter commits the line, -1 when Esc cancels it, 0 otherwise. */
+static int line_key(tui_state *st, int key) {
+  if (is_enter(key)) return 1;
+  if (key == KEY_ESC) return -1;
+  if (key == KEY_BACKSPACE || key == 127 || key == 8) {
+    if (st->len) st->buf[--st->len] = '\0';
+  } else if (key == 21) { /* Ctrl-U */
+    st->len = 0;
+    st->buf[0] = '\0';
+  } else if (key >= 32 && key < 127 && st->len + 1 < sizeof st->buf) {
+    st->buf[st->len++] = (char)key;
+    st->buf[st->len] = '\0';
+  }
+  st->edit_err[0] = '\0';
+  return 0;
+}
+
+static void edit_key(tui_state *st, int key) {
+  int r = line_key(st, key);
+  if (r < 0) {
+    st->mode = TUI_MODE_NORMAL;
+    tui_state_message(st, 0, "edit cancelled");
+    return;
+  }
+  if (r == 0) return;
+  if (tui_state_set_text(st, st->buf) < 0) return; /* stays open, st->edit_err */
+  st->mode = TUI_MODE_NORMAL;
+}
+
+static void find_key(tui_state *st, int key) {
+  int r = line_key(st, key);
+  if (r != 0) st->mode = TUI_MODE_NORMAL;
+  if (r > 0) tui_state_find(st, st->buf);
+}
+
+static void file_key(tui_state *st, int key) {
+  int r = line_key(st, key);
+  if (r < 0) {
+    tui_state_message(st, 0, "%s cancelled",
+                      st->mode == TUI_MODE_SAVE ? "save" : "load");
+    st->mode = TUI_MODE_NORMAL;
+  } else if (r > 0 && st->len == 0) {
+    st->edit_err[0] = '\0';
+    snprintf(st->edit_err, sizeof st->edit_err, "a file name, please");
+  } else if (r > 0) {
+    snprintf(st->req_path, sizeof st->req_path, "%s", st->buf);
+    st->request = st->mode == TUI_MODE_SAVE ? TUI_REQ_SAVE : TUI_REQ_LOAD;
+    st->mode = TUI_MODE_NORMAL;
+  }
+}
+
+static void presets_key(tui_state *st, int key, const tui_inputs *in) {
+  int n = in ? in->npresets : 0;
+  if (key == KEY_UP || key == 'k') st->pick = st->pick > 0 ? st->pick - 1 : 0;
+  else if (key == KEY_DOWN || key == 'j')
+    st->pick = st->pick + 1 < n ? st->pick + 1 : st->pick;
+  else if (key == KEY_ESC || key == 'q' || key == KEY_F(4))
+    st->mode = TUI_MODE_NORMAL;
+  else if (is_enter(key) && st->pick < n) {
+    st->request = TUI_REQ_PRESET;
+    st->req_index = st->pick;
+    st->mode = TUI_MODE_NORMAL;
+  }
+}
+
+static void help_key(tui_state *st, int key) {
+  if (key == KEY_DOWN || key == 'j') st->pick++;
+  else if (key == KEY_UP || key == 'k') st->pick = st->pick ? st->pick - 1 : 0;
+  else if (key == KEY_NPAGE) st->pick += PAGE;
+  else if (key == KEY_PPAGE) st->pick = st->pick > PAGE ? st->pick - PAGE : 0;
+  else if (key != KEY_RESIZE && key != KEY_MOUSE) st->mode = TUI_MODE_NORMAL;
+  if (st->pick >= tui_keys_count()) st->pick = tui_keys_count() - 1;
+}
+
+static void confirm_key(tui_state *st, int key) {
+  if (key == KEY_RESIZE || key == KEY_MOUSE) return;
+  st->mode = TUI_MODE_NORMAL;
+  if (key == 'y' || key == 'Y')
+    st->request = TUI_REQ_QUIT;
+  else
+    tui_state_message(st, 0, "quit cancelled");
+}
+
+static void move_selection(tui_state *st, int delta) {
+  if (st->panel == TUI_PANEL_RESULTS) {
+    int dir = delta > 0 ? 1 : -1;
+    for (int i = 0; i < (delta > 0 ? delta : -delta); i++)
+      tui_state_move_formation(st, dir);
+    return;
+  }
+  int s = st->sel + delta;
+  if (s < 0) s = 0;
+  if (s >= st->nparams) s = st->nparams - 1;
+  st->sel = s;
+  tui_state_message(st, 0, "%s", registry_at((size_t)tui_state_param(st))->help);
+}
+
+static void hide_row(tui_state *st) {
+  int visible = 0;
+  for (int i = 0; i < st->nforms; i++) visible += !st->hidden[i];
+  if (visible <= 1) {
+    tui_state_message(st, 1, "the last row stays");
+    return;
+  }
+  st->hidden[st->frow] = 1;
+  tui_state_move_formation(st, 1);
+  tui_state_message(st, 0, "row hidden; X shows every row");
+}
+
+static void optimum(tui_state *st, const tui_inputs *in) {
+  const registry_param *L = registry_find("L");
+  const results_set *r = in ? in->results : NULL;
+  if (!L || !r || st->frow >= r->n) {
+    tui_state_message(st, 1, "no results yet");
+    return;
+  }
+  const results_formation *f = &r->f[st->frow];
+  if (!in->optimum_fresh) {
+    tui_state_message(st, 1, "the optimum of %s is still being computed", f->id);
+    return;
+  }
+  if (!isfinite(f->optimum.L)) {
+    tui_state_message(st, 1, "%s has no optimal separation", f->id);
+    return;
+  }
+  tui_state_set_value(st, tui_registry_index(L), f->optimum.L);
+}
+
+static void quit(tui_state *st) {
+  if (st->dirty) {
+    st->mode = TUI_MODE_CONFIRM_QUIT;
+    return;
+  }
+  st->request = TUI_REQ_QUIT;
+}
+
+/* The main view: the key table decides what a key means. */
+static void normal_key(tui_state *st, int key, const tui_inputs *in) {
+  switch (tui_keys_action(key)) {
+  case TUI_ACT_UP: move_selection(st, -1); return;
+  case TUI_ACT_DOWN: move_selection(st, 1); return;
+  case TUI_ACT_PAGE_UP: move_selection(st, -PAGE); return;
+  case TUI_ACT_PAGE_DOWN: move_selection(st, PAGE); return;
+  case TUI_ACT_STEP_UP: tui_state_step(st, 1, 0); return;
+  case TUI_ACT_STEP_DOWN: tui_state_step(st, -1, 0); return;
+  case TUI_ACT_DECADE_UP: tui_state_step(st, 1, 1); return;
+  case TUI_ACT_DECADE_DOWN: tui_state_step(st, -1, 1); return;
+  case TUI_ACT_EDIT: open_line(st, TUI_MODE_EDIT, ""); return;
+  case TUI_ACT_FIND: open_line(st, TUI_MODE_FIND, ""); return;
+  case TUI_ACT_RESET_PARAM: tui_state_reset_param(st); return;
+  case TUI_ACT_RESET_ALL: tui_state_reset_all(st); return;
+  case TUI_ACT_UNDO: tui_state_undo(st); return;
+  case TUI_ACT_REDO: tui_state_redo(st); return;
+  case TUI_ACT_PANEL:
+    st->panel = (tui_panel)((st->panel + 1) % TUI_PANEL_COUNT);
+    return;
+  case TUI_ACT_FORMATION: tui_state_move_formation(st, 1); return;
+  case TUI_ACT_HIDE_ROW: hide_row(st); return;
+  case TUI_ACT_SHOW_ROWS: memset(st->hidden, 0, sizeof st->hidden); return;
+  case TUI_ACT_BASELINE:
+    tui_state_toggle_baseline(st, in ? in->results : NULL);
+    return;
+  case TUI_ACT_OPTIMUM: optimum(st, in); return;
+  case TUI_ACT_HELP: st->mode = TUI_MODE_HELP; st->pick = 0; return;
+  case TUI_ACT_SAVE:
+    open_line(st, TUI_MODE_SAVE, st->path[0] ? st->path : "mission.cfg");
+    return;
+  case TUI_ACT_LOAD: open_line(st, TUI_MODE_LOAD, ""); return;
+  case TUI_ACT_PRESETS: st->mode = TUI_MODE_PRESETS; st->pick = 0; return;
+  case TUI_ACT_BATCH: st->request = TUI_REQ_BATCH; return;
+  case TUI_ACT_THEME: st->request = TUI_REQ_THEME; return;
+  case TUI_ACT_QUIT: quit(st); return;
+  default: return; /* mouse and resize: the application loop's */
+  }
+}
+
+int tui_state_key(tui_state *st, int key, const tui_inputs *in) {
+  unsigned long gen = st->param_gen;
+  switch (st->mode) {
+  case TUI_MODE_NORMAL: normal_key(st, key, in); break;
+  case TUI_MODE_EDIT: edit_key(st, key); break;
+  case TUI_MODE_FIND: find_key(st, key); break;
+  case TUI_MODE_SAVE:
+  case TUI_MODE_LOAD: file_key(st, key); break;
+  case TUI_MODE_PRESETS: presets_key(st, key, in); break;
+  case TUI_MODE_HELP: help_key(st, key); break;
+  case TUI_MODE_CONFIRM_QUIT: confirm_key(st, key); break;
+  }
+  return gen != st->param_gen;
+}

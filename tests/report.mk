@@ -1,0 +1,19 @@
+# Tests of src/report (see tests/local.mk for TEST_CFLAGS/TEST_LDADD):
+# report files and their CSV data against the model (test_report), and
+# georeport --batch from the outside (test_batch.sh, test_batch_pages.sh).
+check_PROGRAMS += tests/test_report
+TESTS += tests/test_report tests/test_batch.sh tests/test_batch_pages.sh
+
+tests_test_report_SOURCES = tests/test_report.c
+tests_test_report_CFLAGS = $(TEST_CFLAGS) $(CAIRO_CFLAGS)
+tests_test_report_LDADD = libgrreport.a libgrplot.a $(TEST_LDADD) $(CAIRO_LIBS)
+
+EXTRA_DIST += tests/test_batch.sh tests/test_batch_pages.sh \
+	tests/data/reports/small.cfg \
+	tests/data/reports/bad_setting.cfg \
+	tests/data/reports/bad_quantity.cfg \
+	tests/data/reports/bad_param.cfg \
+	tests/data/reports/bad_set.cfg \
+	tests/data/reports/bad_type.cfg \
+	tests/data/reports/bad_syntax.cfg \
+	tests/data/reports/bad_formation.cfg

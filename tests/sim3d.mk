@@ -1,0 +1,31 @@
+# The 3D simulation (issue 5): field, orbits, estimation, coefficient
+# files, and the command line.
+check_PROGRAMS += tests/test_sim3d_field tests/test_sim3d_orbit \
+	tests/test_sim3d_estimate tests/test_sim3d_gravity_file
+TESTS += tests/test_sim3d_field tests/test_sim3d_orbit \
+	tests/test_sim3d_estimate tests/test_sim3d_gravity_file
+
+tests_test_sim3d_field_SOURCES = tests/test_sim3d_field.c
+tests_test_sim3d_field_CFLAGS = $(TEST_CFLAGS)
+tests_test_sim3d_field_LDADD = $(TEST_LDADD)
+
+tests_test_sim3d_orbit_SOURCES = tests/test_sim3d_orbit.c
+tests_test_sim3d_orbit_CFLAGS = $(TEST_CFLAGS)
+tests_test_sim3d_orbit_LDADD = $(TEST_LDADD)
+
+tests_test_sim3d_estimate_SOURCES = tests/test_sim3d_estimate.c
+tests_test_sim3d_estimate_CFLAGS = $(TEST_CFLAGS)
+tests_test_sim3d_estimate_LDADD = $(TEST_LDADD)
+
+tests_test_sim3d_gravity_file_SOURCES = tests/test_sim3d_gravity_file.c
+tests_test_sim3d_gravity_file_CFLAGS = $(TEST_CFLAGS)
+tests_test_sim3d_gravity_file_LDADD = $(TEST_LDADD)
+
+# Run through $(SHELL) by the .sh driver of tests/cli.mk.
+TESTS += tests/test_sim3d_cli.sh
+EXTRA_DIST += tests/test_sim3d_cli.sh doc/sim3d.md \
+	tests/data/gravity/small.gfc tests/data/gravity/small.csv \
+	tests/data/gravity/bad_truncated.gfc tests/data/gravity/bad_degree.gfc \
+	tests/data/gravity/bad_duplicate.gfc tests/data/gravity/bad_norm.gfc \
+	tests/data/gravity/bad_truncated.csv tests/data/gravity/bad_degree.csv \
+	tests/data/gravity/bad_duplicate.csv tests/data/gravity/bad_norm.csv

@@ -1,0 +1,468 @@
+/* Rendering: pixels of known curves, fills and heat maps on a small image
+ * surface; output files (sizes, pages, atomic writes, determinism). */
+#define _GNU_SOURCE 1 /* memmem */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "georeport/plot.h"
+#include "testutil.h"
+
+#define W 240
+#define H 180
+
+typedef struct {
+  cairo_surface_t *s;
+  cairo_t *cr;
+  theme t;
+  plot_axes ax;
+} canvas;
+
+static void canvas_open(canvas *c, int xlog, int ylog) {
+  theme_default(&c->t);
+  c->s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, W, H);
+  c->cr = cairo_create(c->s);
+  plot_set_color(c->cr, c->t.background);
+  cairo_paint(c->cr);
+  plot_axes_init(&c->ax, c->cr, &c->t, 0, 0, W, H);
+  c->ax.grid = 0;
+  c->ax.legend_pos = PLOT_LEGEND_NONE;
+  c->ax.xa.scale = xlog ? PLOT_LOG : PLOT_LINEAR;
+  c->ax.xa.min = xlog ? 1 : 0;
+  c->ax.xa.max = xlog ? 1e4 : 10;
+  c->ax.ya.scale = ylog ? PLOT_LOG : PLOT_LINEAR;
+  c->ax.ya.min = ylog ? 1 : 0;
+  c->ax.ya.max = ylog ? 1e4 : 10;
+  char err[128];
+  ck_assert_int_eq(plot_axes_layout(&c->ax, err, sizeof err), 0);
+  plot_axes_draw(&c->ax);
+}
+
+static void canvas_close(canvas *c) {
+  cairo_destroy(c->cr);
+  cairo_surface_destroy(c->s);
+}
+
+/* Colour of the pixel containing page point (x, y), 0..1 (opaque). */
+static theme_color pixel(canvas *c, double x, double y) {
+  cairo_surface_flush(c->s);
+  int i = (int)floor(x), j = (int)floor(y);
+  ck_assert(i >= 0 && j >= 0 && i < W && j < H);
+  const unsigned char *d = cairo_image_surface_get_data(c->s);
+  int stride = cairo_image_surface_get_stride(c->s);
+  uint32_t v = *(const uint32_t *)(d + j * stride + 4 * i);
+  theme_color col = {((v >> 16) & 255) / 255.0, ((v >> 8) & 255) / 255.0,
+                     (v & 255) / 255.0, ((v >> 24) & 255) / 255.0};
+  return col;
+}
+
+static int same(theme_color a, theme_color b, double tol) {
+  return fabs(a.r - b.r) <= tol && fabs(a.g - b.g) <= tol &&
+         fabs(a.b - b.b) <= tol;
+}
+
+#define ck_color(c, want, tol)                                              \
+  do {                                                                      \
+    theme_color g_ = (c), w_ = (want);                                      \
+    ck_assert_msg(same(g_, w_, tol), "pixel %.3f %.3f %.3f, want %.3f %.3f " \
+                  "%.3f", g_.r, g_.g, g_.b, w_.r, w_.g, w_.b);              \
+  } while (0)
+
+START_TEST(horizontal_line_pixels) {
+  canvas c;
+  canvas_open(&c, 0, 0);
+  double x[2] = {0, 10}, y[2] = {5, 5};
+  plot_style s = plot_style_palette(&c.t, 1, NULL);
+  s.width = 3;
+  ck_assert_int_eq(plot_line(&c.ax, x, y, 2, &s), 0);
+  double Y = plot_y_to_page(&c.ax, 5);
+  for (double xv = 1; xv < 10; xv += 1.5) {
+    double X = plot_x_to_page(&c.ax, xv);
+    ck_color(pixel(&c, X, Y), c.t.palette[1], 0.02);
+    ck_color(pixel(&c, X, Y - 6), c.t.background, 0.02);
+    ck_color(pixel(&c, X, Y + 6), c.t.background, 0.02);
+  }
+  canvas_close(&c);
+}
+END_TEST
+
+START_TEST(diagonal_line_on_log_axes) {
+  canvas c;
+  canvas_open(&c, 1, 1);
+  /* y = x is the box diagonal; a NaN and a zero break the line */
+  double x[6] = {1, 10, 100, 300, 1000, 1e4};
+  double y[6] = {1, 10, 100, (double)NAN, 1000, 1e4};
+  plot_style s = plot_style_palette(&c.t, 0, NULL);
+  s.width = 3;
+  ck_assert_int_eq(plot_line(&c.ax, x, y, 6, &s), 0);
+  double vals[3] = {3, 30, 3000};
+  for (int k = 0; k < 3; k++) {
+    double X = plot_x_to_page(&c.ax, vals[k]), Y = plot_y_to_page(&c.ax, vals[k]);
+    ck_color(pixel(&c, X, Y), c.t.palette[0], 0.05);
+    ck_color(pixel(&c, X + 8, Y), c.t.background, 0.02);
+  }
+  /* the gap 100 .. 1000 around the NaN */
+  double X = plot_x_to_page(&c.ax, 316), Y = plot_y_to_page(&c.ax, 316);
+  ck_color(pixel(&c, X, Y), c.t.background, 0.02);
+  canvas_close(&c);
+}
+END_TEST
+
+START_TEST(filled_band) {
+  canvas c;
+  canvas_open(&c, 0, 0);
+  double x[3] = {0, 5, 10}, y0[3] = {2, 2, 2}, y1[3] = {4, 4, 4};
+  theme_color fill = {0.1, 0.7, 0.2, 1};
+  ck_assert_int_eq(plot_fill_between(&c.ax, x, y0, y1, 3, NULL, fill, "band"),
+                   0);
+  ck_color(pixel(&c, plot_x_to_page(&c.ax, 5), plot_y_to_page(&c.ax, 3)),
+           fill, 0.02);
+  ck_color(pixel(&c, plot_x_to_page(&c.ax, 5), plot_y_to_page(&c.ax, 6)),
+           c.t.background, 0.02);
+  ck_color(pixel(&c, plot_x_to_page(&c.ax, 5), plot_y_to_page(&c.ax, 1)),
+           c.t.background, 0.02);
+  ck_assert_int_eq(c.ax.nlegend, 1);
+  canvas_close(&c);
+}
+END_TEST
+
+START_TEST(masked_fill_stops_at_crossing) {
+  canvas c;
+  canvas_open(&c, 0, 0);
+  /* signal y1 falls through the noise y0 = 5 at x = 5: shade x < 5 only */
+  enum { N = 11 };
+  double x[N], noise[N], sig[N];
+  unsigned char mask[N];
+  for (int i = 0; i < N; i++) {
+    x[i] = i;
+    noise[i] = 5;
+    sig[i] = 10 - i;
+    mask[i] = sig[i] > noise[i];
+  }
+  theme_color fill = {0.9, 0.2, 0.2, 1};
+  ck_assert_int_eq(plot_fill_between(&c.ax, x, noise, sig, N, mask, fill,
+                                     NULL), 0);
+  ck_color(pixel(&c, plot_x_to_page(&c.ax, 2), plot_y_to_page(&c.ax, 6)),
+           fill, 0.02);
+  /* between the last masked point (4) and the crossing (5) */
+  ck_color(pixel(&c, plot_x_to_page(&c.ax, 4.5), plot_y_to_page(&c.ax, 5.2)),
+           fill, 0.02);
+  ck_color(pixel(&c, plot_x_to_page(&c.ax, 7), plot_y_to_page(&c.ax, 4.5)),
+           c.t.background, 0.02);
+  ck_color(pixel(&c, plot_x_to_page(&c.ax, 7), plot_y_to_page(&c.ax, 5.5)),
+           c.t.background, 0.02);
+  canvas_close(&c);
+}
+END_TEST
+
+START_TEST(hatch_and_reference_lines) {
+  canvas c;
+  canvas_open(&c, 0, 0);
+  ck_assert_int_eq(plot_hatch_region(&c.ax, (double)NAN, 3, (double)NAN,
+                                     (double)NAN, "infeasible"), 0);
+  /* some hatch-coloured pixels left of x = 3, none right of it */
+  int left = 0, right = 0;
+  for (double yv = 0.5; yv < 10; yv += 0.25)
+    for (double xv = 0.2; xv < 10; xv += 0.2) {
+      theme_color p = pixel(&c, plot_x_to_page(&c.ax, xv),
+                            plot_y_to_page(&c.ax, yv));
+      if (!same(p, c.t.background, 0.1)) {
+        if (xv < 2.9) left++;
+        if (xv > 3.2) right++;
+      }
+    }
+  ck_assert_int_gt(left, 20);
+  ck_assert_int_eq(right, 0);
+  plot_style s = plot_style_palette(&c.t, 2, "ref");
+  s.width = 3;
+  ck_assert_int_eq(plot_vline(&c.ax, 7, &s, NULL), 0);
+  ck_color(pixel(&c, plot_x_to_page(&c.ax, 7), plot_y_to_page(&c.ax, 5)),
+           c.t.palette[2], 0.02);
+  ck_assert_int_eq(plot_hline(&c.ax, 8, &s, NULL), 0);
+  ck_color(pixel(&c, plot_x_to_page(&c.ax, 5), plot_y_to_page(&c.ax, 8)),
+           c.t.palette[2], 0.02);
+  canvas_close(&c);
+}
+END_TEST
+
+START_TEST(heatmap_cells) {
+  canvas c;
+  canvas_open(&c, 0, 0);
+  double x[2] = {2.5, 7.5}, y[2] = {2.5, 7.5}, z[4] = {1, 2, 3, 4};
+  plot_grid g = {2, 2, x, y, z};
+  plot_heatmap_opts o = {0, (double)NAN, (double)NAN, "MDM", "kg", NULL};
+  char err[128];
+  ck_assert_int_eq(plot_heatmap(&c.ax, &g, &o, err, sizeof err), 0);
+  ck_color(pixel(&c, plot_x_to_page(&c.ax, 2), plot_y_to_page(&c.ax, 2)),
+           theme_colormap(c.t.colormap, 0), 0.02);
+  ck_color(pixel(&c, plot_x_to_page(&c.ax, 8), plot_y_to_page(&c.ax, 8)),
+           theme_colormap(c.t.colormap, 1), 0.02);
+  ck_assert(c.ax.cb_set && c.ax.cb_min == 1 && c.ax.cb_max == 4);
+  double lv[1] = {2.5};
+  plot_style s = plot_style_palette(&c.t, 4, NULL);
+  ck_assert_int_eq(plot_contours(&c.ax, &g, lv, 1, &s, 1, err, sizeof err), 0);
+  z[0] = -1;
+  o.log = 1;
+  o.zmin = -1;
+  ck_assert_int_eq(plot_heatmap(&c.ax, &g, &o, err, sizeof err), PLOT_EINVAL);
+  canvas_close(&c);
+}
+END_TEST
+
+START_TEST(legend_avoids_data) {
+  canvas c;
+  canvas_open(&c, 0, 0);
+  c.ax.legend_pos = PLOT_LEGEND_AUTO;
+  /* data fills the top half: the legend must go to the bottom */
+  enum { N = 50 };
+  double x[N], y[N];
+  plot_style s = plot_style_palette(&c.t, 0, "curve");
+  for (int k = 0; k < 8; k++) {
+    for (int i = 0; i < N; i++) {
+      x[i] = 10.0 * i / (N - 1);
+      y[i] = 6 + k * 0.5;
+    }
+    plot_line(&c.ax, x, y, N, &s);
+    s.label = NULL;
+  }
+  plot_axes_finish(&c.ax);
+  /* the legend (frame, sample line, text) lands in the empty bottom half */
+  int dark_bottom = 0;
+  for (double yv = 0.5; yv < 4.5; yv += 0.1)
+    for (double xv = 0.5; xv < 9.5; xv += 0.1) {
+      theme_color p = pixel(&c, plot_x_to_page(&c.ax, xv),
+                            plot_y_to_page(&c.ax, yv));
+      if (!same(p, c.t.background, 0.15)) dark_bottom++;
+    }
+  ck_assert_int_gt(dark_bottom, 10);
+  canvas_close(&c);
+}
+END_TEST
+
+/* A figure with text, markup, lines, fills, a heat map and a legend. */
+static void draw_figure(cairo_t *cr, const theme *t, double w, double h) {
+  plot_set_color(cr, t->background);
+  cairo_paint(cr);
+  plot_axes ax;
+  plot_axes_init(&ax, cr, t, 0, 0, w, h);
+  ax.xa.scale = PLOT_LOG;
+  ax.xa.min = 1e-4;
+  ax.xa.max = 1;
+  ax.ya.scale = PLOT_LOG;
+  ax.ya.min = 1e-16;
+  ax.ya.max = 1e-8;
+  ax.colorbar = 1;
+  plot_axis_set_label(&ax.xa, "Frequency", "Hz");
+  plot_axis_set_label(&ax.ya, "ASD", "m s<sup>-2</sup> Hz<sup>-1/2</sup>");
+  snprintf(ax.title, sizeof ax.title, "α<sup>T</sup><sub>3</sub> test");
+  char err[128];
+  ck_assert_int_eq(plot_axes_layout(&ax, err, sizeof err), 0);
+  plot_axes_draw(&ax);
+  double gx[3] = {1e-3, 1e-2, 1e-1}, gy[3] = {1e-14, 1e-12, 1e-10}, gz[9];
+  for (int i = 0; i < 9; i++) gz[i] = 1.0 + i;
+  plot_grid g = {3, 3, gx, gy, gz};
+  plot_heatmap_opts o = {1, (double)NAN, (double)NAN, "z", "kg", NULL};
+  ck_assert_int_eq(plot_heatmap(&ax, &g, &o, err, sizeof err), 0);
+  double x[64], y[64], y2[64];
+  for (int i = 0; i < 64; i++) {
+    x[i] = pow(10, -4 + 4.0 * i / 63);
+    y[i] = 1e-12 * (1 + 1e-3 / x[i]);
+    y2[i] = 1e-10 * exp(-x[i] / 0.05);
+  }
+  plot_style s = plot_style_palette(t, 0, "a<sub>0</sub> noise");
+  plot_line(&ax, x, y, 64, &s);
+  s = plot_style_palette(t, 1, "signal");
+  s.dash = PLOT_DASH_DASHED;
+  plot_line(&ax, x, y2, 64, &s);
+  plot_fill_between(&ax, x, y, y2, 64, NULL, t->shading[0], "SNR &gt; 1");
+  plot_axes_finish(&ax);
+}
+
+static int slurp(const char *path, char **buf, size_t *n) {
+  FILE *f = fopen(path, "rb");
+  if (!f) return -1;
+  fseek(f, 0, SEEK_END);
+  long len = ftell(f);
+  fseek(f, 0, SEEK_SET);
+  *buf = malloc((size_t)len + 1);
+  *n = fread(*buf, 1, (size_t)len, f);
+  (*buf)[*n] = '\0';
+  fclose(f);
+  return 0;
+}
+
+static void render_file(const char *path, int fmt, int pages) {
+  theme t;
+  theme_default(&t);
+  plot_output o;
+  char err[256];
+  ck_assert_int_eq(plot_surface_open(&o, path, fmt, 300, 220, 0, err,
+                                     sizeof err), 0);
+  plot_surface_set_title(&o, "test", "determinism");
+  for (int p = 0; p < pages; p++) {
+    if (p) ck_assert_int_eq(plot_surface_next_page(&o, err, sizeof err), 0);
+    draw_figure(o.cr, &t, 300, 220);
+  }
+  ck_assert_msg(plot_surface_close(&o, err, sizeof err) == 0, "%s", err);
+}
+
+static char tmpdir[256];
+
+static void make_tmpdir(void) {
+  snprintf(tmpdir, sizeof tmpdir, "/tmp/georeport-plot-XXXXXX");
+  ck_assert_ptr_nonnull(mkdtemp(tmpdir));
+}
+
+static int dir_entries(const char *dir) {
+  char cmd[512];
+  snprintf(cmd, sizeof cmd, "ls -A '%s' | wc -l", dir);
+  FILE *p = popen(cmd, "r");
+  int n = -1;
+  if (p) {
+    if (fscanf(p, "%d", &n) != 1) n = -1;
+    pclose(p);
+  }
+  return n;
+}
+
+START_TEST(deterministic_pdf_svg) {
+  make_tmpdir();
+  setenv("SOURCE_DATE_EPOCH", "1700000000", 1);
+  for (int fmt = PLOT_FMT_PDF; fmt <= PLOT_FMT_SVG; fmt++) {
+    char a[300], b[300];
+    snprintf(a, sizeof a, "%s/a.%s", tmpdir, plot_format_ext(fmt));
+    snprintf(b, sizeof b, "%s/b.%s", tmpdir, plot_format_ext(fmt));
+    render_file(a, fmt, 1);
+    render_file(b, fmt, 1);
+    char *da, *db;
+    size_t na, nb;
+    ck_assert_int_eq(slurp(a, &da, &na), 0);
+    ck_assert_int_eq(slurp(b, &db, &nb), 0);
+    ck_assert_uint_gt(na, 1000);
+    ck_assert_msg(na == nb && memcmp(da, db, na) == 0,
+                  "%s and %s differ", a, b);
+    if (fmt == PLOT_FMT_PDF)
+      ck_assert_ptr_nonnull(memmem(da, na, "20231114221320", 14));
+    else
+      ck_assert_ptr_nonnull(strstr(da, "width=\"300pt\""));
+    free(da);
+    free(db);
+    unlink(a);
+    unlink(b);
+  }
+  unsetenv("SOURCE_DATE_EPOCH");
+  ck_assert_int_eq(dir_entries(tmpdir), 0); /* no temporary files left */
+  rmdir(tmpdir);
+}
+END_TEST
+
+START_TEST(png_size_and_pages) {
+  make_tmpdir();
+  char p[300];
+  snprintf(p, sizeof p, "%s/f.png", tmpdir);
+  render_file(p, PLOT_FMT_PNG, 1);
+  cairo_surface_t *s = cairo_image_surface_create_from_png(p);
+  ck_assert_int_eq(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+  ck_assert_int_eq(cairo_image_surface_get_width(s), 625);  /* 300pt@150 */
+  ck_assert_int_eq(cairo_image_surface_get_height(s), 459); /* 220pt@150 */
+  cairo_surface_destroy(s);
+  unlink(p);
+  snprintf(p, sizeof p, "%s/m.pdf", tmpdir);
+  render_file(p, PLOT_FMT_PDF, 3);
+  char *d;
+  size_t n;
+  ck_assert_int_eq(slurp(p, &d, &n), 0);
+  ck_assert_msg(memmem(d, n, "/Count 3", 8) != NULL, "%s: not 3 pages", p);
+  free(d);
+  unlink(p);
+  /* pages only exist in PDF */
+  theme t;
+  theme_default(&t);
+  plot_output o;
+  char err[256];
+  snprintf(p, sizeof p, "%s/x.svg", tmpdir);
+  ck_assert_int_eq(plot_surface_open(&o, p, PLOT_FMT_SVG, 100, 100, 0, err,
+                                     sizeof err), 0);
+  ck_assert_int_eq(plot_surface_next_page(&o, err, sizeof err), PLOT_EINVAL);
+  /* nothing at the final name until closed */
+  ck_assert_int_ne(access(p, F_OK), 0);
+  plot_surface_abort(&o);
+  ck_assert_int_ne(access(p, F_OK), 0);
+  ck_assert_int_eq(dir_entries(tmpdir), 0);
+  rmdir(tmpdir);
+}
+END_TEST
+
+START_TEST(output_errors) {
+  plot_output o;
+  char err[256] = "";
+  ck_assert_int_eq(plot_surface_open(&o, "/nonexistent-dir/x.pdf", PLOT_FMT_PDF,
+                                     100, 100, 0, err, sizeof err), PLOT_EIO);
+  ck_assert_ptr_nonnull(strstr(err, "/nonexistent-dir/x.pdf"));
+  ck_assert_int_eq(plot_surface_open(&o, "/tmp/x.pdf", 7, 100, 100, 0, err,
+                                     sizeof err), PLOT_EINVAL);
+  ck_assert_int_eq(plot_surface_open(&o, "/tmp/x.png", PLOT_FMT_PNG, -1, 100, 0,
+                                     err, sizeof err), PLOT_EINVAL);
+  int f;
+  ck_assert_int_eq(plot_format_parse("SVG", &f), 0);
+  ck_assert_int_eq(f, PLOT_FMT_SVG);
+  ck_assert_int_eq(plot_format_parse("gif", &f), PLOT_EINVAL);
+  ck_assert_str_eq(plot_format_ext(PLOT_FMT_PNG), "png");
+  unsetenv("SOURCE_DATE_EPOCH");
+  ck_assert(plot_source_date_epoch() == 946684800LL);
+}
+END_TEST
+
+START_TEST(markup_text_sizes) {
+  /* superscripts are smaller than their base (Pango 1.50 would size them
+   * from the context default), and bad markup falls back to plain text */
+  theme t;
+  theme_default(&t);
+  cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 10, 10);
+  cairo_t *cr = cairo_create(s);
+  double w0, h0, w1, h1, w2, h2;
+  plot_text_size(cr, &t, "10", 10, 0, &w0, &h0);
+  plot_text_size(cr, &t, "10<sup>-12</sup>", 10, 0, &w1, &h1);
+  plot_text_size(cr, &t, "10-12", 10, 0, &w2, &h2);
+  ck_assert(h0 > 5 && h0 < 20);
+  ck_assert(h1 < 1.6 * h0);
+  ck_assert(w1 > w0 && w1 < w2);
+  plot_text_size(cr, &t, "a <b unclosed", 10, 0, &w1, &h1);
+  ck_assert(w1 > w0 && h1 < 1.6 * h0);
+  /* a theme family that does not exist falls back to Sans */
+  snprintf(t.font_family, sizeof t.font_family, "No Such Font Family");
+  plot_text_size(cr, &t, "10", 10, 0, &w1, &h1);
+  ck_assert(fabs(h1 - h0) < 0.35 * h0);
+  /* wrapping */
+  theme_default(&t);
+  plot_text_size(cr, &t, "a long caption that certainly needs wrapping here",
+                 10, 60, &w1, &h1);
+  ck_assert(w1 <= 61 && h1 > 2 * h0);
+  cairo_destroy(cr);
+  cairo_surface_destroy(s);
+}
+END_TEST
+
+static Suite *suite(void) {
+  Suite *s = suite_create("plot_render");
+  TCase *tc = tcase_create("core");
+  tcase_set_timeout(tc, 60);
+  tcase_add_test(tc, horizontal_line_pixels);
+  tcase_add_test(tc, diagonal_line_on_log_axes);
+  tcase_add_test(tc, filled_band);
+  tcase_add_test(tc, masked_fill_stops_at_crossing);
+  tcase_add_test(tc, hatch_and_reference_lines);
+  tcase_add_test(tc, heatmap_cells);
+  tcase_add_test(tc, legend_avoids_data);
+  tcase_add_test(tc, deterministic_pdf_svg);
+  tcase_add_test(tc, png_size_and_pages);
+  tcase_add_test(tc, output_errors);
+  tcase_add_test(tc, markup_text_sizes);
+  suite_add_tcase(s, tc);
+  return s;
+}
+
+int main(void) { return testutil_run(suite()); }

@@ -1,0 +1,242 @@
+/* sim3d estimation: Encke deviations against plain propagation, the
+ * partial against a finite difference, noise-free recovery, the Monte
+ * Carlo scatter against the formal error, 1/noise scaling, TDI and the
+ * sweep's shards.  Short arcs (one orbit or less) keep it to seconds. */
+#include <gsl/gsl_errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "georeport/registry.h"
+#include "georeport/sim3d.h"
+#include "testutil.h"
+
+static georeport_params params;
+static sim3d_field prior;
+
+static void setup(void) {
+  registry_defaults(&params);
+  params.L12 = params.L23 = 100e3;
+  sim3d_field_default(&prior, 10, 1);
+}
+
+static void teardown(void) { sim3d_field_free(&prior); }
+
+static void short_case(sim3d_config *c) {
+  sim3d_config_default(c);
+  c->arc = 3000.0;
+  c->step = 10.0;
+}
+
+static double rms_rel_diff(const double *a, const double *b, size_t n) {
+  double num = 0, den = 0;
+  for (size_t k = 0; k < n; k++) {
+    num += (a[k] - b[k]) * (a[k] - b[k]);
+    den += b[k] * b[k];
+  }
+  return sqrt(num / den);
+}
+
+/* Observed change of the range for coefficient change dc (Encke). */
+static double *change_series(const sim3d_config *c, double dc, size_t *n) {
+  double y0[12], sep[2] = {params.L12, params.L23};
+  sim3d_initial_states(&prior, params.h, c->inclination, 2, sep, y0);
+  sim3d_track ref, dev;
+  ck_assert_int_eq(sim3d_propagate_deviation(&prior, &c->coef, dc, 2, y0, c->arc,
+                                             c->step, &c->tol, &ref, &dev), 0);
+  double *out = malloc(ref.n * sizeof *out);
+  ck_assert_int_eq(sim3d_observe_change(&ref, &dev, SIM3D_OBS_RANGE, out), 0);
+  *n = ref.n;
+  sim3d_track_free(&ref);
+  sim3d_track_free(&dev);
+  return out;
+}
+
+/* Encke's deviation equals the difference of two plain propagations to
+ * the rounding of the latter (~1e-9 m on a 3000 s arc), with dc large
+ * enough (10 %) that the difference is well resolved. */
+START_TEST(encke_matches_plain) {
+  sim3d_config c;
+  short_case(&c);
+  double *slot = sim3d_coef_slot(&prior, &c.coef), c0 = *slot, dc = 0.1 * c0;
+  size_t n;
+  double *dev = change_series(&c, dc, &n);
+  double y0[12], sep[2] = {params.L12, params.L23};
+  sim3d_initial_states(&prior, params.h, c.inclination, 2, sep, y0);
+  sim3d_track a, b;
+  ck_assert_int_eq(sim3d_propagate(&prior, 2, y0, c.arc, c.step, &c.tol, &a), 0);
+  *slot = c0 + dc;
+  ck_assert_int_eq(sim3d_propagate(&prior, 2, y0, c.arc, c.step, &c.tol, &b), 0);
+  *slot = c0;
+  double *ra = malloc(n * sizeof *ra), *rb = malloc(n * sizeof *rb);
+  sim3d_observe(&a, SIM3D_OBS_RANGE, ra);
+  sim3d_observe(&b, SIM3D_OBS_RANGE, rb);
+  for (size_t k = 0; k < n; k++) rb[k] -= ra[k];
+  ck_assert(rms_rel_diff(dev, rb, n) < 1e-5);
+  free(ra);
+  free(rb);
+  free(dev);
+  sim3d_track_free(&a);
+  sim3d_track_free(&b);
+}
+END_TEST
+
+/* The partial used by the fit (central difference, step 1e-3) against an
+ * independent finite difference (one-sided, step 1e-5) of the range. */
+START_TEST(partial_matches_finite_difference) {
+  sim3d_config c;
+  short_case(&c);
+  sim3d_solution s;
+  ck_assert_int_eq(sim3d_solve(&params, &prior, &c, &s), 0);
+  double h = 1e-5;
+  size_t n;
+  double *fd = change_series(&c, h * s.truth, &n);
+  ck_assert_uint_eq(n, s.n);
+  for (size_t k = 0; k < n; k++) fd[k] /= h;
+  /* The one-sided difference carries the curvature, O(h); the range is
+   * so linear in one coefficient that they agree to 2e-11 (measured). */
+  ck_assert(rms_rel_diff(fd, s.jac, n) < 1e-6);
+  free(fd);
+  sim3d_solution_free(&s);
+}
+END_TEST
+
+START_TEST(noise_free_recovery) {
+  const char *coefs[] = {"C55", "S31", "C22", "S74"};
+  for (size_t i = 0; i < sizeof coefs / sizeof *coefs; i++) {
+    sim3d_config c;
+    short_case(&c);
+    c.noise_free = 1;
+    ck_assert_int_eq(sim3d_coef_parse(coefs[i], &c.coef), 0);
+    sim3d_result r;
+    ck_assert_int_eq(sim3d_run(&params, &prior, &c, &r), 0);
+    ck_assert_msg(r.relative_error < 1e-6, "%s: %g", coefs[i], r.relative_error);
+    ck_assert_rel(r.truth, 1.01 * r.prior, 1e-15);
+    ck_assert_rel(r.estimate, r.truth, 1e-6);
+    ck_assert_uint_eq(r.samples, 301);
+  }
+}
+END_TEST
+
+/* Noise large enough (P0 = 1 nW: sigma ~ 1e-9 m) that the numerical floor
+ * is negligible.  K = 400: the rms scatter estimates the formal sigma to
+ * 1/sqrt(2K) = 3.5 %; 4 sigma allowed.  The mean |E| is sqrt(2/pi) sigma. */
+START_TEST(scatter_matches_formal) {
+  sim3d_config c;
+  short_case(&c);
+  c.realisations = 400;
+  params.P0 = 1e-9;
+  sim3d_result r;
+  ck_assert_int_eq(sim3d_run(&params, &prior, &c, &r), 0);
+  ck_assert(r.formal_relative_error > 1e3 * r.noise_free_relative_error);
+  ck_assert_rel(r.rms_relative_error, r.formal_relative_error, 0.14);
+  ck_assert_rel(r.relative_error, sqrt(2 / M_PI) * r.formal_relative_error, 0.14);
+  ck_assert_rel(r.precision, 1.0 / r.relative_error, 1e-15);
+  ck_assert_rel(r.range_noise[0], r.delta_qn[0] * sqrt(0.5 / c.step), 1e-15);
+}
+END_TEST
+
+/* Same seed, 4x the power: delta_QN halves, the noise part of every
+ * realisation halves, so does the formal error. */
+START_TEST(precision_scales_with_noise) {
+  sim3d_config c;
+  short_case(&c);
+  c.realisations = 20;
+  params.P0 = 1e-9;
+  sim3d_result a, b;
+  ck_assert_int_eq(sim3d_run(&params, &prior, &c, &a), 0);
+  params.P0 = 4e-9;
+  ck_assert_int_eq(sim3d_run(&params, &prior, &c, &b), 0);
+  ck_assert_rel(b.delta_qn[0], a.delta_qn[0] / 2, 1e-12);
+  ck_assert_rel(b.formal_relative_error, a.formal_relative_error / 2, 1e-9);
+  ck_assert_rel(b.noise_relative_error, a.noise_relative_error / 2, 1e-6);
+  ck_assert_rel(b.precision, 2 * a.precision, 1e-3);
+}
+END_TEST
+
+START_TEST(tdi_three_satellites) {
+  sim3d_config c;
+  short_case(&c);
+  c.nsat = 3;
+  c.obs = SIM3D_OBS_TDI;
+  c.realisations = 200;
+  params.P0 = 1e-9;
+  sim3d_result r;
+  ck_assert_int_eq(sim3d_run(&params, &prior, &c, &r), 0);
+  ck_assert(r.noise_free_relative_error < 1e-6);
+  ck_assert_rel(r.rms_relative_error, r.formal_relative_error, 0.2);
+  /* TDI suppresses the signal at short arms: worse than one link. */
+  sim3d_config c2;
+  short_case(&c2);
+  sim3d_result r2;
+  ck_assert_int_eq(sim3d_run(&params, &prior, &c2, &r2), 0);
+  ck_assert(r.formal_relative_error > r2.formal_relative_error);
+  /* Wrong satellite count for the observable. */
+  c.nsat = 2;
+  ck_assert_int_ne(sim3d_run(&params, &prior, &c, &r), 0);
+}
+END_TEST
+
+START_TEST(bad_cases) {
+  sim3d_config c;
+  short_case(&c);
+  sim3d_result r;
+  c.coef = (sim3d_coef){0, 12, 3}; /* above the degree */
+  ck_assert_int_eq(sim3d_run(&params, &prior, &c, &r), GSL_EINVAL);
+  short_case(&c);
+  prior.c[sim3d_index(5, 5)] = 0.0; /* E undefined */
+  ck_assert_int_eq(sim3d_run(&params, &prior, &c, &r), GSL_EDOM);
+}
+END_TEST
+
+/* Shards cover the sweep exactly once, and a sharded sweep equals the
+ * whole one point by point. */
+START_TEST(sweep_shards) {
+  static const double seps[] = {20e3, 100e3};
+  static const double aps[] = {0.05, 0.25};
+  static const int sq[] = {0, 1};
+  sim3d_sweep_spec s = {seps, 2, aps, 2, sq, 2};
+  ck_assert_uint_eq(sim3d_sweep_count(&s), 8);
+  size_t total = 0, first, count;
+  for (size_t k = 0; k < 3; k++) {
+    sim3d_sweep_shard(&s, k, 3, &first, &count);
+    ck_assert_uint_eq(first, total);
+    total += count;
+  }
+  ck_assert_uint_eq(total, 8);
+  sim3d_config c;
+  short_case(&c);
+  c.arc = 1000.0;
+  c.realisations = 5;
+  sim3d_sweep_point all[8], part[8];
+  ck_assert_int_eq(sim3d_sweep(&params, &prior, &c, &s, 0, 8, 2, NULL, NULL, all), 0);
+  sim3d_sweep_shard(&s, 1, 3, &first, &count);
+  ck_assert_int_eq(sim3d_sweep(&params, &prior, &c, &s, first, count, 1, NULL, NULL, part), 0);
+  for (size_t i = 0; i < count; i++) {
+    ck_assert(part[i].separation == all[first + i].separation);
+    ck_assert(part[i].r.relative_error == all[first + i].r.relative_error);
+  }
+  /* Squeezing lowers delta_QN at short separations; a larger aperture
+   * collects more light. */
+  ck_assert(all[1].r.delta_qn[0] < all[0].r.delta_qn[0]);
+  ck_assert(all[2].r.delta_qn[0] < all[0].r.delta_qn[0]);
+  ck_assert(all[0].r.formal_relative_error > all[2].r.formal_relative_error);
+}
+END_TEST
+
+int main(void) {
+  Suite *s = suite_create("sim3d_estimate");
+  TCase *tc = tcase_create("estimate");
+  tcase_add_checked_fixture(tc, setup, teardown);
+  tcase_set_timeout(tc, 60);
+  tcase_add_test(tc, encke_matches_plain);
+  tcase_add_test(tc, partial_matches_finite_difference);
+  tcase_add_test(tc, noise_free_recovery);
+  tcase_add_test(tc, scatter_matches_formal);
+  tcase_add_test(tc, precision_scales_with_noise);
+  tcase_add_test(tc, tdi_three_satellites);
+  tcase_add_test(tc, bad_cases);
+  tcase_add_test(tc, sweep_shards);
+  suite_add_tcase(s, tc);
+  return testutil_run(s);
+}

@@ -1,0 +1,165 @@
+/* sim3d gravity field: Legendre functions (orthonormality, closed forms,
+ * stability at high degree and near the poles), the gradient against the
+ * potential, and the built-in field. */
+#include <gsl/gsl_integration.h>
+#include <math.h>
+
+#include "georeport/sim3d.h"
+#include "testutil.h"
+
+enum { NQ = 6 };
+/* Triangle sizes as constants (sim3d_ncoef is a function). */
+#define NCOEF(n) (((n) + 1) * ((n) + 2) / 2)
+
+typedef struct {
+  int l, k, m;
+} pair;
+
+static double product(double t, void *vp) {
+  const pair *p = vp;
+  double q[NCOEF(NQ)];
+  /* P = (1 - t^2)^(m/2) q */
+  sim3d_legendre_scaled(NQ, t, q);
+  return pow(1.0 - t * t, p->m) * q[sim3d_index(p->l, p->m)] *
+         q[sim3d_index(p->k, p->m)];
+}
+
+/* 4 pi normalisation: int_-1^1 P_lm P_km dt = 2 (2 - delta_m0) delta_lk. */
+START_TEST(orthonormality) {
+  gsl_integration_glfixed_table *tab = gsl_integration_glfixed_table_alloc(20);
+  for (int m = 0; m <= NQ; m++)
+    for (int l = m; l <= NQ; l++)
+      for (int k = m; k <= NQ; k++) {
+        pair p = {l, k, m};
+        gsl_function fn = {product, &p};
+        /* 20-point Gauss-Legendre is exact for polynomials of degree 39. */
+        double v = gsl_integration_glfixed(&fn, -1.0, 1.0, tab);
+        double want = l == k ? 2.0 * (m == 0 ? 1.0 : 2.0) : 0.0;
+        ck_assert_msg(fabs(v - want) < 1e-10, "l %d k %d m %d: %.16g", l, k, m, v);
+      }
+  gsl_integration_glfixed_table_free(tab);
+}
+END_TEST
+
+START_TEST(closed_forms) {
+  double p[NCOEF(4)];
+  const double lats[] = {-1.3, -0.4, 0.0, 0.2, 0.77, 1.5};
+  for (size_t i = 0; i < sizeof lats / sizeof *lats; i++) {
+    double phi = lats[i], t = sin(phi), u = cos(phi);
+    sim3d_legendre(4, phi, p);
+    ck_assert_rel(p[sim3d_index(0, 0)], 1.0, 1e-13);
+    ck_assert_rel(p[sim3d_index(1, 0)], sqrt(3.0) * t, 1e-13);
+    ck_assert_rel(p[sim3d_index(1, 1)], sqrt(3.0) * u, 1e-13);
+    ck_assert_rel(p[sim3d_index(2, 0)], sqrt(5.0) * (1.5 * t * t - 0.5), 1e-13);
+    ck_assert_rel(p[sim3d_index(2, 1)], sqrt(15.0) * t * u, 1e-13);
+    ck_assert_rel(p[sim3d_index(2, 2)], sqrt(15.0) / 2 * u * u, 1e-13);
+    ck_assert_rel(p[sim3d_index(3, 0)], sqrt(7.0) * (2.5 * t * t * t - 1.5 * t), 1e-13);
+    ck_assert_rel(p[sim3d_index(3, 3)], sqrt(35.0 / 8.0) * u * u * u, 1e-13);
+    ck_assert_rel(p[sim3d_index(4, 0)],
+                  3.0 * (35 * pow(t, 4) - 30 * t * t + 3) / 8.0, 1e-13);
+  }
+}
+END_TEST
+
+/* Addition theorem for the real 4 pi-normalised functions:
+ * sum_m P_lm(t)^2 = 2l + 1 for every t. */
+START_TEST(high_degree_and_poles) {
+  enum { N = 150 };
+  static double p[NCOEF(N)];
+  const double half = M_PI / 2;
+  const double lats[] = {half - 1e-8, -half + 1e-8, half - 1e-12, half, 1.2, 0.3, 0.0};
+  for (size_t i = 0; i < sizeof lats / sizeof *lats; i++) {
+    sim3d_legendre(N, lats[i], p);
+    for (int l = 0; l <= N; l++) {
+      double sum = 0;
+      for (int m = 0; m <= l; m++) {
+        double v = p[sim3d_index(l, m)];
+        ck_assert_msg(isfinite(v), "P(%d,%d) at %g not finite", l, m, lats[i]);
+        sum += v * v;
+      }
+      ck_assert_rel(sum, 2.0 * l + 1, 1e-11);
+    }
+  }
+}
+END_TEST
+
+/* The gradient against a central difference of the potential; C00 is
+ * dropped so that the difference resolves the non-central part. */
+START_TEST(gradient_matches_potential) {
+  sim3d_field f;
+  ck_assert_int_eq(sim3d_field_default(&f, 30, 7), 0);
+  f.c[0] = 0.0;
+  sim3d_workspace *w = sim3d_workspace_alloc(30);
+  const double pts[][3] = {{4.0e6, 3.0e6, 5.1e6}, {-6.8e6, 1.0e5, -2.0e5},
+                           {1e-3, 2e-3, 6.9e6}, {1.0e6, -6.5e6, 2.0e6}};
+  for (size_t i = 0; i < sizeof pts / sizeof *pts; i++) {
+    double a[3], h = 5.0, norm = 0;
+    sim3d_gravity(&f, w, pts[i], a);
+    for (int j = 0; j < 3; j++) norm += a[j] * a[j];
+    norm = sqrt(norm);
+    for (int j = 0; j < 3; j++) {
+      double xp[3] = {pts[i][0], pts[i][1], pts[i][2]}, xm[3] = {xp[0], xp[1], xp[2]};
+      xp[j] += h;
+      xm[j] -= h;
+      double d = (sim3d_potential(&f, w, xp) - sim3d_potential(&f, w, xm)) / (2 * h);
+      ck_assert_msg(fabs(a[j] - d) <= 1e-7 * norm, "point %zu axis %d: %.15g vs %.15g",
+                    i, j, a[j], d);
+    }
+  }
+  sim3d_workspace_free(w);
+  sim3d_field_free(&f);
+}
+END_TEST
+
+START_TEST(central_term_and_default_field) {
+  sim3d_field f, g;
+  ck_assert_int_eq(sim3d_field_init(&f, 0), 0);
+  sim3d_workspace *w = sim3d_workspace_alloc(0);
+  double x[3] = {3e6, -4e6, 5e6}, a[3], r = sqrt(50e12);
+  sim3d_gravity(&f, w, x, a);
+  for (int j = 0; j < 3; j++) ck_assert_rel(a[j], -SIM3D_GM * x[j] / (r * r * r), 1e-14);
+  ck_assert_rel(sim3d_potential(&f, w, x), SIM3D_GM / r, 1e-15);
+  /* The Kaula field is the same at low degree whatever nmax. */
+  sim3d_field_free(&f);
+  ck_assert_int_eq(sim3d_field_default(&f, 8, 3), 0);
+  ck_assert_int_eq(sim3d_field_default(&g, 20, 3), 0);
+  for (size_t i = 0; i < sim3d_ncoef(8); i++) {
+    ck_assert(f.c[i] == g.c[i]);
+    ck_assert(f.s[i] == g.s[i]);
+  }
+  ck_assert(f.c[sim3d_index(2, 0)] == SIM3D_C20);
+  ck_assert(fabs(g.c[sim3d_index(15, 3)]) < 6 * SIM3D_KAULA / 225);
+  sim3d_field_free(&f);
+  sim3d_field_free(&g);
+  sim3d_workspace_free(w);
+}
+END_TEST
+
+START_TEST(coefficient_names) {
+  sim3d_coef k;
+  char buf[32];
+  ck_assert_int_eq(sim3d_coef_parse("C55", &k), 0);
+  ck_assert(!k.is_s && k.n == 5 && k.m == 5);
+  ck_assert_int_eq(sim3d_coef_parse("S31", &k), 0);
+  ck_assert(k.is_s && k.n == 3 && k.m == 1);
+  ck_assert_int_eq(sim3d_coef_parse("C:12:7", &k), 0);
+  sim3d_coef_format(&k, buf, sizeof buf);
+  ck_assert_str_eq(buf, "C:12:7");
+  const char *bad[] = {"C56", "S50", "C10", "X55", "C5", "C555", "", "C:3:", "C:999:1"};
+  for (size_t i = 0; i < sizeof bad / sizeof *bad; i++)
+    ck_assert_msg(sim3d_coef_parse(bad[i], &k) != 0, "%s accepted", bad[i]);
+}
+END_TEST
+
+int main(void) {
+  Suite *s = suite_create("sim3d_field");
+  TCase *tc = tcase_create("field");
+  tcase_add_test(tc, orthonormality);
+  tcase_add_test(tc, closed_forms);
+  tcase_add_test(tc, high_degree_and_poles);
+  tcase_add_test(tc, gradient_matches_potential);
+  tcase_add_test(tc, central_term_and_default_field);
+  tcase_add_test(tc, coefficient_names);
+  suite_add_tcase(s, tc);
+  return testutil_run(s);
+}

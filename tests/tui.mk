@@ -1,0 +1,16 @@
+# Tests of src/tui (see tests/local.mk for TEST_CFLAGS/TEST_LDADD).
+# The state machine, the key table and the man page, without a terminal.
+check_PROGRAMS += tests/test_tui_state
+tests_test_tui_state_SOURCES = tests/test_tui_state.c
+tests_test_tui_state_CFLAGS = $(TEST_CFLAGS) $(NCURSES_CFLAGS)
+tests_test_tui_state_LDADD = libgrtui.a $(TEST_LDADD) $(NCURSES_LIBS)
+TESTS += tests/test_tui_state
+# The view driven end to end in tmux (skips with 77 without tmux).
+TESTS += tests/test_tui_tmux.sh
+EXTRA_DIST += tests/test_tui_tmux.sh tests/data/tui/mission.cfg
+# The headless benchmark of the input path (built by make check, run by
+# hand or by the lead's --bench: tests/bench_tui [N]).
+check_PROGRAMS += tests/bench_tui
+tests_bench_tui_SOURCES = tests/bench_tui.c
+tests_bench_tui_CFLAGS = $(TEST_CFLAGS) $(NCURSES_CFLAGS)
+tests_bench_tui_LDADD = libgrtui.a libgrplot.a $(TEST_LDADD) $(NCURSES_LIBS) $(CAIRO_LIBS)
