@@ -126,14 +126,16 @@ int sim3d_propagate_deviation(const sim3d_field *prior, const sim3d_coef *k,
 /* ---- measurement ---------------------------------------------------- */
 typedef enum {
   SIM3D_OBS_RANGE = 0,     /* |x1 - x0|                              */
-  SIM3D_OBS_RANGE_RATE = 1,/* d/dt |x1 - x0|                         */
+  SIM3D_OBS_RANGE_RATE = 1,/* d/dt |x1 - x0|: noise-free only (no
+                              range-rate noise model yet)          */
   SIM3D_OBS_TDI = 2        /* three satellites, see sim3d_observe    */
 } sim3d_obs;
 /* The noise-free series (n values).  TDI: the combination TDIcomb of
  * the two links 1-0 and 1-2 measured at the middle satellite 1 (0-based;
  * the paper's 2-1 and 2-3),
  * X(t) = [r10 - r12](t) - [r10(t - 2 tau12) - r12(t - 2 tau10)], with the
- * light-time delays 2 tau < 1 ms applied by first-order Taylor expansion
+ * light-time delays 2 tau (< 7 ms up to 1000 km) applied by first-order
+ * Taylor expansion
  * (r(t - d) = r(t) - d r'(t); the neglected d^2 r''/2 is < 1e-12 m),
  * then summed over samples (S_k = sum_{j<=k} X_j), which whitens the
  * differenced noise: see sim3d_noise. */

@@ -2,6 +2,7 @@
 libgeoreport_a_SOURCES += \
 	src/config/config_internal.h \
 	include/georeport/datadir.h \
+	include/georeport/cfgdoc.h \
 	src/config/cnum.c \
 	src/config/suggest.c \
 	src/config/registry.c \

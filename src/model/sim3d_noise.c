@@ -71,6 +71,9 @@ static void draw_noise(const sim3d_solution *s, const sim3d_config *c,
 int sim3d_solution_noise(const sim3d_solution *s, const georeport_params *p,
                          const sim3d_config *c, sim3d_result *r) {
   double inv[4] = {0, 0, 0, 0};
+  /* White range noise is not a range-rate noise: refuse rather than
+   * report a wrong formal error. */
+  if (c->obs == SIM3D_OBS_RANGE_RATE && !c->noise_free) return GSL_EUNIMPL;
   int status = normal_inverse(s, inv);
   if (status) return status;
   *r = (sim3d_result){.truth = s->truth, .prior = s->prior,

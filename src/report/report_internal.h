@@ -3,7 +3,7 @@
 #define GEOREPORT_REPORT_INTERNAL_H
 #include <stddef.h>
 
-#include "../config/config_internal.h"
+#include "georeport/cfgdoc.h"
 #include "georeport/engine.h"
 #include "georeport/plot.h"
 #include "georeport/report.h"
