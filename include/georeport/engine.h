@@ -71,8 +71,8 @@ void engine_formation_free(engine_formation *f);
  *  - above, terms are grouped by B and each group's small-delay sum is
  *    taken from its own moments.
  * See engine_transfer.c. */
-#define ENGINE_NMOM 28     /* orders of the low-frequency series      */
-#define ENGINE_MMAX 7      /* orders of l kept in the mixed moments   */
+#define ENGINE_NMOM 20     /* orders of the low-frequency series      */
+#define ENGINE_MMAX 5      /* orders of l kept in the mixed moments   */
 #define ENGINE_NSMALL 20   /* orders of a group's small-delay series  */
 typedef struct {
   int nterms;

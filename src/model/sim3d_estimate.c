@@ -6,7 +6,8 @@
  * integration errors common to both cancel.  Every propagation is the
  * deviation from the prior orbit (Encke, sim3d_encke.c).  The fit
  * (Gauss-Newton with that fixed partial, the chord method) iterates on
- * the noise-free truth series until the step is below 1e-12 relative;
+ * the noise-free truth series until the step is below 1e-12 relative or
+ * stops contracting (the floor);
  * the range is so nearly linear in one coefficient that this takes 2-3
  * propagations.  Measured noise-free floor: 1e-15 relative on one orbit,
  * 1e-13 to 1e-10 on one day.  Noise realisations then add the weighted
@@ -106,6 +107,7 @@ static int solve_case(case_ctx *x, sim3d_solution *s) {
     }
   }
   double est = s->prior;
+  double last = HUGE_VAL;
   for (s->iterations = 0; !status && s->iterations < FIT_MAX_ITER;) {
     double dx[2];
     for (size_t k = 0; k < n; k++) r[k] = truth[k] - cur[k];
@@ -113,7 +115,11 @@ static int solve_case(case_ctx *x, sim3d_solution *s) {
     if (status) break;
     est += dx[0] * s->truth;
     s->iterations++;
-    if (fabs(dx[0]) < FIT_TOL) break;
+    /* Converged, or no longer contracting: the steps are then the
+     * rounding noise of the orbits (the floor), and more propagations
+     * would only wander within it. */
+    if (fabs(dx[0]) < FIT_TOL || fabs(dx[0]) > 0.5 * last) break;
+    last = fabs(dx[0]);
     status = observe_at(x, est, cur);
   }
   s->estimate = est;
