@@ -9,39 +9,12 @@
 # only when a tool every part needs is missing.
 
 set -u
-srcdir=${srcdir:-.}
-top_builddir=${top_builddir:-.}
-prog=$top_builddir/src/georeport
-
-for tool in grep sed wc cmp mktemp; do
-  command -v "$tool" >/dev/null 2>&1 || { echo "SKIP: no $tool"; exit 77; }
-done
+need="grep sed wc cmp"
+. "${srcdir:-.}/tests/testlib.sh"
 if command -v python3 >/dev/null 2>&1; then have_python=1; else
   have_python=0; echo "note: python3 absent, JSON checks skipped"
 fi
 
-tmp=$(mktemp -d) || exit 99
-trap 'rm -rf "$tmp"' EXIT
-out=$tmp/out
-err=$tmp/err
-failures=0
-
-fail() {
-  echo "FAIL: $*"
-  echo "  stdout: $(head -c 400 "$out" 2>/dev/null)"
-  echo "  stderr: $(head -c 400 "$err" 2>/dev/null)"
-  failures=$((failures + 1))
-}
-pass() { echo "ok: $*"; }
-
-# run STATUS DESCRIPTION ARGS...: georeport ARGS must exit with STATUS.
-run() {
-  want=$1; what=$2; shift 2
-  "$prog" "$@" >"$out" 2>"$err"
-  got=$?
-  if [ "$got" -ne "$want" ]; then fail "$what: exit $got, want $want"; return 1; fi
-  return 0
-}
 
 # usage_error DESCRIPTION ARGS...: exit 2, nothing on stdout, exactly one
 # line on stderr, in georeport's format.
@@ -291,9 +264,4 @@ EOF
   fi
 fi
 
-if [ "$failures" -ne 0 ]; then
-  echo "$failures check(s) failed"
-  exit 1
-fi
-echo "all command-line checks passed"
-exit 0
+finish

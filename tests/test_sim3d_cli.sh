@@ -3,36 +3,13 @@
 # short arc, the text view, a sweep split in shards and merged back
 # equal to the whole, and exit status 2 with one line for bad input.
 set -u
-srcdir=${srcdir:-.}
-top_builddir=${top_builddir:-.}
-prog=$top_builddir/src/georeport
-
-for tool in grep sed cmp mktemp; do
-  command -v "$tool" >/dev/null 2>&1 || { echo "SKIP: no $tool"; exit 77; }
-done
-tmp=$(mktemp -d) || exit 99
-trap 'rm -rf "$tmp"' EXIT
-out=$tmp/out
-err=$tmp/err
-failures=0
-fail() {
-  echo "FAIL: $*"
-  echo "  stdout: $(head -c 400 "$out" 2>/dev/null)"
-  echo "  stderr: $(head -c 400 "$err" 2>/dev/null)"
-  failures=$((failures + 1))
-}
-pass() { echo "ok: $*"; }
-# run STATUS DESCRIPTION ARGS...
-run() {
-  want=$1; what=$2; shift 2
-  "$prog" "$@" >"$out" 2>"$err"
-  got=$?
-  if [ "$got" -ne "$want" ]; then fail "$what: status $got, want $want"; return 1; fi
-  pass "$what"
-}
+need="grep sed cmp"
+. "${srcdir:-.}/tests/testlib.sh"
+# run_ok STATUS DESCRIPTION ARGS...: run, and count it as passed.
+run_ok() { run "$@" && pass "$2"; }
 short="--arc 2000 --step 20"
 
-if run 0 "noise-free JSON" --sim3d --json --noise-free $short; then
+if run_ok 0 "noise-free JSON" --sim3d --json --noise-free $short; then
   for key in coefficient truth estimate relative_error precision \
     formal_relative_error arc step samples degree separation delta_qn \
     range_noise; do
@@ -51,9 +28,9 @@ if command -v python3 >/dev/null 2>&1; then
     { python3 -c 'import json,sys; d=json.load(sys.stdin); assert d["coefficient"]=="S31"; assert d["realisations"]==3' <"$out" ||
       fail "JSON does not parse"; }
 fi
-run 0 "text view" --sim3d $short --noise-free --set L=50km --degree 6 &&
+run_ok 0 "text view" --sim3d $short --noise-free --set L=50km --degree 6 &&
   { grep -q "precision 1/E" "$out" || fail "text view lacks the precision"; }
-run 0 "TDI" --sim3d --tdi --noise-free --json $short &&
+run_ok 0 "TDI" --sim3d --tdi --noise-free --json $short &&
   { grep -q '"satellites": 3' "$out" || fail "TDI is not three satellites"; }
 if [ -f "$srcdir/../shared/data/GGM03S_deg10.csv" ]; then
   run 0 "GGM03S prior" --sim3d --json --noise-free $short \
@@ -64,7 +41,7 @@ fi
 # bad input: status 2, one line on stderr
 bad() {
   what=$1; shift
-  if run 2 "$what" "$@"; then
+  if run_ok 2 "$what" "$@"; then
     [ "$(wc -l <"$err")" -eq 1 ] || fail "$what: not one line of error"
   fi
 }
@@ -83,12 +60,12 @@ bad "--merge without files" --merge
 # A tiny sweep (TDI grid, 15 points on a 200 s arc) in 3 shards, merged
 # in another order, equals the whole sweep.
 tiny="--sim3d --sweep tdi --arc 200 --step 20 --realisations 2 --degree 6"
-if run 0 "whole sweep" $tiny; then
+if run_ok 0 "whole sweep" $tiny; then
   cp "$out" "$tmp/whole.csv"
   for k in 1 2 3; do
     run 0 "shard $k/3" $tiny --shard $k/3 && cp "$out" "$tmp/part$k.csv"
   done
-  if run 0 "merge" --merge "$tmp/part3.csv" "$tmp/part1.csv" "$tmp/part2.csv"; then
+  if run_ok 0 "merge" --merge "$tmp/part3.csv" "$tmp/part1.csv" "$tmp/part2.csv"; then
     cmp -s "$out" "$tmp/whole.csv" && pass "merged shards equal the whole" ||
       fail "merged shards differ from the whole sweep"
   fi
@@ -96,5 +73,4 @@ if run 0 "whole sweep" $tiny; then
   bad "merge with a repeated shard" --merge "$tmp/part1.csv" "$tmp/part1.csv"
 fi
 
-[ "$failures" -eq 0 ] || { echo "$failures failure(s)"; exit 1; }
-exit 0
+finish
