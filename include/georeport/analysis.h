@@ -13,11 +13,12 @@ int analysis_mdm(const engine_formation *f, const georeport_params *p,
 
 /* Separation (both arms, L12 = L23 = L) that minimises the MDM: a log-L
  * scan over [lo, hi] brackets the minimum, GSL's Brent minimiser refines
- * it.  *at_bound is set when the minimum lies on the edge of the range. */
+ * it.  at_bound is -1 (+1) when the minimum lies on the lower (upper)
+ * edge of the range, else 0. */
 typedef struct {
   double L;         /* [m]  */
   double mdm;       /* [kg] */
-  int at_bound;
+  int at_bound;     /* -1 lower edge, +1 upper edge, 0 inside */
 } analysis_optimum;
 #define ANALYSIS_L_MIN 10.0
 #define ANALYSIS_L_MAX 1.0e7

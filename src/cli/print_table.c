@@ -51,7 +51,7 @@ static int id_width(const results_set *r) {
  * the true optimum lies at or beyond that edge. */
 static char bound_mark(const analysis_optimum *o) {
   if (!o->at_bound) return ' ';
-  return o->L < sqrt(ANALYSIS_L_MIN * ANALYSIS_L_MAX) ? '<' : '>';
+  return o->at_bound < 0 ? '<' : '>';
 }
 
 static void print_columns(FILE *out, int w, const georeport_params *p) {

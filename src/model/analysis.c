@@ -90,7 +90,7 @@ int analysis_optimal_separation(const engine_formation *f,
     /* the minimum may still lie inside the last interval: try its middle */
     int in = best == 0 ? 1 : SCAN_POINTS - 2;
     double mid = 0.5 * (u[best] + u[in]), vm = log_mdm_of_log_l(mid, &c);
-    out->at_bound = !(vm < v[best]);
+    if (!(vm < v[best])) out->at_bound = best == 0 ? -1 : 1;
     lo_i = hi_i = -1;
     if (!out->at_bound) umin = mid;
     if (!out->at_bound && best == 0) hi_i = 1;

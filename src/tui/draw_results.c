@@ -27,7 +27,7 @@ static void cell(const tui_view *v, int y, int x, int slot, double val, double b
 
 static char bound_mark(const analysis_optimum *o) {
   if (!o->at_bound) return ' ';
-  return o->L < sqrt(ANALYSIS_L_MIN * ANALYSIS_L_MAX) ? '<' : '>';
+  return o->at_bound < 0 ? '<' : '>';
 }
 
 /* Width of the formation column: the longest id. */
