@@ -149,10 +149,11 @@ plot_style plot_style_palette(const theme *t, int i, const char *label) {
   return s;
 }
 
-/* LeakSanitizer hook: fontconfig, Pango, GLib and cairo keep process-wide
- * font and type caches that are never freed.  Every program that draws
- * text links this file, so sanitizer runs (make check-sanitizers) ignore
- * those caches, and only those; without ASan nothing calls it. */
+/* LeakSanitizer hook: fontconfig, Pango and GLib keep process-wide font
+ * and type caches that are never freed.  Every program that draws text
+ * links this file, so sanitizer runs (make check-sanitizers) ignore those
+ * caches; cairo is not on the list, so a surface or context we forget to
+ * destroy is still reported.  Without ASan nothing calls it. */
 const char *__lsan_default_suppressions(void);
 const char *__lsan_default_suppressions(void) {
   return "leak:libfontconfig.so\n"
@@ -161,8 +162,7 @@ const char *__lsan_default_suppressions(void) {
          "leak:libpangocairo-1.0.so\n"
          "leak:libglib-2.0.so\n"
          "leak:libgobject-2.0.so\n"
-         "leak:libharfbuzz.so\n"
-         "leak:libcairo.so\n";
+         "leak:libharfbuzz.so\n";
 }
 
 const char *__lsan_default_options(void);
