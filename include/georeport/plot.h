@@ -17,6 +17,7 @@
  * the caller's buffer; nothing is printed. */
 #ifndef GEOREPORT_PLOT_H
 #define GEOREPORT_PLOT_H
+#include "georeport/atomic_file.h"
 #include <stddef.h>
 #include <cairo.h>
 #include "georeport/theme.h"
@@ -288,9 +289,7 @@ typedef struct {
   cairo_t *cr;                 /* draw here, in points                   */
   double width_pt, height_pt, dpi;
   int pages;                   /* pages shown so far (PDF)               */
-  void *fp;                    /* FILE * of the temporary file           */
-  char path[PLOT_PATH_LEN];
-  char tmp[PLOT_PATH_LEN];
+  atomic_file file;            /* the temporary file and the target      */
   int failed;
   /* SVG is collected in memory and its cairo surface ids renumbered by
    * first appearance at close, so that the bytes do not depend on how

@@ -11,6 +11,8 @@ libgeoreport_a_SOURCES += \
 	src/config/mission.c \
 	src/config/mission_save.c \
 	src/config/datadir.c \
+	src/config/atomic_file.c \
+	include/georeport/atomic_file.h \
 	src/config/preset.c \
 	src/config/formation_file.c
 

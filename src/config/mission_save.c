@@ -5,16 +5,11 @@
  * reads back bit for bit, in the "C" locale.  The text goes to a
  * temporary file in the target's directory, is fsynced and renamed over
  * the target, so a crash or a full disk never leaves half a mission. */
-#define _GNU_SOURCE
-#include <errno.h>
-#include <fcntl.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "config_internal.h"
+#include "georeport/atomic_file.h"
 #include "georeport/mission.h"
 #include "georeport/registry.h"
 
@@ -91,76 +86,11 @@ static void write_mission(FILE *f, const mission *m) {
   fprintf(f, " );\n");
 }
 
-/* The mode a new file would get (umask applied), or the target's own. */
-static mode_t target_mode(const char *path) {
-  struct stat st;
-  if (stat(path, &st) == 0) return st.st_mode & 07777;
-  mode_t mask = umask(0);
-  umask(mask);
-  return 0666 & ~mask;
-}
-
-/* Best effort: makes the rename itself durable. */
-static void sync_directory(const char *path) {
-  const char *slash = strrchr(path, '/');
-  char *dir = slash ? strndup(path, (size_t)(slash - path) + 1) : strdup(".");
-  if (!dir) return;
-  int fd = open(dir, O_RDONLY | O_DIRECTORY);
-  if (fd >= 0) {
-    fsync(fd);
-    close(fd);
-  }
-  free(dir);
-}
-
-static int save_failed(const char *tmp, const char *what, const char *path,
-                       char *err, size_t errlen) {
-  snprintf(err, errlen, "%s: cannot save (%s): %s", path, what,
-           strerror(errno));
-  if (tmp) unlink(tmp);
-  return 1;
-}
-
-/* Writes, flushes and syncs m into the open temporary file. */
-static int write_temp(int fd, const char *tmp, const char *path,
-                      const mission *m, char *err, size_t errlen) {
-  FILE *f = fdopen(fd, "w");
-  if (!f) {
-    int e = errno;
-    close(fd);
-    errno = e;
-    return save_failed(tmp, "fdopen", path, err, errlen);
-  }
-  write_mission(f, m);
-  if (ferror(f) || fflush(f) != 0 || fsync(fileno(f)) != 0) {
-    int e = errno ? errno : EIO;
-    fclose(f);
-    errno = e;
-    return save_failed(tmp, "write", path, err, errlen);
-  }
-  if (fclose(f) != 0) return save_failed(tmp, "close", path, err, errlen);
-  return 0;
-}
-
 int mission_save(const char *path, const mission *m, char *err,
                  size_t errlen) {
   if (validate(m, err, errlen)) return 1;
-  size_t n = strlen(path) + sizeof ".tmp-XXXXXX";
-  char *tmp = malloc(n);
-  if (!tmp) return save_failed(NULL, "memory", path, err, errlen);
-  snprintf(tmp, n, "%s.tmp-XXXXXX", path);
-  int fd = mkstemp(tmp);
-  int rc;
-  if (fd < 0)
-    rc = save_failed(NULL, "temporary file", path, err, errlen);
-  else if (fchmod(fd, target_mode(path)) != 0) {
-    rc = save_failed(tmp, "chmod", path, err, errlen);
-    close(fd);
-  } else
-    rc = write_temp(fd, tmp, path, m, err, errlen);
-  if (rc == 0 && rename(tmp, path) != 0)
-    rc = save_failed(tmp, "rename", path, err, errlen);
-  if (rc == 0) sync_directory(path);
-  free(tmp);
-  return rc;
+  atomic_file a;
+  if (atomic_file_open(&a, path, err, errlen) != 0) return 1;
+  write_mission(a.fp, m);
+  return atomic_file_commit(&a, err, errlen) != 0;
 }

@@ -60,7 +60,7 @@ static cairo_status_t write_fp(void *closure, const unsigned char *data,
     o->memlen += length;
     return CAIRO_STATUS_SUCCESS;
   }
-  if (fwrite(data, 1, length, (FILE *)o->fp) != length) {
+  if (fwrite(data, 1, length, o->file.fp) != length) {
     o->failed = 1;
     return CAIRO_STATUS_WRITE_ERROR;
   }
@@ -74,7 +74,7 @@ static int renumber_svg(plot_output *o) {
   const size_t klen = sizeof key - 1;
   unsigned long map_from[512], next = 1;
   size_t nmap = 0;
-  FILE *fp = o->fp;
+  FILE *fp = o->file.fp;
   size_t i = 0, start = 0;
   while (i + klen < o->memlen) {
     if (memcmp(o->mem + i, key, klen) != 0 || o->mem[i + klen] < '0' ||
@@ -120,8 +120,6 @@ static void release(plot_output *o) {
   free(o->mem);
   o->mem = NULL;
   o->memlen = o->memcap = 0;
-  if (o->fp) fclose((FILE *)o->fp);
-  o->fp = NULL;
 }
 
 int plot_surface_open(plot_output *o, const char *path, int format,
@@ -143,25 +141,7 @@ int plot_surface_open(plot_output *o, const char *path, int format,
   o->width_pt = width_pt;
   o->height_pt = height_pt;
   o->dpi = dpi;
-  int n1 = snprintf(o->path, sizeof o->path, "%s", path);
-  int n2 = snprintf(o->tmp, sizeof o->tmp, "%s.tmpXXXXXX", path);
-  if (n1 < 0 || n2 < 0 || (size_t)n2 >= sizeof o->tmp) {
-    plot_seterr(err, errlen, "%s: path too long", path);
-    return PLOT_EINVAL;
-  }
-  int fd = mkstemp(o->tmp);
-  if (fd < 0) {
-    plot_seterr(err, errlen, "%s: cannot create a file there: %s", path,
-                strerror(errno));
-    return PLOT_EIO;
-  }
-  o->fp = fdopen(fd, "wb");
-  if (!o->fp) {
-    close(fd);
-    unlink(o->tmp);
-    plot_seterr(err, errlen, "%s: %s", path, strerror(errno));
-    return PLOT_EIO;
-  }
+  if (atomic_file_open(&o->file, path, err, errlen) != 0) return PLOT_EIO;
   if (format == PLOT_FMT_PDF) {
     o->surface = cairo_pdf_surface_create_for_stream(write_fp, o, width_pt,
                                                      height_pt);
@@ -210,7 +190,7 @@ void plot_surface_set_title(plot_output *o, const char *title,
 
 int plot_surface_next_page(plot_output *o, char *err, size_t errlen) {
   if (o->format != PLOT_FMT_PDF || !o->cr) {
-    plot_seterr(err, errlen, "%s: only PDF output has pages", o->path);
+    plot_seterr(err, errlen, "%s: only PDF output has pages", o->file.path);
     return PLOT_EINVAL;
   }
   cairo_show_page(o->cr);
@@ -220,13 +200,12 @@ int plot_surface_next_page(plot_output *o, char *err, size_t errlen) {
 
 void plot_surface_abort(plot_output *o) {
   release(o);
-  if (o->tmp[0]) unlink(o->tmp);
-  o->tmp[0] = '\0';
+  atomic_file_abort(&o->file);
 }
 
 int plot_surface_close(plot_output *o, char *err, size_t errlen) {
   if (!o->surface) {
-    plot_seterr(err, errlen, "%s: output not open", o->path);
+    plot_seterr(err, errlen, "%s: output not open", o->file.path);
     plot_surface_abort(o);
     return PLOT_EINVAL;
   }
@@ -244,25 +223,12 @@ int plot_surface_close(plot_output *o, char *err, size_t errlen) {
   free(o->mem);
   o->mem = NULL;
   o->memlen = o->memcap = 0;
-  FILE *fp = o->fp;
-  o->fp = NULL;
-  if (fflush(fp) != 0) bad = 1;
-  if (fclose(fp) != 0) bad = 1;
   if (bad) {
-    plot_seterr(err, errlen, "%s: write failed: %s", o->path,
+    plot_seterr(err, errlen, "%s: write failed: %s", o->file.path,
                 st != CAIRO_STATUS_SUCCESS ? cairo_status_to_string(st)
                                            : strerror(errno));
-    unlink(o->tmp);
-    o->tmp[0] = '\0';
+    atomic_file_abort(&o->file);
     return PLOT_EIO;
   }
-  if (rename(o->tmp, o->path) != 0) {
-    plot_seterr(err, errlen, "%s: cannot rename %s: %s", o->path, o->tmp,
-                strerror(errno));
-    unlink(o->tmp);
-    o->tmp[0] = '\0';
-    return PLOT_EIO;
-  }
-  o->tmp[0] = '\0';
-  return PLOT_OK;
+  return atomic_file_commit(&o->file, err, errlen) == 0 ? PLOT_OK : PLOT_EIO;
 }

@@ -2,15 +2,12 @@
  * column per plotted curve with "name [unit]" headers; numbers in the C
  * locale with the shortest digits that read back exactly; written to a
  * temporary file and renamed, so no half-written CSV is ever left. */
-#define _GNU_SOURCE /* mkstemp, fdopen */
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
+#include "georeport/atomic_file.h"
 #include "report_internal.h"
 
 report_column *report_data_add(report_panel_data *d, int role, int curve,
@@ -102,34 +99,11 @@ static void write_rows(FILE *fp, const report_figure_data *d) {
   }
 }
 
-/* mkstemp creates 0600; a data file is as readable as any other output. */
-static int fchmod_ok(const char *tmp) {
-  mode_t mask = umask(0);
-  umask(mask);
-  return chmod(tmp, 0666 & ~mask) == 0;
-}
-
 int report_write_csv(const report_figure_data *d, const report_figure *f,
                      const char *path, char *err, size_t errlen) {
-  char tmp[4200];
-  snprintf(tmp, sizeof tmp, "%s.tmpXXXXXX", path);
-  int fd = mkstemp(tmp);
-  FILE *fp = fd >= 0 ? fdopen(fd, "w") : NULL;
-  if (!fp) {
-    snprintf(err, errlen, "%s: %s", path, strerror(errno));
-    if (fd >= 0) {
-      close(fd);
-      unlink(tmp);
-    }
-    return REPORT_EFAIL;
-  }
-  write_header(fp, d, f);
-  write_rows(fp, d);
-  int bad = ferror(fp);
-  bad |= fflush(fp) != 0 || fsync(fileno(fp)) != 0;
-  bad |= fclose(fp) != 0;
-  if (!bad && fchmod_ok(tmp) && rename(tmp, path) == 0) return 0;
-  snprintf(err, errlen, "%s: %s", path, strerror(errno ? errno : EIO));
-  unlink(tmp);
-  return REPORT_EFAIL;
+  atomic_file a;
+  if (atomic_file_open(&a, path, err, errlen) != 0) return REPORT_EFAIL;
+  write_header(a.fp, d, f);
+  write_rows(a.fp, d);
+  return atomic_file_commit(&a, err, errlen) == 0 ? 0 : REPORT_EFAIL;
 }

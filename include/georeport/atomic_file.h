@@ -1,0 +1,28 @@
+/* Writing an output file so that it is never seen half-written: the data
+ * goes to a temporary file in the target's directory, which is flushed,
+ * fsynced and renamed over the target on commit, and removed on abort.
+ * Used for missions, figures, reports and CSV data alike. */
+#ifndef GEOREPORT_ATOMIC_FILE_H
+#define GEOREPORT_ATOMIC_FILE_H
+#include <stddef.h>
+#include <stdio.h>
+
+#define ATOMIC_PATH_MAX 4096
+
+typedef struct {
+  FILE *fp;                          /* write here                     */
+  char path[ATOMIC_PATH_MAX];        /* the target                     */
+  char tmp[ATOMIC_PATH_MAX + 16];    /* the temporary file             */
+} atomic_file;
+
+/* Creates the temporary file with the mode the target has (an existing
+ * one) or would get (the umask).  0, or -1 with "PATH: problem" in err. */
+int atomic_file_open(atomic_file *a, const char *path, char *err,
+                     size_t errlen);
+/* Flush, fsync, close, rename, and sync the directory.  0, or -1 with
+ * "PATH: problem" in err; the temporary file is removed on failure. */
+int atomic_file_commit(atomic_file *a, char *err, size_t errlen);
+/* Closes and removes the temporary file; the target is untouched. */
+void atomic_file_abort(atomic_file *a);
+
+#endif
