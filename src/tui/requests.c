@@ -19,6 +19,22 @@ static void save(tui_app *a) {
     tui_state_saved(st, st->req_path);
 }
 
+/* A loaded mission's `formations` list shows those rows and hides the
+ * others; the formations themselves stay the ones compiled at start. */
+static int listed(const mission *m, const char *id) {
+  for (int k = 0; k < m->nformations; k++)
+    if (strcmp(id, m->formations[k]) == 0) return 1;
+  return 0;
+}
+
+static void show_listed(tui_app *a, const mission *m) {
+  int n = a->nforms < RESULTS_MAX_FORMATIONS ? a->nforms : RESULTS_MAX_FORMATIONS;
+  int any = 0;
+  for (int i = 0; i < n; i++) any |= listed(m, a->forms[i].def.id);
+  if (!any) return; /* none of ours: hiding every row would help nobody */
+  for (int i = 0; i < n; i++) a->st->hidden[i] = !listed(m, a->forms[i].def.id);
+}
+
 static void load(tui_app *a) {
   tui_state *st = a->st;
   char err[512];
@@ -29,6 +45,7 @@ static void load(tui_app *a) {
     return;
   }
   tui_state_loaded(st, &m.p, st->req_path, st->req_path);
+  show_listed(a, &m);
 }
 
 static void preset(tui_app *a) {
