@@ -16,4 +16,10 @@ EXTRA_DIST += tests/test_batch.sh tests/test_batch_pages.sh \
 	tests/data/reports/bad_set.cfg \
 	tests/data/reports/bad_type.cfg \
 	tests/data/reports/bad_syntax.cfg \
-	tests/data/reports/bad_formation.cfg
+	tests/data/reports/bad_formation.cfg \
+	tests/data/reports/sim3d.cfg \
+	tests/data/reports/bad_sim3d_setting.cfg \
+	tests/data/reports/bad_sim3d_quantity.cfg \
+	tests/data/reports/bad_sim3d_param.cfg \
+	tests/data/reports/bad_sim3d_formation.cfg \
+	tests/data/reports/bad_sim3d_arc.cfg

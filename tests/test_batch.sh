@@ -29,8 +29,11 @@ failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 pass() { echo "ok: $*"; }
 
+# Thinned axes and 3D arcs of 1/20 (72 min instead of a day): every figure
+# of paper.cfg in a few seconds, also under the sanitizers.
 GEOREPORT_POINTS_SCALE=0.25
-export GEOREPORT_POINTS_SCALE
+GEOREPORT_SIM3D_SCALE=0.05
+export GEOREPORT_POINTS_SCALE GEOREPORT_SIM3D_SCALE
 ids=$(sed -n 's/^ *id = "\([^"]*\)";.*/\1/p' "$paper")
 nfig=$(echo "$ids" | wc -l)
 

@@ -13,7 +13,7 @@ trap 'rm -rf "$tmp"' EXIT
 printf 'leak:libfontconfig.so\nleak:libpango\nleak:libglib-2.0.so\nleak:libgobject-2.0.so\nleak:libharfbuzz.so\nleak:libcairo.so\n' >"$tmp/lsan.supp"
 LSAN_OPTIONS="suppressions=$tmp/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 export LSAN_OPTIONS
-GEOREPORT_POINTS_SCALE=0.25 "$top_builddir/src/georeport" --batch -r "$paper" \
+GEOREPORT_POINTS_SCALE=0.25 GEOREPORT_SIM3D_SCALE=0.05 "$top_builddir/src/georeport" --batch -r "$paper" \
   -o "$tmp" --format pdf 2>"$tmp/err" || { cat "$tmp/err"; exit 1; }
 nfig=$(sed -n 's/^ *id = "\([^"]*\)";.*/\1/p' "$paper" | wc -l)
 pages=$(pdfinfo "$tmp/paper.pdf" | sed -n 's/^Pages: *//p')

@@ -1,7 +1,8 @@
 /* Report files and their data: reports/paper.cfg loads with the paper's
- * fourteen figures; bad files give "FILE:LINE: SETTING: problem"; the
- * CSV of every kind of panel, read back, equals the model's values at
- * sampled rows (sweep_point, engine_eval) to 1e-9. */
+ * fourteen figures and the two 3D ones; bad files give
+ * "FILE:LINE: SETTING: problem"; the CSV of every kind of panel, read
+ * back, equals the model's values at sampled rows (sweep_point,
+ * engine_eval, sim3d_sweep) to 1e-9 (sim3d: 1e-12). */
 #include <check.h>
 #include <math.h>
 #include <stdio.h>
@@ -12,6 +13,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "georeport/engine.h"
+#include "georeport/sim3d.h"
 #include "georeport/report.h"
 #include "georeport/spectra.h"
 #include "georeport/sweep.h"
@@ -98,12 +100,13 @@ START_TEST(test_paper_loads) {
   char path[1024], err[1024] = "";
   data_path("reports/paper.cfg", path, sizeof path);
   ck_assert_msg(report_load(path, &r, err, sizeof err) == 0, "%s", err);
-  ck_assert_int_eq(r.nfig, 14);
+  ck_assert_int_eq(r.nfig, 16);
   const char *ids[] = {"scheme", "multscheme", "tdisuper", "fig4new",
                        "fig5new", "noise_spec", "fignewreg", "sn_mech",
                        "diff_sat_length", "MDM_sat_height", "figreqSQ",
-                       "SNlim_req50k", "sixsatdrift", "headline"};
-  for (int i = 0; i < 14; i++)
+                       "SNlim_req50k", "sixsatdrift", "fig_3Dapersq",
+                       "TDI_SNlim", "headline"};
+  for (int i = 0; i < 16; i++)
     ck_assert_str_eq(r.fig[i].id, ids[i]);
   ck_assert_int_eq(report_find_figure(&r, "fig5new")->npanels, 2);
   ck_assert_int_eq(report_find_figure(&r, "noise_spec")->npanels, 3);
@@ -206,6 +209,88 @@ START_TEST(test_map_csv) {
 }
 END_TEST
 
+/* The sim3d panels of tests/data/reports/sim3d.cfg against sim3d_sweep
+ * run here with the same settings: every value is a field of the sweep's
+ * results (exact but for the CSV's round trip), and the computed line is
+ * sweep_point's optimal separation. */
+static void sim3d_points(const georeport_params *p, int tdi, const double *seps,
+                         size_t nsep, sim3d_sweep_point *pts) {
+  static const double ap[2] = {0.05, 0.25};
+  static const int sq[2] = {0, 1};
+  sim3d_config c;
+  sim3d_field field;
+  sim3d_config_default(&c);
+  c.degree = 6;
+  c.arc = 1200;
+  c.step = 20;
+  c.realisations = 4;
+  c.seed = 7;
+  if (tdi) {
+    c.nsat = 3;
+    c.obs = SIM3D_OBS_TDI;
+  }
+  sim3d_sweep_spec spec = {seps, nsep, ap, 2, sq, 2};
+  ck_assert_int_eq(sim3d_field_default(&field, 6, 1), 0);
+  ck_assert_int_eq(sim3d_sweep(p, &field, &c, &spec, 0, nsep * 4, 0, NULL,
+                               NULL, pts),
+                   GSL_SUCCESS);
+  sim3d_field_free(&field);
+}
+
+START_TEST(test_sim3d_csv) {
+  report r;
+  report_figure_data d;
+  csv_t c;
+  georeport_params base, p;
+  char why[256];
+  compute_csv("tests/data/reports/sim3d.cfg", "s3", &r, &d, &c, &base);
+  ck_assert_int_eq(c.ncols, 10);
+  ck_assert_int_eq(c.nrows, 3);
+  p = base;
+  const char *sets[] = {"P0=25 mW", "squeezing_db=7 dB", "h=500 km"};
+  for (int i = 0; i < 3; i++)
+    ck_assert_int_eq(registry_apply_override(&p, sets[i], why, sizeof why), 0);
+  double seps[3];
+  for (int i = 0; i < 3; i++) seps[i] = c.v[0][i];
+  ck_assert_rel(seps[0], 1e3, 1e-15);
+  ck_assert_rel(seps[2], 1e5, 1e-15);
+  sim3d_sweep_point two[12], tdi[12];
+  sim3d_points(&p, 0, seps, 3, two);
+  sim3d_points(&p, 1, seps, 3, tdi);
+  for (int i = 0; i < 3; i++) {
+    /* point (isep, iap, isq) at (isep * 2 + iap) * 2 + isq */
+    const sim3d_result *o5 = &two[(i * 2 + 0) * 2 + 0].r;
+    const sim3d_result *o25 = &two[(i * 2 + 1) * 2 + 0].r;
+    const sim3d_result *s25 = &two[(i * 2 + 1) * 2 + 1].r;
+    ck_assert_rel(c.v[1][i], 1.0 / o5->noise_relative_error, 1e-12);
+    ck_assert_rel(c.v[2][i], 1.0 / s25->noise_relative_error, 1e-12);
+    ck_assert_rel(c.v[3][i], 1.0 / o25->formal_relative_error, 1e-12);
+    ck_assert_rel(c.v[4][i], 1.0 / o25->relative_error, 1e-12);
+    ck_assert_rel(c.v[6][i], seps[i], 1e-15);
+    double mse = o25->noise_relative_error * o25->noise_relative_error /
+                 (s25->noise_relative_error * s25->noise_relative_error);
+    ck_assert_rel(c.v[7][i], mse, 1e-12);
+    ck_assert_rel(c.v[9][i], 1.0 / tdi[(i * 2 + 1) * 2].r.noise_relative_error,
+                  1e-12);
+  }
+  /* the 1D model's line: one value, in the first row */
+  engine_formation s2;
+  sweep_spec sp = {QUANTITY_L_OPT, compiled("S2", &s2), NULL, 0, 0, 0};
+  double lopt;
+  georeport_params q = p;
+  const char *qs[] = {"a0=0", "lpn_model=none", "aperture=25 cm"};
+  for (int i = 0; i < 3; i++)
+    ck_assert_int_eq(registry_apply_override(&q, qs[i], why, sizeof why), 0);
+  ck_assert_int_eq(sweep_point(&sp, &q, &lopt), 0);
+  ck_assert_rel(c.v[5][0], lopt, 1e-12);
+  ck_assert(isnan(c.v[5][1]));
+  engine_formation_free(&s2);
+  csv_free(&c);
+  report_figure_data_free(&d);
+  report_free(&r);
+}
+END_TEST
+
 /* Each bad file: status 2 and "FILE:LINE: ..." naming the setting. */
 START_TEST(test_bad_reports) {
   static const struct {
@@ -220,6 +305,14 @@ START_TEST(test_bad_reports) {
       {"bad_type.cfg", 4, "type: unknown figure type 'histogram'"},
       {"bad_syntax.cfg", 3, "syntax error"},
       {"bad_formation.cfg", 4, "formation: unknown formation 'T4'"},
+      {"bad_sim3d_setting.cfg", 4,
+       "simulation.arcc: unknown setting; did you mean 'arc'"},
+      {"bad_sim3d_quantity.cfg", 4,
+       "quantity: unknown 'formal_precison'; did you mean 'formal_precision'"},
+      {"bad_sim3d_param.cfg", 4, "x: a sim3d panel sweeps the separation"},
+      {"bad_sim3d_formation.cfg", 3,
+       "curves: curve 0: the 3D simulation flies 2 satellites"},
+      {"bad_sim3d_arc.cfg", 4, "arc: expected 10 steps <= arc <= 30 days"},
   };
   for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
     char path[1024], err[1024] = "", want[1200];
@@ -254,6 +347,7 @@ static Suite *suite(void) {
   tcase_add_test(tc, test_sweep_csv);
   tcase_add_test(tc, test_spectrum_csv);
   tcase_add_test(tc, test_map_csv);
+  tcase_add_test(tc, test_sim3d_csv);
   tcase_add_test(tc, test_bad_reports);
   tcase_add_test(tc, test_units);
   suite_add_tcase(s, tc);

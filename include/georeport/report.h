@@ -1,12 +1,13 @@
 /* Reports (src/report): a report file is data — a title, optional mission
  * overrides and a list of figures, each made of panels of a few generic
- * types (spectrum, sweep, map, frequency, schematic, table).  report_load
- * validates the whole file up front (every error names file, line and
- * setting); report_compute turns a panel into numbers through the model
- * (sweep_run, engine_eval, ...); report_draw_* render them with the plot
- * layer; report_batch writes the PDF, the figure files, the CSV and the
- * mission.  Status returns: 0, REPORT_EINVAL (bad input, exit status 2)
- * or REPORT_EFAIL (computation or write failure, exit status 1). */
+ * types (spectrum, sweep, map, frequency, schematic, table, sim3d).
+ * report_load validates the whole file up front (every error names file,
+ * line and setting); report_compute turns a panel into numbers through the
+ * model (sweep_run, engine_eval, sim3d_sweep, ...); report_draw_* render
+ * them with the plot layer; report_batch writes the PDF, the figure files,
+ * the CSV and the mission.  Status returns: 0, REPORT_EINVAL (bad input,
+ * exit status 2) or REPORT_EFAIL (computation or write failure, exit
+ * status 1). */
 #ifndef GEOREPORT_REPORT_H
 #define GEOREPORT_REPORT_H
 #include <stddef.h>
@@ -39,6 +40,7 @@ typedef enum {
   REPORT_FREQUENCY,
   REPORT_SCHEMATIC,
   REPORT_TABLE,
+  REPORT_SIM3D,    /* 3D simulation results against the separation */
   REPORT_TYPE_COUNT
 } report_type;
 
@@ -81,12 +83,41 @@ typedef struct {
   int line;
 } report_curve;
 
+/* A reference line at a fixed abscissa, or at a 1D-model result
+ * (quantity >= 0: sweep_point of formation under the panel's and the
+ * line's overrides; its unit must be the x axis's). */
 typedef struct {
-  double at;                  /* [SI] */
+  double at;                  /* [SI], NaN when computed               */
   char label[REPORT_STR];
   int dash;                   /* plot_dash                             */
   char color[32];             /* theme colour name or #rrggbb, "" = foreground */
+  int quantity;               /* quantity_t, -1 = fixed `at`           */
+  char formation[FORMATION_ID_LEN];
+  report_sets set;
+  int line;
 } report_vline;
+
+/* Settings of a sim3d panel's simulation (sim3d_config). */
+typedef struct {
+  char coefficient[16];       /* "C55", "C:12:3"                       */
+  int degree;
+  double arc, step;           /* [s]                                   */
+  int realisations;
+  double seed;                /* integer 0 .. 2^32-1                   */
+  int line;
+} report_sim3d;
+
+/* y quantities of sim3d panels (report_sim3d_quantity_name). */
+typedef enum {
+  REPORT_S3_PRECISION = 0,    /* 1/E, E the mean |C - C^|/C over the
+                                 realisations (the paper's; includes the
+                                 noise-free numerical floor)          */
+  REPORT_S3_NOISE_PRECISION,  /* 1 / rms of the noise part (C^ - C^0)/C */
+  REPORT_S3_FORMAL_PRECISION, /* 1 / formal (Cramer-Rao) error          */
+  REPORT_S3_MSE_REDUCTION,    /* noise MSE without / with squeezing     */
+  REPORT_S3_COUNT
+} report_s3_quantity;
+const char *report_sim3d_quantity_name(int q);
 
 typedef struct {
   double from, to;            /* [SI], NaN = edge of the axes */
@@ -137,6 +168,7 @@ typedef struct {
   char kind[32];              /* schematic kind                        */
   int nrows;
   report_row rows[REPORT_MAX_ROWS];
+  report_sim3d sim;           /* sim3d panels                          */
 } report_panel;
 
 typedef struct {
@@ -197,7 +229,8 @@ typedef enum {
   REPORT_COL_MAP_X,    /* heat map, long format                    */
   REPORT_COL_MAP_Y,
   REPORT_COL_MAP_Z,
-  REPORT_COL_TEXT      /* table text column                        */
+  REPORT_COL_TEXT,     /* table text column                        */
+  REPORT_COL_MARK      /* computed reference line (one value)      */
 } report_col_role;
 
 /* Column roles of spectrum curves. */
@@ -241,6 +274,12 @@ int report_compute(const report *r, const report_figure *f,
                    const georeport_params *base, report_formations *fs,
                    double points_scale, report_figure_data *out, char *err,
                    size_t errlen);
+/* The same, with sim_scale (0 < s <= 1) shortening the arc of sim3d
+ * panels (GEOREPORT_SIM3D_SCALE), for quick tests. */
+int report_compute_scaled(const report *r, const report_figure *f,
+                          const georeport_params *base, report_formations *fs,
+                          double points_scale, double sim_scale,
+                          report_figure_data *out, char *err, size_t errlen);
 void report_figure_data_free(report_figure_data *d);
 
 /* Writes the figure's data as CSV (temporary file + rename). */
@@ -263,6 +302,8 @@ typedef struct {
   const char *const *sets;
   int nsets;
   double points_scale;        /* 1: as the report says                */
+  double sim3d_scale;         /* sim3d arcs x this; 0: from the
+                                 environment (GEOREPORT_SIM3D_SCALE), else 1 */
 } report_batch_options;
 
 /* Renders the report; progress on stderr.  Returns an exit status

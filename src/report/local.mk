@@ -12,6 +12,9 @@ libgrreport_a_SOURCES = \
 	src/report/report_units.c \
 	src/report/report_params.c \
 	src/report/report_compute.c \
+	src/report/report_marks.c \
+	src/report/report_sim3d_load.c \
+	src/report/report_sim3d.c \
 	src/report/report_spectrum.c \
 	src/report/report_table.c \
 	src/report/report_csv.c \

@@ -23,6 +23,18 @@ typedef struct {
   report_figure_data *data;
 } batch;
 
+/* GEOREPORT_SIM3D_SCALE (0 < s <= 1) shortens the simulation arcs of sim3d
+ * figures, as GEOREPORT_POINTS_SCALE thins swept axes: for the tests,
+ * which render every figure three times per CI run. */
+static double sim3d_scale(const report_batch_options *o) {
+  if (o->sim3d_scale > 0) return o->sim3d_scale;
+  const char *s = getenv("GEOREPORT_SIM3D_SCALE");
+  if (!s || !*s) return 1.0;
+  char *end;
+  double v = strtod(s, &end);
+  return (*end == '\0' && v > 0 && v <= 1) ? v : 1.0;
+}
+
 static double now(void) {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -143,8 +155,8 @@ static int one_figure(batch *b, report_formations *fs, int k, char *err,
                       size_t errlen) {
   const report_figure *f = &b->r.fig[b->which[k]];
   char path[4400];
-  int rc = report_compute(&b->r, f, &b->m.p, fs, b->o->points_scale,
-                          &b->data[k], err, errlen);
+  int rc = report_compute_scaled(&b->r, f, &b->m.p, fs, b->o->points_scale,
+                                 sim3d_scale(b->o), &b->data[k], err, errlen);
   snprintf(path, sizeof path, "%s/data/%s.csv", b->dir, f->id);
   if (!rc) rc = report_write_csv(&b->data[k], f, path, err, errlen);
   report_draw_ctx c = {&b->r, f, &b->data[k], &b->m.p, &b->t, NULL};

@@ -209,8 +209,16 @@ int report_compute(const report *r, const report_figure *f,
                    const georeport_params *base, report_formations *fs,
                    double scale, report_figure_data *out, char *err,
                    size_t errlen) {
+  return report_compute_scaled(r, f, base, fs, scale, 1.0, out, err, errlen);
+}
+
+int report_compute_scaled(const report *r, const report_figure *f,
+                          const georeport_params *base, report_formations *fs,
+                          double scale, double sim_scale,
+                          report_figure_data *out, char *err, size_t errlen) {
   memset(out, 0, sizeof *out);
   int rc = 0;
+  report_sim3d_cache *cache = NULL; /* the figure's simulation sweeps */
   for (int i = 0; i < f->npanels && !rc; i++) {
     const report_panel *pn = &f->panels[i];
     report_panel_data *d = &out->p[out->npanels++];
@@ -235,13 +243,20 @@ int report_compute(const report *r, const report_figure *f,
       case REPORT_TABLE:
         rc = report_compute_table(r, f, pn, base, fs, d, err, errlen);
         break;
+      case REPORT_SIM3D:
+        rc = report_compute_sim3d(r, f, pn, base, scale, sim_scale, &cache, d,
+                                  err, errlen);
+        break;
       default:
         break; /* schematics need no numbers */
     }
+    if (!rc && (pn->type == REPORT_SWEEP || pn->type == REPORT_SIM3D))
+      rc = report_compute_marks(r, f, pn, base, fs, d, err, errlen);
     for (int k = 0; k < d->ncols; k++)
       for (size_t j = 0; d->col[k].v && j < d->col[k].n; j++)
         out->failed += d->col[k].role != REPORT_COL_X && isnan(d->col[k].v[j]);
   }
+  report_sim3d_cache_free(cache);
   if (rc) report_figure_data_free(out);
   return rc;
 }

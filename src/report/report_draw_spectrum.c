@@ -135,7 +135,7 @@ int report_draw_spectrum(const report_draw_ctx *c, const report_panel *pn,
     style_of(&ax, pn, &d->col[k], label, sizeof label, &s);
     plot_line(&ax, fx, d->col[k].v, d->col[k].n, &s);
   }
-  report_draw_marks(&ax, pn, 1);
+  report_draw_marks(&ax, pn, d, 1);
   plot_axes_finish(&ax);
   return rc;
 }

@@ -47,7 +47,18 @@ double *report_scaled(const report_column *c, double factor) {
   return v;
 }
 
-void report_draw_marks(plot_axes *ax, const report_panel *pn, int lines) {
+/* Where line i stands [SI]: its `at`, or its computed column in d. */
+static double vline_at(const report_panel *pn, const report_panel_data *d,
+                       int i) {
+  if (pn->vlines[i].quantity < 0) return pn->vlines[i].at;
+  for (int k = 0; d && k < d->ncols; k++)
+    if (d->col[k].role == REPORT_COL_MARK && d->col[k].curve == i)
+      return d->col[k].v[0];
+  return (double)NAN;
+}
+
+void report_draw_marks(plot_axes *ax, const report_panel *pn,
+                       const report_panel_data *d, int lines) {
   for (int i = 0; !lines && i < pn->nhatch; i++) {
     const report_hatch *h = &pn->hatch[i];
     plot_hatch_region(ax, h->from / pn->x.factor, h->to / pn->x.factor,
@@ -55,17 +66,21 @@ void report_draw_marks(plot_axes *ax, const report_panel *pn, int lines) {
   }
   for (int i = 0; lines && i < pn->nvlines; i++) {
     const report_vline *v = &pn->vlines[i];
+    double at = vline_at(pn, d, i);
+    if (!isfinite(at)) continue; /* the model found no value: no line */
     plot_style s = plot_style_palette(ax->t, 0, NULL);
     s.color = ax->t->foreground;
     if (v->color[0]) theme_color_parse(v->color, &s.color);
     s.dash = v->dash;
-    plot_vline(ax, v->at / pn->x.factor, &s, v->label[0] ? v->label : NULL);
+    plot_vline(ax, at / pn->x.factor, &s, v->label[0] ? v->label : NULL);
   }
 }
 
 static void default_label(const report_panel *pn, int q, char *out,
                           size_t len) {
-  if (pn->type == REPORT_FREQUENCY)
+  if (pn->type == REPORT_SIM3D)
+    snprintf(out, len, "%s", report_sim3d_quantity_label(q));
+  else if (pn->type == REPORT_FREQUENCY)
     snprintf(out, len, "%s", report_fq_label(q));
   else
     snprintf(out, len, "%s", report_quantity_label(q));
@@ -106,7 +121,9 @@ int report_draw_xy(const report_draw_ctx *c, const report_panel *pn,
   default_label(pn, q, ylabel, sizeof ylabel);
   report_setup_axis(&ax.xa, &pn->x, xname, pn->x.unit_si);
   report_setup_axis(&ax.ya, &pn->y, ylabel,
-                    pn->type == REPORT_FREQUENCY ? "" : sweep_quantity_unit(q));
+                    pn->type == REPORT_FREQUENCY || pn->type == REPORT_SIM3D
+                        ? ""
+                        : sweep_quantity_unit(q));
   double lo, hi;
   report_data_range(d, REPORT_COL_Y, pn->y.factor, pn->y.log, &lo, &hi);
   report_axis_range(&ax.ya, &pn->y, lo, hi);
@@ -114,11 +131,11 @@ int report_draw_xy(const report_draw_ctx *c, const report_panel *pn,
   ax.xa.max = pn->x.to / pn->x.factor;
   report_axis_range(&ax.xa, &pn->x, ax.xa.min, ax.xa.max);
   if (report_axes_layout(&ax, c, pn, err, errlen)) return REPORT_EFAIL;
-  report_draw_marks(&ax, pn, 0);
+  report_draw_marks(&ax, pn, d, 0);
   double *xs = report_scaled(&d->col[0], pn->x.factor);
   int rc = xs ? draw_curves(&ax, pn, d, xs) : REPORT_EFAIL;
   free(xs);
-  report_draw_marks(&ax, pn, 1);
+  report_draw_marks(&ax, pn, d, 1);
   plot_axes_finish(&ax);
   return rc;
 }

@@ -7,6 +7,7 @@
 #include "georeport/engine.h"
 #include "georeport/plot.h"
 #include "georeport/report.h"
+#include "georeport/sim3d.h"
 
 /* ---- loading (report_load*.c) ---- */
 typedef struct {
@@ -29,12 +30,26 @@ int rl_sets(rl_ctx *c, const config_setting_t *g, const char *name,
             report_sets *out);
 int rl_formation(rl_ctx *c, const config_setting_t *g, const char *name,
                  char *out);
+/* Which list of quantities a panel type names (rl_quantity's kind). */
+#define RL_Q_SWEEP 0
+#define RL_Q_FREQUENCY 1
+#define RL_Q_SIM3D 2
+int rl_quantity_kind(int type);
 int rl_quantity(rl_ctx *c, const config_setting_t *g, const char *name,
-                int frequency, int *out);
+                int kind, int *out);
 int rl_dash(rl_ctx *c, const config_setting_t *g, const char *name,
             int *out);
 int rl_axis(rl_ctx *c, const config_setting_t *g, const char *name,
             int swept, report_axis *a);
+/* A panel without curves but with a formation is one curve of its own
+ * settings; without either, an error. */
+int rl_default_curve(rl_ctx *c, const config_setting_t *g, report_panel *pn);
+/* sim3d panels (report_sim3d_load.c): the `simulation` group (only on
+ * sim3d panels), the separation axis, and curves that the simulation can
+ * fly (2 satellites, or 3 with TDI). */
+int rl_sim3d(rl_ctx *c, const config_setting_t *g, report_panel *pn);
+int rl_sim3d_axes(rl_ctx *c, const config_setting_t *g, report_panel *pn);
+int rl_sim3d_curves(rl_ctx *c, const config_setting_t *g, report_panel *pn);
 /* extra: further keys allowed in g (figure-level ones), NULL-terminated. */
 int rl_panel(rl_ctx *c, const config_setting_t *g, int type,
              const char *const *extra, report_panel *pn);
@@ -77,6 +92,25 @@ int report_compute_spectrum(const report *r, const report_figure *f,
                             const georeport_params *base,
                             report_formations *fs, int npoints,
                             report_panel_data *d, char *err, size_t errlen);
+/* Computed reference lines (report_vline.quantity >= 0) of a panel. */
+int report_compute_marks(const report *r, const report_figure *f,
+                         const report_panel *pn, const georeport_params *base,
+                         report_formations *fs, report_panel_data *d,
+                         char *err, size_t errlen);
+/* sim3d panels (report_sim3d.c): every sim3d panel of f shares one
+ * simulation sweep per geometry (see there). */
+typedef struct report_sim3d_cache report_sim3d_cache;
+void report_sim3d_cache_free(report_sim3d_cache *c);
+int report_compute_sim3d(const report *r, const report_figure *f,
+                         const report_panel *pn, const georeport_params *base,
+                         double points_scale, double sim_scale,
+                         report_sim3d_cache **cache, report_panel_data *d,
+                         char *err, size_t errlen);
+/* The sim3d configuration of a panel: settings, arc x sim_scale, the
+ * curve's formation (squeezing, satellites, TDI). */
+int report_sim3d_config(const report_panel *pn, const report_curve *cv,
+                        double sim_scale, sim3d_config *out);
+const char *report_sim3d_quantity_label(int q);
 int report_compute_table(const report *r, const report_figure *f,
                          const report_panel *pn, const georeport_params *base,
                          report_formations *fs, report_panel_data *d,
@@ -126,8 +160,10 @@ void report_axis_range(plot_axis *pa, const report_axis *a, double lo,
                        double hi);
 /* c->v / factor, malloc'ed. */
 double *report_scaled(const report_column *c, double factor);
-/* Hatched regions (lines = 0, under the data) or reference lines. */
-void report_draw_marks(plot_axes *ax, const report_panel *pn, int lines);
+/* Hatched regions (lines = 0, under the data) or reference lines (fixed,
+ * and the computed ones in d when d is not NULL). */
+void report_draw_marks(plot_axes *ax, const report_panel *pn,
+                       const report_panel_data *d, int lines);
 /* plot_axes_init with the panel's title, tag and legend position. */
 void report_axes_init(plot_axes *ax, const report_draw_ctx *c,
                       const report_panel *pn, double x, double y, double w,

@@ -20,7 +20,7 @@ static const char *const top_keys[] = {"version", "title", "subtitle",
 static const char *const figure_keys[] = {"id", "caption", "columns",
                                           "panels", NULL};
 static const char *const type_names[REPORT_TYPE_COUNT] = {
-    "spectrum", "sweep", "map", "frequency", "schematic", "table"};
+    "spectrum", "sweep", "map", "frequency", "schematic", "table", "sim3d"};
 
 const char *report_type_name(int type) {
   return type >= 0 && type < REPORT_TYPE_COUNT ? type_names[type] : NULL;
@@ -38,7 +38,7 @@ static int read_type(rl_ctx *c, const config_setting_t *g, int *type) {
   const config_setting_t *s = config_setting_get_member(g, "type");
   return cfg_fail(c->d, s ? s : g, "type", c->err, c->errlen,
                   "%s figure type '%s' (known: spectrum, sweep, map, "
-                  "frequency, schematic, table)",
+                  "frequency, schematic, table, sim3d)",
                   word[0] ? "unknown" : "missing:", word);
 }
 

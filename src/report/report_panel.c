@@ -14,12 +14,13 @@ static const char *const panel_keys[] = {
     "z",         "f",      "quantity", "formation", "ref",    "freq",
     "lmin",      "lmax",   "curves", "vlines", "hatch",      "noises",
     "shade",     "ng_reference", "legend", "contours", "kind", "rows",
-    "conventions", NULL};
+    "conventions", "simulation", NULL};
 static const char *const curve_keys[] = {"label", "formation", "ref",
                                          "quantity", "set", "color",
                                          "style", "tdi_rescale", NULL};
-static const char *const vline_keys[] = {"at", "label", "style", "color",
-                                         NULL};
+static const char *const vline_keys[] = {"at",       "label",     "style",
+                                         "color",    "quantity",  "formation",
+                                         "set",      NULL};
 static const char *const hatch_keys[] = {"from", "to", "label", NULL};
 static const char *const row_keys[] = {"label", "paper", "formation", "ref",
                                        "quantity", "freq", "set", "unit",
@@ -71,7 +72,7 @@ static int read_curve(rl_ctx *c, const config_setting_t *e, int i,
   if (!rc) rc = rl_formation(c, e, "formation", cv->formation);
   if (!rc) rc = rl_formation(c, e, "ref", cv->ref);
   if (!rc && pn->type != REPORT_TABLE)
-    rc = rl_quantity(c, e, "quantity", pn->type == REPORT_FREQUENCY,
+    rc = rl_quantity(c, e, "quantity", rl_quantity_kind(pn->type),
                      &cv->quantity);
   if (!rc) rc = rl_sets(c, e, "set", &cv->set);
   if (!rc) rc = rl_int(c, e, "color", 0, THEME_MAX_PALETTE - 1, &cv->color);
@@ -86,7 +87,24 @@ static int read_vline(rl_ctx *c, const config_setting_t *e, int i,
   report_vline *v = &pn->vlines[i];
   theme_color col;
   v->at = (double)NAN;
+  v->quantity = -1;
+  v->line = config_setting_source_line(e);
   int rc = rl_value(c, e, "at", pn->x.unit_si, &v->at);
+  /* a line at a 1D-model result: a sweep quantity in the x axis's unit */
+  if (!rc) rc = rl_quantity(c, e, "quantity", 0, &v->quantity);
+  if (!rc) rc = rl_formation(c, e, "formation", v->formation);
+  if (!rc) rc = rl_sets(c, e, "set", &v->set);
+  if (!rc && v->quantity >= 0) {
+    if (isfinite(v->at) || !v->formation[0])
+      return cfg_fail(c->d, e, "quantity", c->err, c->errlen,
+                      "a computed line needs quantity and formation, not at");
+    if (strcmp(sweep_quantity_unit(v->quantity), pn->x.unit_si) != 0)
+      return cfg_fail(c->d, e, "quantity", c->err, c->errlen,
+                      "'%s' is in '%s', the x axis in '%s'",
+                      sweep_quantity_name(v->quantity),
+                      sweep_quantity_unit(v->quantity), pn->x.unit_si);
+    v->at = 0.0; /* computed; marks the line as given */
+  }
   if (!rc) rc = rl_string(c, e, "label", v->label, sizeof v->label);
   if (!rc) rc = rl_dash(c, e, "style", &v->dash);
   if (!rc) rc = rl_string(c, e, "color", v->color, sizeof v->color);
@@ -95,6 +113,7 @@ static int read_vline(rl_ctx *c, const config_setting_t *e, int i,
                     "unknown colour '%s'", v->color);
   if (!rc && !isfinite(v->at))
     return cfg_fail(c->d, e, "at", c->err, c->errlen, "missing: at = value");
+  if (v->quantity >= 0) v->at = (double)NAN;
   return rc;
 }
 
@@ -174,15 +193,8 @@ static int needs_ref(int type, int q) {
          q == QUANTITY_EQUIV_A0;
 }
 
-static int check_curves(rl_ctx *c, const config_setting_t *g,
-                        report_panel *pn) {
-  if (pn->type == REPORT_TABLE || pn->type == REPORT_SCHEMATIC) return 0;
-  if (pn->type == REPORT_MAP) {
-    if (pn->quantity < 0 || !pn->formation[0])
-      return cfg_fail(c->d, g, "quantity", c->err, c->errlen,
-                      "a map needs quantity and formation");
-    return 0;
-  }
+int rl_default_curve(rl_ctx *c, const config_setting_t *g,
+                     report_panel *pn) {
   if (pn->ncurves == 0) {
     if (!pn->formation[0])
       return cfg_fail(c->d, g, "curves", c->err, c->errlen,
@@ -191,6 +203,20 @@ static int check_curves(rl_ctx *c, const config_setting_t *g,
     pn->curves[0].quantity = pn->curves[0].color = pn->curves[0].dash = -1;
     pn->curves[0].line = pn->line;
   }
+  return 0;
+}
+
+static int check_curves(rl_ctx *c, const config_setting_t *g,
+                        report_panel *pn) {
+  if (pn->type == REPORT_TABLE || pn->type == REPORT_SCHEMATIC) return 0;
+  if (pn->type == REPORT_SIM3D) return rl_sim3d_curves(c, g, pn);
+  if (pn->type == REPORT_MAP) {
+    if (pn->quantity < 0 || !pn->formation[0])
+      return cfg_fail(c->d, g, "quantity", c->err, c->errlen,
+                      "a map needs quantity and formation");
+    return 0;
+  }
+  if (rl_default_curve(c, g, pn)) return 2;
   for (int i = 0; i < pn->ncurves; i++) {
     const report_curve *cv = &pn->curves[i];
     int q = report_curve_quantity(pn, cv);
@@ -213,6 +239,7 @@ static int read_axes(rl_ctx *c, const config_setting_t *g, report_panel *pn) {
   const char *qunit = "";
   if (t == REPORT_SWEEP || t == REPORT_MAP)
     qunit = pn->quantity >= 0 ? sweep_quantity_unit(pn->quantity) : "";
+  if (t == REPORT_SIM3D) return rl_sim3d_axes(c, g, pn);
   if (t == REPORT_SPECTRUM || t == REPORT_FREQUENCY) {
     snprintf(pn->x.unit_si, sizeof pn->x.unit_si, "Hz");
     pn->x.from = 1e-5;
@@ -277,7 +304,7 @@ int rl_panel(rl_ctx *c, const config_setting_t *g, int type,
   if (!rc) rc = rl_string(c, g, "tag", pn->tag, sizeof pn->tag);
   if (!rc) rc = rl_string(c, g, "title", pn->title, sizeof pn->title);
   if (!rc) rc = rl_sets(c, g, "set", &pn->set);
-  if (!rc) rc = rl_quantity(c, g, "quantity", type == REPORT_FREQUENCY,
+  if (!rc) rc = rl_quantity(c, g, "quantity", rl_quantity_kind(type),
                             &pn->quantity);
   if (!rc) rc = rl_formation(c, g, "formation", pn->formation);
   if (!rc) rc = rl_formation(c, g, "ref", pn->ref);
@@ -304,6 +331,7 @@ int rl_panel(rl_ctx *c, const config_setting_t *g, int type,
   if (!rc) rc = read_legend(c, g, pn);
   if (!rc) rc = rl_int(c, g, "contours", 0, 40, &pn->contours);
   if (!rc && type == REPORT_SCHEMATIC) rc = read_schematic(c, g, pn);
+  if (!rc) rc = rl_sim3d(c, g, pn);
   if (!rc) rc = check_curves(c, g, pn);
   return rc;
 }

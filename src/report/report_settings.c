@@ -127,18 +127,32 @@ static int unknown_name(rl_ctx *c, const config_setting_t *s,
                   word, known);
 }
 
+int rl_quantity_kind(int type) {
+  return type == REPORT_FREQUENCY ? RL_Q_FREQUENCY
+         : type == REPORT_SIM3D   ? RL_Q_SIM3D
+                                  : RL_Q_SWEEP;
+}
+
+static int find_in(const char *q, const char *(*list)(int), int count) {
+  for (int i = 0; i < count; i++)
+    if (strcmp(q, list(i)) == 0) return i;
+  return -1;
+}
+
 int rl_quantity(rl_ctx *c, const config_setting_t *g, const char *name,
-                int frequency, int *out) {
+                int kind, int *out) {
   const config_setting_t *s = member(g, name);
   if (!s) return 0;
   char q[64];
   if (cfg_get_string(c->d, s, name, q, sizeof q, c->err, c->errlen)) return 2;
-  int v = frequency ? report_fq_find(q) : sweep_quantity_find(q);
-  if (v < 0)
-    return frequency ? unknown_name(c, s, name, q, report_fq_name,
-                                    REPORT_FQ_COUNT)
-                     : unknown_name(c, s, name, q, sweep_quantity_name,
-                                    QUANTITY_COUNT);
+  const char *(*list)(int) = kind == RL_Q_FREQUENCY ? report_fq_name
+                             : kind == RL_Q_SIM3D   ? report_sim3d_quantity_name
+                                                    : sweep_quantity_name;
+  int count = kind == RL_Q_FREQUENCY ? REPORT_FQ_COUNT
+              : kind == RL_Q_SIM3D   ? REPORT_S3_COUNT
+                                     : QUANTITY_COUNT;
+  int v = kind == RL_Q_SWEEP ? sweep_quantity_find(q) : find_in(q, list, count);
+  if (v < 0) return unknown_name(c, s, name, q, list, count);
   *out = v;
   return 0;
 }
