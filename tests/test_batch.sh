@@ -59,6 +59,16 @@ done
 [ -z "$(find "$tmp/a" -name '*.tmp*')" ] && pass "no temporary files left" ||
   fail "temporary files left behind: $(find "$tmp/a" -name '*.tmp*')"
 
+# --- the 3D report (reports/sim3d.cfg) -----------------------------------
+sim3d=$srcdir/reports/sim3d.cfg
+if "$prog" --batch -r "$sim3d" -o "$tmp/s" --dpi 72 2>"$tmp/err" &&
+   [ -s "$tmp/s/sim3d.pdf" ] && [ -s "$tmp/s/figures/fig_3Dapersq.png" ] &&
+   [ -s "$tmp/s/data/TDI_SNlim.csv" ]; then
+  pass "the 3D report renders"
+else
+  fail "3D report: $(head -c 600 "$tmp/err")"
+fi
+
 # The mission file reads back.
 "$prog" --print -c "$tmp/a/mission.cfg" >/dev/null 2>&1 &&
   pass "mission.cfg is a valid mission file" || fail "mission.cfg does not load"

@@ -100,17 +100,24 @@ START_TEST(test_paper_loads) {
   char path[1024], err[1024] = "";
   data_path("reports/paper.cfg", path, sizeof path);
   ck_assert_msg(report_load(path, &r, err, sizeof err) == 0, "%s", err);
-  ck_assert_int_eq(r.nfig, 16);
+  ck_assert_int_eq(r.nfig, 14);
   const char *ids[] = {"scheme", "multscheme", "tdisuper", "fig4new",
                        "fig5new", "noise_spec", "fignewreg", "sn_mech",
                        "diff_sat_length", "MDM_sat_height", "figreqSQ",
-                       "SNlim_req50k", "sixsatdrift", "fig_3Dapersq",
-                       "TDI_SNlim", "headline"};
-  for (int i = 0; i < 16; i++)
+                       "SNlim_req50k", "sixsatdrift", "headline"};
+  for (int i = 0; i < 14; i++)
     ck_assert_str_eq(r.fig[i].id, ids[i]);
   ck_assert_int_eq(report_find_figure(&r, "fig5new")->npanels, 2);
   ck_assert_int_eq(report_find_figure(&r, "noise_spec")->npanels, 3);
   ck_assert_int_eq(report_find_figure(&r, "MDM_sat_height")->npanels, 4);
+  report_free(&r);
+  /* the 3D figures of apen:phaseestSNL, in their own report */
+  data_path("reports/sim3d.cfg", path, sizeof path);
+  ck_assert_msg(report_load(path, &r, err, sizeof err) == 0, "%s", err);
+  ck_assert_int_eq(r.nfig, 2);
+  ck_assert_str_eq(r.fig[0].id, "fig_3Dapersq");
+  ck_assert_str_eq(r.fig[1].id, "TDI_SNlim");
+  ck_assert_int_eq(r.fig[0].npanels, 2);
   report_free(&r);
 }
 END_TEST

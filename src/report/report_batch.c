@@ -41,12 +41,21 @@ static double now(void) {
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* -r takes a file, or the name of a shipped report (paper, sim3d) the way
+ * --theme takes a theme's name. */
+static int shipped_name(const char *s) {
+  size_t n = strlen(s);
+  return !strchr(s, '/') && !(n > 4 && strcmp(s + n - 4, ".cfg") == 0) &&
+         access(s, R_OK) != 0;
+}
+
 static int load_report(batch *b, char *err, size_t errlen) {
-  char path[4096];
+  char path[4096], file[256];
   const char *p = b->o->report_path;
-  if (!p) {
-    if (!report_find_default("paper.cfg", path, sizeof path)) {
-      snprintf(err, errlen, "default report paper.cfg not found in %s", path);
+  if (!p || shipped_name(p)) {
+    snprintf(file, sizeof file, "%s.cfg", p ? p : "paper");
+    if (!report_find_default(file, path, sizeof path)) {
+      snprintf(err, errlen, "report %s not found in %s", file, path);
       return REPORT_EINVAL;
     }
     p = path;
