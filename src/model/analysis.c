@@ -12,7 +12,7 @@
 
 #include "georeport/mdm.h"
 
-#define SCAN_POINTS 13
+#define SCAN_POINTS 9
 #define SCAN_TOL 1e-4
 #define MAX_ITER 100
 /* ln L to 1e-3: near its minimum ln MDM is flat to second order, so an

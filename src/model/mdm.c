@@ -9,7 +9,7 @@
 
 #include "georeport/spectra.h"
 
-#define MDM_MAX_POINTS 420
+#define MDM_MAX_POINTS 170
 #define MDM_MAX_NULLS 150
 #define MDM_LIMIT 2000
 #define BUDGET_NODES 24
@@ -55,23 +55,40 @@ static double snr_integrand(double u, void *vctx) {
   return f * s * s / total;
 }
 
-/* A fixed Gauss-Legendre rule, one panel per oscillation of the signal
- * (an interval holds several once the break points are capped): enough
- * for the few digits of a scan, at a fraction of the adaptive cost. */
-static int integrate_quick(const engine_bound *b, const double *u, int n,
-                           gsl_function *fn, double *out) {
-  gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(QUICK_NODES);
+/* A fixed Gauss-Legendre rule of `nodes` points on panels of at most
+ * per_panel oscillations of the signal (an interval holds several once the
+ * break points are capped).  With QUICK_NODES and QUICK_WAVES: enough for
+ * the few digits of a scan, at a fraction of the adaptive cost. */
+static int integrate_fixed(const engine_bound *b, const double *u, int n,
+                           gsl_function *fn, size_t nodes, double per_panel,
+                           double *out) {
+  gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(nodes);
   if (!t) return GSL_ENOMEM;
   double sum = 0.0;
   for (int i = 0; i + 1 < n; i++) {
     double waves = (exp(u[i + 1]) - exp(u[i])) * b->longest_delay;
-    int panels = waves > QUICK_WAVES ? (int)ceil(waves / QUICK_WAVES) : 1;
+    int panels = waves > per_panel ? (int)ceil(waves / per_panel) : 1;
     double h = (u[i + 1] - u[i]) / panels;
     for (int k = 0; k < panels; k++)
       sum += gsl_integration_glfixed(fn, u[i] + k * h, u[i] + (k + 1) * h, t);
   }
   gsl_integration_glfixed_table_free(t);
   *out = sum;
+  return GSL_SUCCESS;
+}
+
+/* Thousands of oscillations (a 10 000 km formation in a 50 km orbit) can
+ * defeat qagp's bisection.  A 24-point rule on every single oscillation
+ * then decides: its value stands when it lies within qagp's error bar. */
+static int confirm_fixed(const engine_bound *b, const double *u, int n,
+                         gsl_function *fn, double adaptive, double err,
+                         double *out) {
+  double fine;
+  int status = integrate_fixed(b, u, n, fn, 24, 1.0, &fine);
+  if (status != GSL_SUCCESS) return status;
+  if (!(fabs(fine - adaptive) <= 1e-6 * fabs(fine) + 2.0 * err))
+    return GSL_EROUND;
+  *out = fine;
   return GSL_SUCCESS;
 }
 
@@ -82,7 +99,8 @@ static int integrate(const engine_bound *b, int kind, double rel_tol,
   if (n < 2) return GSL_EINVAL;
   integrand_ctx ctx = {b, kind};
   gsl_function fn = {snr_integrand, &ctx};
-  if (rel_tol >= MDM_QUICK_TOL) return integrate_quick(b, u, n, &fn, out);
+  if (rel_tol >= MDM_QUICK_TOL)
+    return integrate_fixed(b, u, n, &fn, QUICK_NODES, QUICK_WAVES, out);
   gsl_integration_workspace *ws = gsl_integration_workspace_alloc(MDM_LIMIT);
   if (!ws) return GSL_ENOMEM;
   double err;
@@ -93,6 +111,8 @@ static int integrate(const engine_bound *b, int kind, double rel_tol,
    * the error qagp reports, so keep it when that is within reach. */
   if (status == GSL_EROUND && err <= 100.0 * rel_tol * fabs(*out))
     status = GSL_SUCCESS;
+  if (status == GSL_EROUND || status == GSL_EMAXITER)
+    status = confirm_fixed(b, u, n, &fn, *out, err, out);
   return status;
 }
 
