@@ -53,6 +53,8 @@ enum {
   OPT_NOISE_FREE,
   OPT_SEED,
   OPT_TDI,
+  OPT_ACCEL_NOISE,
+  OPT_LASER_NOISE,
   OPT_SWEEP,
   OPT_SHARD,
   OPT_MERGE
@@ -91,6 +93,8 @@ static const struct option long_options[] = {
     {"noise-free", no_argument, NULL, OPT_NOISE_FREE},
     {"seed", required_argument, NULL, OPT_SEED},
     {"tdi", no_argument, NULL, OPT_TDI},
+    {"accelerometer-noise", no_argument, NULL, OPT_ACCEL_NOISE},
+    {"laser-noise", no_argument, NULL, OPT_LASER_NOISE},
     {"sweep", required_argument, NULL, OPT_SWEEP},
     {"shard", required_argument, NULL, OPT_SHARD},
     {"merge", no_argument, NULL, OPT_MERGE},
@@ -171,6 +175,8 @@ static void print_help(void) {
       "      --noise-free        no noise: the estimator's numerical floor\n"
       "      --seed N            noise seed (1)\n"
       "      --tdi               three satellites, TDI combination\n"
+      "      --accelerometer-noise  add accelerometer noise (a0, fk)\n"
+      "      --laser-noise       add laser phase noise (lpn_model, xT, xc)\n"
       "      --sweep NAME        aperture (fig_3Dapersq) or tdi (Fig:TDI_SNlim)\n"
       "      --shard K/N         with --sweep: part K (1..N) of N only\n"
       "\n"
@@ -331,6 +337,13 @@ static int handle_sim3d_option(parsed *ps, int c, const char *arg) {
     if (!ps->sim3d_name) ps->sim3d_name = c == OPT_TDI ? "--tdi" : "--noise-free";
     ps->o.sim3d_option = 1;
     *(c == OPT_TDI ? &ps->o.sim3d_tdi : &ps->o.sim3d_noise_free) = 1;
+    return 0;
+  }
+  if (c == OPT_ACCEL_NOISE || c == OPT_LASER_NOISE) {
+    int accel = c == OPT_ACCEL_NOISE;
+    if (!ps->sim3d_name) ps->sim3d_name = accel ? "--accelerometer-noise" : "--laser-noise";
+    ps->o.sim3d_option = 1;
+    *(accel ? &ps->o.sim3d_accel_noise : &ps->o.sim3d_laser_noise) = 1;
     return 0;
   }
   return -1;

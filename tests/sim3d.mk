@@ -1,9 +1,11 @@
 # The 3D simulation (issue 5): field, orbits, estimation, coefficient
 # files, and the command line.
 check_PROGRAMS += tests/test_sim3d_field tests/test_sim3d_orbit \
-	tests/test_sim3d_estimate tests/test_sim3d_gravity_file
+	tests/test_sim3d_estimate tests/test_sim3d_gravity_file \
+	tests/test_sim3d_noise
 TESTS += tests/test_sim3d_field tests/test_sim3d_orbit \
-	tests/test_sim3d_estimate tests/test_sim3d_gravity_file
+	tests/test_sim3d_estimate tests/test_sim3d_gravity_file \
+	tests/test_sim3d_noise
 
 tests_test_sim3d_field_SOURCES = tests/test_sim3d_field.c
 tests_test_sim3d_field_CFLAGS = $(TEST_CFLAGS)
@@ -20,6 +22,10 @@ tests_test_sim3d_estimate_LDADD = $(TEST_LDADD)
 tests_test_sim3d_gravity_file_SOURCES = tests/test_sim3d_gravity_file.c
 tests_test_sim3d_gravity_file_CFLAGS = $(TEST_CFLAGS)
 tests_test_sim3d_gravity_file_LDADD = $(TEST_LDADD)
+
+tests_test_sim3d_noise_SOURCES = tests/test_sim3d_noise.c
+tests_test_sim3d_noise_CFLAGS = $(TEST_CFLAGS)
+tests_test_sim3d_noise_LDADD = $(TEST_LDADD)
 
 # Run through $(SHELL) by the .sh driver of tests/cli.mk.
 TESTS += tests/test_sim3d_cli.sh

@@ -32,6 +32,16 @@ run_ok 0 "text view" --sim3d $short --noise-free --set L=50km --degree 6 &&
   { grep -q "precision 1/E" "$out" || fail "text view lacks the precision"; }
 run_ok 0 "TDI" --sim3d --tdi --noise-free --json $short &&
   { grep -q '"satellites": 3' "$out" || fail "TDI is not three satellites"; }
+# Coloured noise: off unless asked for, and shown in the JSON.
+run 0 "noise keys default" --sim3d --json --noise-free $short &&
+  { grep -q '"accelerometer_noise": false' "$out" && grep -q '"laser_noise": false' "$out" ||
+    fail "coloured noise not off by default"; }
+run_ok 0 "coloured noise" --sim3d --json $short --realisations 2 \
+  --accelerometer-noise --laser-noise --set lpn_model=requirement &&
+  { grep -q '"accelerometer_noise": true' "$out" && grep -q '"laser_noise": true' "$out" ||
+    fail "coloured noise keys missing with the flags"; }
+run_ok 0 "coloured noise, TDI" --sim3d --tdi $short --realisations 2 --laser-noise &&
+  { grep -q "coloured noise *laser" "$out" || fail "text view lacks the coloured noise"; }
 if [ -f "$srcdir/../shared/data/GGM03S_deg10.csv" ]; then
   run 0 "GGM03S prior" --sim3d --json --noise-free $short \
     --gravity-file "$srcdir/../shared/data/GGM03S_deg10.csv" &&
@@ -51,6 +61,7 @@ bad "coefficient above degree" --sim3d --coefficient C:12:3 --degree 10
 bad "bad --arc" --sim3d --arc -5
 bad "bad --realisations" --sim3d --realisations 0
 bad "sim3d option without --sim3d" --coefficient C55
+bad "--laser-noise without --sim3d" --laser-noise
 bad "bad gravity file" --sim3d --gravity-file "$srcdir/tests/data/gravity/bad_duplicate.gfc"
 grep -q "bad_duplicate.gfc:13: duplicate" "$err" || fail "gravity file error lacks FILE:LINE"
 bad "bad --shard" --sim3d --sweep aperture --shard 3/2

@@ -12,6 +12,7 @@
 #ifndef GEOREPORT_SIM3D_H
 #define GEOREPORT_SIM3D_H
 #include <stddef.h>
+#include <gsl/gsl_rng.h>
 #include "georeport/params.h"
 
 /* Default Earth (GGM03S / EGM conventions). */
@@ -148,6 +149,33 @@ int sim3d_observe_change(const sim3d_track *ref, const sim3d_track *dev,
  * at fs = 1/step: sigma = delta sqrt(fs / 2). */
 double sim3d_range_sigma(double delta_qn, double step);
 
+/* ---- coloured noise (sim3d_colored.c) ----------------------------- */
+/* A stationary Gaussian series of n samples is drawn in the frequency
+ * domain on the grid f_k = k / (n step), k = 1 .. n/2, and brought to
+ * the time domain by GSL's mixed-radix FFT (any n).  The DC term is 0
+ * and nothing is drawn below 1 / (n step): the arc is the lowest
+ * frequency, i.e. the series is high-passed at 1/arc, has zero mean and
+ * no trend (it is periodic over the arc). */
+typedef double (*sim3d_asd_fn)(double f, const void *ctx);
+typedef struct sim3d_colored sim3d_colored;
+sim3d_colored *sim3d_colored_alloc(size_t n);
+void sim3d_colored_free(sim3d_colored *w);
+/* hc (n entries, GSL halfcomplex order) = random Fourier coefficients
+ * whose series has the one-sided ASD asd(f, ctx) [unit Hz^-1/2]. */
+void sim3d_colored_draw(const sim3d_colored *w, double step, sim3d_asd_fn asd,
+                        const void *ctx, gsl_rng *rng, double *hc);
+/* hc -> time series, in place. */
+int sim3d_colored_series(sim3d_colored *w, double *hc);
+/* One-sided periodogram 2 |X_k|^2 step / n of series x (destroyed) at
+ * f_k, k = 0 .. n/2 (n/2 + 1 values in psd); E psd_k = S(f_k). */
+int sim3d_colored_periodogram(sim3d_colored *w, double step, double *x,
+                              double *psd);
+/* Range-noise ASDs [m Hz^-1/2] (ctx: georeport_params): one satellite's
+ * accelerometer noise spectra_an_single double-integrated, and one
+ * laser's phase noise spectra_laser_raw, both / (2 pi f)^2. */
+double sim3d_accel_range_asd(double f, const void *params);
+double sim3d_laser_range_asd(double f, const void *params);
+
 /* ---- estimation ----------------------------------------------------- */
 typedef struct {
   sim3d_coef coef;         /* the changed coefficient (C55)          */
@@ -162,6 +190,8 @@ typedef struct {
   int squeezed;            /* squeezing_db applies                   */
   double inclination;      /* [rad]                                  */
   sim3d_tolerance tol;
+  int accel_noise;         /* add accelerometer noise (a0, fk)       */
+  int laser_noise;         /* add laser phase noise (lpn_model, xT, xc) */
 } sim3d_config;
 void sim3d_config_default(sim3d_config *c);
 
@@ -197,6 +227,14 @@ typedef struct {
   double sep12, sep23;
 } sim3d_solution;
 void sim3d_solution_free(sim3d_solution *s);
+/* Adds the coloured noises enabled in c to the fitted series noise[]
+ * (s->n samples): accelerometer noise of every satellite and the
+ * laser noise of the measuring satellite 1, through the range or the
+ * TDI combination (see sim3d_colored.c).  hc and acc: s->n doubles of
+ * scratch. */
+int sim3d_colored_add(const sim3d_solution *s, const georeport_params *p,
+                      const sim3d_config *c, sim3d_colored *w, gsl_rng *rng,
+                      double *hc, double *acc, double *noise);
 
 /* prior: the known field (degree >= c->degree is truncated to it);
  * separations from p->L12 (and p->L23), height from p->h. */

@@ -30,6 +30,8 @@ static void print_json(FILE *out, const sim3d_config *c, const sim3d_result *r) 
   json_number(&w, "noise_relative_error", r->noise_relative_error);
   json_number(&w, "noise_free_relative_error", r->noise_free_relative_error);
   json_bool(&w, "noise_free", c->noise_free);
+  json_bool(&w, "accelerometer_noise", c->accel_noise);
+  json_bool(&w, "laser_noise", c->laser_noise);
   json_number(&w, "realisations", r->realisations);
   json_number(&w, "seed", (double)c->seed);
   json_string(&w, "observable", obs_name(c));
@@ -73,7 +75,11 @@ int cli_print_sim3d(FILE *out, const sim3d_config *c, const sim3d_result *r,
     fprintf(out, "  relative error E        %.4e (%s)\n", r->relative_error,
             c->noise_free ? "noise-free" : "mean over realisations");
     fprintf(out, "  precision 1/E           %.4e\n", r->precision);
-    fprintf(out, "  formal relative error   %.4e\n", r->formal_relative_error);
+    fprintf(out, "  formal relative error   %.4e%s\n", r->formal_relative_error,
+            c->accel_noise || c->laser_noise ? " (white quantum noise only)" : "");
+    if (c->accel_noise || c->laser_noise)
+      fprintf(out, "  coloured noise          %s%s%s\n", c->accel_noise ? "accelerometer" : "",
+              c->accel_noise && c->laser_noise ? ", " : "", c->laser_noise ? "laser" : "");
     fprintf(out, "  noise part (rms)        %.4e\n", r->noise_relative_error);
     fprintf(out, "  noise-free floor        %.4e\n", r->noise_free_relative_error);
   }

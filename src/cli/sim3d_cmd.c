@@ -77,6 +77,8 @@ static int build_config(const cli_options *o, sim3d_config *c) {
     c->seed = (unsigned long)v;
   }
   c->noise_free = o->sim3d_noise_free;
+  c->accel_noise = o->sim3d_accel_noise;
+  c->laser_noise = o->sim3d_laser_noise;
   if (o->sim3d_tdi || (o->sim3d_sweep && strcmp(o->sim3d_sweep, "tdi") == 0)) {
     c->nsat = 3;
     c->obs = SIM3D_OBS_TDI;

@@ -6,7 +6,12 @@
  * n(t_k - 2 tau), is taken by linear interpolation between samples, so the
  * combination carries (2 tau / dt)(n_k - n_k-1) per link and its running
  * sum (sim3d_observe) carries (2 tau / dt)(n_k - n_-1): white, plus one
- * constant that the fit absorbs in its offset parameter. */
+ * constant that the fit absorbs in its offset parameter.
+ *
+ * Optional accelerometer and laser noise (sim3d_colored.c) are added to
+ * each realisation.  They are coloured, and the fit stays ordinary least
+ * squares: unbiased, but its formal error (white quantum noise only) no
+ * longer describes them, so the Monte Carlo scatter is the precision. */
 #include "georeport/sim3d.h"
 
 #include <gsl/gsl_errno.h>
@@ -107,17 +112,30 @@ int sim3d_solution_noise(const sim3d_solution *s, const georeport_params *p,
     r->precision = 1.0 / r->relative_error;
     return GSL_SUCCESS;
   }
-  double *noise = malloc(s->n * sizeof *noise);
+  /* noise, then two scratch series for the coloured noise. */
+  int colored = c->accel_noise || c->laser_noise;
+  double *noise = malloc((colored ? 3 : 1) * s->n * sizeof *noise);
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
-  if (!noise || !rng) {
+  /* The coloured noise has its own stream (another generator, same
+   * seed), so that switching it on leaves the quantum draws of every
+   * realisation unchanged. */
+  gsl_rng *crng = colored ? gsl_rng_alloc(gsl_rng_taus2) : NULL;
+  sim3d_colored *w = colored ? sim3d_colored_alloc(s->n) : NULL;
+  if (!noise || !rng || (colored && (!w || !crng))) {
     free(noise);
     if (rng) gsl_rng_free(rng);
+    if (crng) gsl_rng_free(crng);
+    sim3d_colored_free(w);
     return GSL_ENOMEM;
   }
   gsl_rng_set(rng, c->seed);
+  if (crng) gsl_rng_set(crng, c->seed);
   double sum = 0, sum2 = 0, sumn = 0;
   for (int k = 0; k < c->realisations; k++) {
     draw_noise(s, c, amp, rng, noise);
+    if (colored) status = sim3d_colored_add(s, p, c, w, crng, noise + s->n,
+                                            noise + 2 * s->n, noise);
+    if (status) break;
     double dn = fit_noise(s, inv, noise);
     double est = s->estimate + dn * s->truth;
     sumn += dn * dn;
@@ -133,7 +151,9 @@ int sim3d_solution_noise(const sim3d_solution *s, const georeport_params *p,
   r->precision = 1.0 / r->relative_error;
   free(noise);
   gsl_rng_free(rng);
-  return GSL_SUCCESS;
+  if (crng) gsl_rng_free(crng);
+  sim3d_colored_free(w);
+  return status;
 }
 
 int sim3d_run(const georeport_params *p, const sim3d_field *prior,
