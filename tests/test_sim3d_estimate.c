@@ -9,18 +9,9 @@
 
 #include "georeport/registry.h"
 #include "georeport/sim3d.h"
+#include "sim3d_fixture.h"
 #include "testutil.h"
 
-static georeport_params params;
-static sim3d_field prior;
-
-static void setup(void) {
-  registry_defaults(&params);
-  params.L12 = params.L23 = 100e3;
-  sim3d_field_default(&prior, 10, 1);
-}
-
-static void teardown(void) { sim3d_field_free(&prior); }
 
 static void short_case(sim3d_config *c) {
   sim3d_config_default(c);

@@ -1,0 +1,19 @@
+/* The fixture the 3D-simulation tests share: default parameters with
+ * 100 km arms and the built-in degree-10 field as the prior. */
+#ifndef GEOREPORT_SIM3D_FIXTURE_H
+#define GEOREPORT_SIM3D_FIXTURE_H
+#include "georeport/registry.h"
+#include "georeport/sim3d.h"
+
+static georeport_params params;
+static sim3d_field prior;
+
+static void setup(void) {
+  registry_defaults(&params);
+  params.L12 = params.L23 = 100e3;
+  sim3d_field_default(&prior, 10, 1);
+}
+
+static void teardown(void) { sim3d_field_free(&prior); }
+
+#endif
