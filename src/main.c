@@ -55,6 +55,8 @@ enum {
   OPT_TDI,
   OPT_ACCEL_NOISE,
   OPT_LASER_NOISE,
+  OPT_STATES,
+  OPT_LINEARISED,
   OPT_SWEEP,
   OPT_SHARD,
   OPT_MERGE
@@ -95,6 +97,8 @@ static const struct option long_options[] = {
     {"tdi", no_argument, NULL, OPT_TDI},
     {"accelerometer-noise", no_argument, NULL, OPT_ACCEL_NOISE},
     {"laser-noise", no_argument, NULL, OPT_LASER_NOISE},
+    {"estimate-states", no_argument, NULL, OPT_STATES},
+    {"linearised", no_argument, NULL, OPT_LINEARISED},
     {"sweep", required_argument, NULL, OPT_SWEEP},
     {"shard", required_argument, NULL, OPT_SHARD},
     {"merge", no_argument, NULL, OPT_MERGE},
@@ -177,6 +181,8 @@ static void print_help(void) {
       "      --tdi               three satellites, TDI combination\n"
       "      --accelerometer-noise  add accelerometer noise (a0, fk)\n"
       "      --laser-noise       add laser phase noise (lpn_model, xT, xc)\n"
+      "      --estimate-states   estimate the initial states with the coefficient\n"
+      "      --linearised        noise part only: no truth orbit, no iterations\n"
       "      --sweep NAME        aperture (fig_3Dapersq) or tdi (Fig:TDI_SNlim)\n"
       "      --shard K/N         with --sweep: part K (1..N) of N only\n"
       "\n"
@@ -320,6 +326,13 @@ static int handle_sim3d_option(parsed *ps, int c, const char *arg) {
       {OPT_SEED, "--seed", offsetof(cli_options, sim3d_seed)},
       {OPT_SWEEP, "--sweep", offsetof(cli_options, sim3d_sweep)},
       {OPT_SHARD, "--shard", offsetof(cli_options, sim3d_shard)},
+  }, flag[] = {
+      {OPT_NOISE_FREE, "--noise-free", offsetof(cli_options, sim3d_noise_free)},
+      {OPT_TDI, "--tdi", offsetof(cli_options, sim3d_tdi)},
+      {OPT_ACCEL_NOISE, "--accelerometer-noise", offsetof(cli_options, sim3d_accel_noise)},
+      {OPT_LASER_NOISE, "--laser-noise", offsetof(cli_options, sim3d_laser_noise)},
+      {OPT_STATES, "--estimate-states", offsetof(cli_options, sim3d_states)},
+      {OPT_LINEARISED, "--linearised", offsetof(cli_options, sim3d_linearised)},
   };
   if (c == OPT_SIM3D) return set_mode(ps, CLI_MODE_SIM3D, "--sim3d");
   if (c == OPT_MERGE) {
@@ -333,19 +346,13 @@ static int handle_sim3d_option(parsed *ps, int c, const char *arg) {
       return set_once((const char **)((char *)&ps->o + text[i].offset), arg,
                       text[i].name);
     }
-  if (c == OPT_NOISE_FREE || c == OPT_TDI) {
-    if (!ps->sim3d_name) ps->sim3d_name = c == OPT_TDI ? "--tdi" : "--noise-free";
-    ps->o.sim3d_option = 1;
-    *(c == OPT_TDI ? &ps->o.sim3d_tdi : &ps->o.sim3d_noise_free) = 1;
-    return 0;
-  }
-  if (c == OPT_ACCEL_NOISE || c == OPT_LASER_NOISE) {
-    int accel = c == OPT_ACCEL_NOISE;
-    if (!ps->sim3d_name) ps->sim3d_name = accel ? "--accelerometer-noise" : "--laser-noise";
-    ps->o.sim3d_option = 1;
-    *(accel ? &ps->o.sim3d_accel_noise : &ps->o.sim3d_laser_noise) = 1;
-    return 0;
-  }
+  for (size_t i = 0; i < sizeof flag / sizeof *flag; i++)
+    if (flag[i].c == c) {
+      if (!ps->sim3d_name) ps->sim3d_name = flag[i].name;
+      ps->o.sim3d_option = 1;
+      *(int *)((char *)&ps->o + flag[i].offset) = 1;
+      return 0;
+    }
   return -1;
 }
 

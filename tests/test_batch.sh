@@ -62,8 +62,8 @@ done
 # --- the 3D report (reports/sim3d.cfg) -----------------------------------
 sim3d=$srcdir/reports/sim3d.cfg
 if "$prog" --batch -r "$sim3d" -o "$tmp/s" --dpi 72 2>"$tmp/err" &&
-   [ -s "$tmp/s/sim3d.pdf" ] && [ -s "$tmp/s/figures/fig_3Dapersq.png" ] &&
-   [ -s "$tmp/s/data/TDI_SNlim.csv" ]; then
+   [ -s "$tmp/s/sim3d.pdf" ] && [ -s "$tmp/s/figures/fig_3Dapersq_known_states.png" ] &&
+   [ -s "$tmp/s/data/TDI_SNlim_known_states.csv" ]; then
   pass "the 3D report renders"
 else
   fail "3D report: $(head -c 600 "$tmp/err")"

@@ -100,24 +100,30 @@ START_TEST(test_paper_loads) {
   char path[1024], err[1024] = "";
   data_path("reports/paper.cfg", path, sizeof path);
   ck_assert_msg(report_load(path, &r, err, sizeof err) == 0, "%s", err);
-  ck_assert_int_eq(r.nfig, 14);
+  ck_assert_int_eq(r.nfig, 16);
   const char *ids[] = {"scheme", "multscheme", "tdisuper", "fig4new",
                        "fig5new", "noise_spec", "fignewreg", "sn_mech",
-                       "diff_sat_length", "MDM_sat_height", "figreqSQ",
-                       "SNlim_req50k", "sixsatdrift", "headline"};
-  for (int i = 0; i < 14; i++)
+                       "diff_sat_length", "MDM_sat_height", "fig_3Dapersq",
+                       "TDI_SNlim", "figreqSQ", "SNlim_req50k", "sixsatdrift",
+                       "headline"};
+  for (int i = 0; i < 16; i++)
     ck_assert_str_eq(r.fig[i].id, ids[i]);
+  /* the appendix's 3D figures: states estimated, linearised */
+  const report_figure *f3 = report_find_figure(&r, "fig_3Dapersq");
+  ck_assert_int_eq(f3->npanels, 2);
+  ck_assert(f3->panels[0].sim.estimate_states && f3->panels[0].sim.linearised);
   ck_assert_int_eq(report_find_figure(&r, "fig5new")->npanels, 2);
   ck_assert_int_eq(report_find_figure(&r, "noise_spec")->npanels, 3);
   ck_assert_int_eq(report_find_figure(&r, "MDM_sat_height")->npanels, 4);
   report_free(&r);
-  /* the 3D figures of apen:phaseestSNL, in their own report */
+  /* the same with known initial states and the full estimation */
   data_path("reports/sim3d.cfg", path, sizeof path);
   ck_assert_msg(report_load(path, &r, err, sizeof err) == 0, "%s", err);
   ck_assert_int_eq(r.nfig, 2);
-  ck_assert_str_eq(r.fig[0].id, "fig_3Dapersq");
-  ck_assert_str_eq(r.fig[1].id, "TDI_SNlim");
+  ck_assert_str_eq(r.fig[0].id, "fig_3Dapersq_known_states");
+  ck_assert_str_eq(r.fig[1].id, "TDI_SNlim_known_states");
   ck_assert_int_eq(r.fig[0].npanels, 2);
+  ck_assert(!r.fig[0].panels[0].sim.estimate_states && !r.fig[0].panels[0].sim.linearised);
   report_free(&r);
 }
 END_TEST
@@ -220,8 +226,9 @@ END_TEST
  * run here with the same settings: every value is a field of the sweep's
  * results (exact but for the CSV's round trip), and the computed line is
  * sweep_point's optimal separation. */
-static void sim3d_points(const georeport_params *p, int tdi, const double *seps,
-                         size_t nsep, sim3d_sweep_point *pts) {
+static void sim3d_points(const georeport_params *p, int tdi, int states,
+                         const double *seps, size_t nsep,
+                         sim3d_sweep_point *pts) {
   static const double ap[2] = {0.05, 0.25};
   static const int sq[2] = {0, 1};
   sim3d_config c;
@@ -232,6 +239,7 @@ static void sim3d_points(const georeport_params *p, int tdi, const double *seps,
   c.step = 20;
   c.realisations = 4;
   c.seed = 7;
+  c.states = c.linearised = states;
   if (tdi) {
     c.nsat = 3;
     c.obs = SIM3D_OBS_TDI;
@@ -251,7 +259,7 @@ START_TEST(test_sim3d_csv) {
   georeport_params base, p;
   char why[256];
   compute_csv("tests/data/reports/sim3d.cfg", "s3", &r, &d, &c, &base);
-  ck_assert_int_eq(c.ncols, 10);
+  ck_assert_int_eq(c.ncols, 12);
   ck_assert_int_eq(c.nrows, 3);
   p = base;
   const char *sets[] = {"P0=25 mW", "squeezing_db=7 dB", "h=500 km"};
@@ -262,8 +270,10 @@ START_TEST(test_sim3d_csv) {
   ck_assert_rel(seps[0], 1e3, 1e-15);
   ck_assert_rel(seps[2], 1e5, 1e-15);
   sim3d_sweep_point two[12], tdi[12];
-  sim3d_points(&p, 0, seps, 3, two);
-  sim3d_points(&p, 1, seps, 3, tdi);
+  sim3d_points(&p, 0, 0, seps, 3, two);
+  sim3d_points(&p, 1, 0, seps, 3, tdi);
+  sim3d_sweep_point lin[12];
+  sim3d_points(&p, 0, 1, seps, 3, lin);
   for (int i = 0; i < 3; i++) {
     /* point (isep, iap, isq) at (isep * 2 + iap) * 2 + isq */
     const sim3d_result *o5 = &two[(i * 2 + 0) * 2 + 0].r;
@@ -279,6 +289,11 @@ START_TEST(test_sim3d_csv) {
     ck_assert_rel(c.v[7][i], mse, 1e-12);
     ck_assert_rel(c.v[9][i], 1.0 / tdi[(i * 2 + 1) * 2].r.noise_relative_error,
                   1e-12);
+    /* states estimated: a larger fit, a larger error */
+    const sim3d_result *l25 = &lin[(i * 2 + 1) * 2 + 0].r;
+    ck_assert_int_eq(l25->parameters, 13);
+    ck_assert_rel(c.v[11][i], 1.0 / l25->noise_relative_error, 1e-12);
+    ck_assert(l25->formal_relative_error > o25->formal_relative_error);
   }
   /* the 1D model's line: one value, in the first row */
   engine_formation s2;
@@ -320,6 +335,9 @@ START_TEST(test_bad_reports) {
       {"bad_sim3d_formation.cfg", 3,
        "curves: curve 0: the 3D simulation flies 2 satellites"},
       {"bad_sim3d_arc.cfg", 4, "arc: expected 10 steps <= arc <= 30 days"},
+      {"bad_sim3d_linearised.cfg", 3,
+       "curves: curve 0: precision (1/E with the numerical floor) needs the "
+       "noise-free fit"},
   };
   for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
     char path[1024], err[1024] = "", want[1200];

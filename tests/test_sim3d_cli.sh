@@ -42,6 +42,17 @@ run_ok 0 "coloured noise" --sim3d --json $short --realisations 2 \
     fail "coloured noise keys missing with the flags"; }
 run_ok 0 "coloured noise, TDI" --sim3d --tdi $short --realisations 2 --laser-noise &&
   { grep -q "coloured noise *laser" "$out" || fail "text view lacks the coloured noise"; }
+# Initial states and the linearised fit: 13 parameters, no noise-free
+# estimate (null), and the error is the noise part itself.
+run_ok 0 "states, linearised" --sim3d --json $short --estimate-states --linearised &&
+  { grep -q '"parameters": 13' "$out" && grep -q '"estimate_states": true' "$out" &&
+    grep -q '"linearised": true' "$out" && grep -q '"noise_free_relative_error": null' "$out" &&
+    grep -q '"iterations": 0' "$out" ||
+    fail "states/linearised keys: $(tr -d '\n' <"$out" | head -c 300)"; }
+run_ok 0 "states, full fit" --sim3d --json --noise-free $short --estimate-states &&
+  { e=$(sed -n 's/^ *"relative_error": *\([^,]*\),*$/\1/p' "$out")
+    awk -v e="$e" 'BEGIN { exit !(e != "" && e + 0 < 1e-6) }' ||
+      fail "noise-free with states: relative_error '$e'"; }
 if [ -f "$srcdir/../shared/data/GGM03S_deg10.csv" ]; then
   run 0 "GGM03S prior" --sim3d --json --noise-free $short \
     --gravity-file "$srcdir/../shared/data/GGM03S_deg10.csv" &&
@@ -58,6 +69,7 @@ bad() {
 bad "bad --coefficient" --sim3d --coefficient C56
 bad "bad --coefficient name" --sim3d --coefficient X55
 bad "coefficient above degree" --sim3d --coefficient C:12:3 --degree 10
+bad "linearised and noise-free" --sim3d --linearised --noise-free
 bad "bad --arc" --sim3d --arc -5
 bad "bad --realisations" --sim3d --realisations 0
 bad "sim3d option without --sim3d" --coefficient C55

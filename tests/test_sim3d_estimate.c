@@ -28,12 +28,14 @@ static double rms_rel_diff(const double *a, const double *b, size_t n) {
   return sqrt(num / den);
 }
 
-/* Observed change of the range for coefficient change dc (Encke). */
-static double *change_series(const sim3d_config *c, double dc, size_t *n) {
+/* Observed change of the range for coefficient change dc and initial
+ * state change dy0 (Encke). */
+static double *change_series_at(const sim3d_config *c, double dc,
+                                const double *dy0, size_t *n) {
   double y0[12], sep[2] = {params.L12, params.L23};
   sim3d_initial_states(&prior, params.h, c->inclination, 2, sep, y0);
   sim3d_track ref, dev;
-  ck_assert_int_eq(sim3d_propagate_deviation(&prior, &c->coef, dc, 2, y0, c->arc,
+  ck_assert_int_eq(sim3d_propagate_deviation(&prior, &c->coef, dc, 2, y0, dy0, c->arc,
                                              c->step, &c->tol, &ref, &dev), 0);
   double *out = malloc(ref.n * sizeof *out);
   ck_assert_int_eq(sim3d_observe_change(&ref, &dev, SIM3D_OBS_RANGE, out), 0);
@@ -41,6 +43,17 @@ static double *change_series(const sim3d_config *c, double dc, size_t *n) {
   sim3d_track_free(&ref);
   sim3d_track_free(&dev);
   return out;
+}
+
+static double *change_series(const sim3d_config *c, double dc, size_t *n) {
+  return change_series_at(c, dc, NULL, n);
+}
+
+/* Column j of the solution's Jacobian. */
+static double *jac_column(const sim3d_solution *s, int j) {
+  double *col = malloc(s->n * sizeof *col);
+  for (size_t k = 0; k < s->n; k++) col[k] = s->jac[k * (size_t)s->npar + (size_t)j];
+  return col;
 }
 
 /* Encke's deviation equals the difference of two plain propagations to
@@ -72,8 +85,9 @@ START_TEST(encke_matches_plain) {
 }
 END_TEST
 
-/* The partial used by the fit (central difference, step 1e-3) against an
- * independent finite difference (one-sided, step 1e-5) of the range. */
+/* The partial used by the fit (variational equations) against an
+ * independent finite difference (one-sided, step 1e-5) of re-propagated
+ * orbits. */
 START_TEST(partial_matches_finite_difference) {
   sim3d_config c;
   short_case(&c);
@@ -84,11 +98,117 @@ START_TEST(partial_matches_finite_difference) {
   double *fd = change_series(&c, h * s.truth, &n);
   ck_assert_uint_eq(n, s.n);
   for (size_t k = 0; k < n; k++) fd[k] /= h;
-  /* The one-sided difference carries the curvature, O(h); the range is
-   * so linear in one coefficient that they agree to 2e-11 (measured). */
-  ck_assert(rms_rel_diff(fd, s.jac, n) < 1e-6);
+  /* The one-sided difference carries the curvature, O(h), and the
+   * variational gradient its forward differences (1e-9): measured 7e-9. */
+  ck_assert(rms_rel_diff(fd, s.jac, n) < 1e-7);
   free(fd);
   sim3d_solution_free(&s);
+}
+END_TEST
+
+/* The initial-state partials against differenced propagations from
+ * moved initial states: 1 mm in position, 1 um/s in velocity (curvature
+ * of the range in the state: ~1 mm / L = 1e-8; measured 1e-8 for the
+ * positions, 2e-7 for a velocity). */
+START_TEST(state_partials_match_finite_difference) {
+  sim3d_config c;
+  short_case(&c);
+  c.states = 1;
+  sim3d_solution s;
+  ck_assert_int_eq(sim3d_solve(&params, &prior, &c, &s), 0);
+  ck_assert_int_eq(s.npar, 13);
+  static const int comps[][2] = {{0, 0}, {0, 4}, {1, 2}, {1, 3}};
+  for (size_t i = 0; i < sizeof comps / sizeof *comps; i++) {
+    int sat = comps[i][0], j = comps[i][1];
+    double h = j < 3 ? 1e-3 : 1e-6, dy0[12] = {0};
+    dy0[6 * sat + j] = h;
+    size_t n;
+    double *fd = change_series_at(&c, 0.0, dy0, &n);
+    for (size_t k = 0; k < n; k++) fd[k] /= h;
+    double *col = jac_column(&s, 1 + 6 * sat + j);
+    double d = rms_rel_diff(fd, col, n);
+    ck_assert_msg(d < 1e-6, "sat %d state %d: %g", sat, j, d);
+    free(fd);
+    free(col);
+  }
+  sim3d_solution_free(&s);
+}
+END_TEST
+
+/* 60 s rk8pd steps (SIM3D_FIXED_STEP) against 20 s: measured 1.2e-11 on
+ * this arc. */
+START_TEST(fixed_step_60s) {
+  sim3d_config c;
+  short_case(&c);
+  c.step = 60.0;
+  c.linearised = 1;
+  sim3d_solution a, b;
+  ck_assert_int_eq(sim3d_solve(&params, &prior, &c, &a), 0);
+  c.tol.substeps = 3;
+  ck_assert_int_eq(sim3d_solve(&params, &prior, &c, &b), 0);
+  ck_assert_uint_eq(a.n, 51);
+  ck_assert(rms_rel_diff(a.jac, b.jac, a.n) < 1e-10);
+  sim3d_solution_free(&a);
+  sim3d_solution_free(&b);
+}
+END_TEST
+
+/* The linearised fit (no truth orbit) gives the full fit's noise part
+ * and formal error: both come from the same gain row; only the
+ * noise-free estimate is missing (NaN). */
+START_TEST(linearised_matches_full) {
+  sim3d_config c;
+  short_case(&c);
+  c.realisations = 20;
+  params.P0 = 1e-9;
+  sim3d_result full, lin;
+  ck_assert_int_eq(sim3d_run(&params, &prior, &c, &full), 0);
+  c.linearised = 1;
+  ck_assert_int_eq(sim3d_run(&params, &prior, &c, &lin), 0);
+  ck_assert(lin.formal_relative_error == full.formal_relative_error);
+  ck_assert(lin.noise_relative_error == full.noise_relative_error);
+  ck_assert(isnan(lin.noise_free_estimate));
+  /* E is the noise part alone, not rounded through C^ (whose ulp is
+   * 1.1e-16 of C, the size of the noise at the mission's levels). */
+  ck_assert_rel(lin.rms_relative_error, lin.noise_relative_error, 1e-12);
+  ck_assert_int_eq(lin.iterations, 0);
+  /* Realisation 0: the truth plus the same noise response. */
+  ck_assert_rel(lin.estimate - lin.truth, full.estimate - full.noise_free_estimate, 1e-9);
+}
+END_TEST
+
+/* Estimating the initial states too: the noise-free fit still recovers
+ * the coefficient, the scatter still matches the formal error, and the
+ * coefficient's formal error can only grow (a marginal variance of a
+ * larger fit): on this half-orbit arc by 2100 x (measured), as twelve
+ * states and one coefficient are hard to tell apart in 3000 s. */
+START_TEST(states_estimated) {
+  sim3d_config c;
+  short_case(&c);
+  c.noise_free = 1;
+  c.states = 1;
+  sim3d_result r;
+  ck_assert_int_eq(sim3d_run(&params, &prior, &c, &r), 0);
+  ck_assert_msg(r.relative_error < 1e-6, "%g", r.relative_error);
+  ck_assert_int_eq(r.parameters, 13);
+  c.noise_free = 0;
+  c.realisations = 400;
+  params.P0 = 1e-9;
+  ck_assert_int_eq(sim3d_run(&params, &prior, &c, &r), 0);
+  ck_assert_rel(r.rms_relative_error, r.formal_relative_error, 0.14);
+  c.states = 0;
+  sim3d_result q;
+  ck_assert_int_eq(sim3d_run(&params, &prior, &c, &q), 0);
+  ck_assert(r.formal_relative_error > 1.1 * q.formal_relative_error);
+  /* TDI: 3 x 6 states and the offset. */
+  c.states = 1;
+  c.nsat = 3;
+  c.obs = SIM3D_OBS_TDI;
+  c.realisations = 200;
+  ck_assert_int_eq(sim3d_run(&params, &prior, &c, &r), 0);
+  ck_assert_int_eq(r.parameters, 20);
+  ck_assert_rel(r.rms_relative_error, r.formal_relative_error, 0.2);
+  ck_assert(r.noise_free_relative_error < 1e-6);
 }
 END_TEST
 
@@ -222,6 +342,10 @@ int main(void) {
   tcase_set_timeout(tc, 60);
   tcase_add_test(tc, encke_matches_plain);
   tcase_add_test(tc, partial_matches_finite_difference);
+  tcase_add_test(tc, state_partials_match_finite_difference);
+  tcase_add_test(tc, fixed_step_60s);
+  tcase_add_test(tc, linearised_matches_full);
+  tcase_add_test(tc, states_estimated);
   tcase_add_test(tc, noise_free_recovery);
   tcase_add_test(tc, scatter_matches_formal);
   tcase_add_test(tc, precision_scales_with_noise);

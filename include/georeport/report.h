@@ -104,6 +104,8 @@ typedef struct {
   double arc, step;           /* [s]                                   */
   int realisations;
   double seed;                /* integer 0 .. 2^32-1                   */
+  int estimate_states;        /* fit the initial states too            */
+  int linearised;             /* noise part only (sim3d_config)        */
   int line;
 } report_sim3d;
 

@@ -78,8 +78,13 @@ void sim3d_gravity(const sim3d_field *f, sim3d_workspace *w,
 
 /* ---- orbits --------------------------------------------------------- */
 #define SIM3D_MAX_SAT 3
-/* rk8pd at 10 s on a 95 min orbit: truncation ~(n h)^9 ~ 1e-18. */
-#define SIM3D_FIXED_STEP 10.0
+/* The longest fixed rk8pd step of the estimation's propagations: on a
+ * 95 min orbit (n h)^9 ~ 1e-11 per step; the one-day partials at 60 s and
+ * at 10 s steps agree to 1e-8 at 200 km and 2000 km (4e-6 at 1 km, where
+ * they differ by rounding, as between 10 s and 20 s), and the same step
+ * sequence in truth and model keeps the rest smooth in the parameters,
+ * so that it cancels in the fit (tests/test_sim3d_estimate.c). */
+#define SIM3D_FIXED_STEP 60.0
 typedef struct {
   double epsabs, epsrel;   /* odeiv2 tolerances (m, m/s)           */
   double hstart;           /* first step [s]                       */
@@ -114,15 +119,32 @@ int sim3d_propagate(const sim3d_field *f, int nsat, const double *y0,
                     sim3d_track *out);
 
 /* Encke's method (sim3d_encke.c): the orbits in the field prior + dc x
- * (coefficient k = 1), as the prior (reference) orbit ref and the
- * deviation dev = orbit - ref, integrated together, so that the change
- * of the range is not lost in the rounding of absolute positions (~1e-6 m
- * over a day).  Fixed rk8pd steps of <= SIM3D_FIXED_STEP unless
- * tol->substeps says otherwise. */
+ * (coefficient k = 1) from initial states y0 + dy0 (dy0 NULL: y0), as the
+ * prior (reference) orbit ref from y0 and the deviation dev = orbit - ref,
+ * integrated together, so that the change of the range is not lost in
+ * the rounding of absolute positions (~1e-6 m over a day).  Fixed rk8pd
+ * steps of <= SIM3D_FIXED_STEP unless tol->substeps says otherwise. */
 int sim3d_propagate_deviation(const sim3d_field *prior, const sim3d_coef *k,
-                              double dc, int nsat, const double *y0, double arc,
-                              double step, const sim3d_tolerance *tol,
-                              sim3d_track *ref, sim3d_track *dev);
+                              double dc, int nsat, const double *y0,
+                              const double *dy0, double arc, double step,
+                              const sim3d_tolerance *tol, sim3d_track *ref,
+                              sim3d_track *dev);
+
+/* Variational equations (sim3d_variational.c): the prior orbit ref and
+ * its sensitivities, one track of d state / d p per parameter p:
+ * col[0] d/dC of coefficient k; with states, col[1 + 6 s + j] d/d y0[6 s
+ * + j] (x, y, z, vx, vy, vz of satellite s), zero for the other
+ * satellites.  Same fixed steps as sim3d_propagate_deviation. */
+typedef struct {
+  int npar;
+  sim3d_track *col;
+} sim3d_sensitivity;
+void sim3d_sensitivity_free(sim3d_sensitivity *s);
+int sim3d_propagate_sensitivity(const sim3d_field *prior, const sim3d_coef *k,
+                                int nsat, const double *y0, int states,
+                                double arc, double step,
+                                const sim3d_tolerance *tol, sim3d_track *ref,
+                                sim3d_sensitivity *sens);
 
 /* ---- measurement ---------------------------------------------------- */
 typedef enum {
@@ -144,6 +166,10 @@ int sim3d_observe(const sim3d_track *t, sim3d_obs obs, double *out);
 /* The change of that series from orbits ref to ref + dev, computed
  * without cancellation. */
 int sim3d_observe_change(const sim3d_track *ref, const sim3d_track *dev,
+                         sim3d_obs obs, double *out);
+/* The first-order change of that series when the states of ref move by
+ * d (a track of derivatives, e.g. a sensitivity column): its partial. */
+int sim3d_observe_linear(const sim3d_track *ref, const sim3d_track *d,
                          sim3d_obs obs, double *out);
 /* Range noise of white phase noise delta [m/sqrt(Hz), one-sided] sampled
  * at fs = 1/step: sigma = delta sqrt(fs / 2). */
@@ -192,6 +218,11 @@ typedef struct {
   sim3d_tolerance tol;
   int accel_noise;         /* add accelerometer noise (a0, fk)       */
   int laser_noise;         /* add laser phase noise (lpn_model, xT, xc) */
+  int states;              /* estimate the initial states too        */
+  int linearised;          /* no truth orbit and no iterations: the
+                              estimate is the truth plus the linear
+                              estimator's response to the noise (the
+                              noise-free floor is not computed: NaN) */
 } sim3d_config;
 void sim3d_config_default(sim3d_config *c);
 
@@ -213,16 +244,22 @@ typedef struct {
   double obs_noise;               /* sigma of one fitted sample [m]    */
   size_t samples;
   int degree, iterations, realisations;
+  int parameters;                 /* fitted: 1, + 6 per satellite with
+                                     states, + 1 offset with TDI       */
 } sim3d_result;
 
-/* The geometry part of a case (propagations, partial, noise-free fit):
+/* The geometry part of a case (propagations, partials, noise-free fit):
  * independent of the noise level, so a sweep over apertures and squeezing
- * computes it once per separation. */
+ * computes it once per separation.  Parameters: 0 the coefficient as
+ * C / C_truth; with states, 1 + 6 s + j the initial state j of satellite s
+ * [m, m/s]; with TDI, last, the offset of the running sum [m]. */
 typedef struct {
   size_t n;
-  int npar;                /* 1 (coefficient) or 2 (+ TDI offset)     */
-  double *jac;             /* n * npar, columns d obs / d(C / C_truth) */
-  double truth, prior, estimate;
+  int npar;
+  double *jac;             /* n * npar, the partials d obs / d p       */
+  double *gain;            /* n: the fit's coefficient (C^ - C)/C_truth =
+                              sum_k gain_k (noise)_k, to first order   */
+  double truth, prior, estimate;  /* estimate NaN when linearised     */
   int iterations, degree;
   double sep12, sep23;
 } sim3d_solution;

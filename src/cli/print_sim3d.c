@@ -32,6 +32,9 @@ static void print_json(FILE *out, const sim3d_config *c, const sim3d_result *r) 
   json_bool(&w, "noise_free", c->noise_free);
   json_bool(&w, "accelerometer_noise", c->accel_noise);
   json_bool(&w, "laser_noise", c->laser_noise);
+  json_bool(&w, "estimate_states", c->states);
+  json_bool(&w, "linearised", c->linearised);
+  json_number(&w, "parameters", r->parameters);
   json_number(&w, "realisations", r->realisations);
   json_number(&w, "seed", (double)c->seed);
   json_string(&w, "observable", obs_name(c));

@@ -79,6 +79,13 @@ static int build_config(const cli_options *o, sim3d_config *c) {
   c->noise_free = o->sim3d_noise_free;
   c->accel_noise = o->sim3d_accel_noise;
   c->laser_noise = o->sim3d_laser_noise;
+  c->states = o->sim3d_states;
+  c->linearised = o->sim3d_linearised;
+  if (c->linearised && c->noise_free) {
+    cli_error("--linearised and --noise-free: the linearised fit has no "
+              "noise-free estimate");
+    return CLI_EXIT_USAGE;
+  }
   if (o->sim3d_tdi || (o->sim3d_sweep && strcmp(o->sim3d_sweep, "tdi") == 0)) {
     c->nsat = 3;
     c->obs = SIM3D_OBS_TDI;

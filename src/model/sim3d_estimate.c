@@ -1,29 +1,34 @@
-/* Estimation of one coefficient (appendix apen:phaseestSNL).
+/* Estimation of one coefficient and, optionally, the initial states
+ * (appendix apen:phaseestSNL).
  *
- * Partials by differencing re-propagated orbits: d obs / dC is the
- * central difference of two propagations at C0 (1 +- 1e-3), the same
- * integrator, fixed step sequence and sampling as the truth, so that
- * integration errors common to both cancel.  Every propagation is the
- * deviation from the prior orbit (Encke, sim3d_encke.c).  The fit
- * (Gauss-Newton with that fixed partial, the chord method) iterates on
- * the noise-free truth series until the step is below 1e-12 relative or
- * stops contracting (the floor);
- * the range is so nearly linear in one coefficient that this takes 2-3
- * propagations.  Measured noise-free floor: 1e-15 relative on one orbit,
- * 1e-13 to 1e-10 on one day.  Noise realisations then add the weighted
- * least-squares solution of the noise alone, which is the estimator
- * linearised at the converged point: exact to first order in the noise,
- * and what lets a sweep reuse one solution for every noise level. */
+ * Partials from the variational equations along the prior orbit
+ * (sim3d_variational.c), one propagation for all parameters; the tests
+ * check them against differenced re-propagated orbits.  The fit is
+ * Gauss-Newton with those fixed partials (the chord method) on the
+ * noise-free truth: each iteration re-propagates the model at the
+ * current estimate as Encke deviations from the prior orbit (coefficient
+ * change and initial-state corrections, sim3d_encke.c) until the
+ * coefficient's step is below 1e-12 relative or stops contracting (the
+ * numerical floor: 1e-15 relative on one orbit, 1e-13 to 1e-10 on one
+ * day).  The least squares use the QR decomposition of the Jacobian with
+ * its columns scaled to unit norm (the coefficient's partial is ~1 cm,
+ * a state's ~1 m/m), computed once per case.
+ *
+ * Noise realisations add the least-squares response to the noise alone,
+ * the estimator linearised at the converged point: exact to first order
+ * in the noise, and what lets a sweep reuse one solution for every noise
+ * level.  That response of the coefficient is the gain row
+ * g = Q R^-T e_0 / d_0 (d_0 the coefficient column's scale), so that
+ * (C^ - C)/C = g . noise and the formal error is sigma |g|. */
 #include "georeport/sim3d.h"
 
+#include <gsl/gsl_blas.h>
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_multifit.h>
+#include <gsl/gsl_linalg.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-
-#define PARTIAL_STEP 1e-3   /* relative step of the central difference */
 #define FIT_TOL 1e-12       /* relative step that ends the iteration */
 #define FIT_MAX_ITER 6
 
@@ -44,7 +49,8 @@ void sim3d_config_default(sim3d_config *c) {
 
 void sim3d_solution_free(sim3d_solution *s) {
   free(s->jac);
-  s->jac = NULL;
+  free(s->gain);
+  s->jac = s->gain = NULL;
 }
 
 typedef struct {
@@ -52,14 +58,18 @@ typedef struct {
   sim3d_field f;      /* the prior, truncated to the degree          */
   double prior;
   double y0[6 * SIM3D_MAX_SAT];
+  gsl_matrix *qr;     /* QR of the scaled Jacobian                   */
+  gsl_vector *tau, *scale;
 } case_ctx;
 
-/* The noise-free observations for coefficient value v, as the change
- * from the prior's (Encke: see sim3d_encke.c). */
-static int observe_at(case_ctx *x, double v, double *out) {
+static int nstates(const sim3d_config *c) { return c->states ? 6 * c->nsat : 0; }
+
+/* The noise-free observations for coefficient value v and initial-state
+ * corrections dy0 (NULL: none), as the change from the prior orbit's. */
+static int observe_at(case_ctx *x, double v, const double *dy0, double *out) {
   sim3d_track ref, dev;
   int status = sim3d_propagate_deviation(&x->f, &x->c->coef, v - x->prior,
-                                         x->c->nsat, x->y0, x->c->arc,
+                                         x->c->nsat, x->y0, dy0, x->c->arc,
                                          x->c->step, &x->c->tol, &ref, &dev);
   if (!status) status = sim3d_observe_change(&ref, &dev, x->c->obs, out);
   sim3d_track_free(&ref);
@@ -67,66 +77,130 @@ static int observe_at(case_ctx *x, double v, double *out) {
   return status;
 }
 
-/* Weighted (w = 1) least squares of y on the partials; dx[0] is the
- * relative coefficient step. */
-static int fit(const sim3d_solution *s, const double *y, double *dx) {
-  gsl_matrix_const_view X = gsl_matrix_const_view_array(s->jac, s->n, (size_t)s->npar);
-  gsl_vector_const_view Y = gsl_vector_const_view_array(y, s->n);
-  gsl_vector *c = gsl_vector_alloc((size_t)s->npar);
-  gsl_matrix *cov = gsl_matrix_alloc((size_t)s->npar, (size_t)s->npar);
-  gsl_multifit_linear_workspace *w = gsl_multifit_linear_alloc(s->n, (size_t)s->npar);
-  int status = GSL_ENOMEM;
-  double chisq;
-  if (c && cov && w) {
-    status = gsl_multifit_linear(&X.matrix, &Y.vector, c, cov, &chisq, w);
-    for (int i = 0; i < s->npar; i++) dx[i] = gsl_vector_get(c, (size_t)i);
+/* The Jacobian's columns from the sensitivities; the coefficient's per
+ * unit of C / C_truth, so that its unknown is O(0.01). */
+static int partials(case_ctx *x, sim3d_solution *s) {
+  const sim3d_config *c = x->c;
+  sim3d_track ref;
+  sim3d_sensitivity sens;
+  int status = sim3d_propagate_sensitivity(&x->f, &c->coef, c->nsat, x->y0,
+                                           c->states, c->arc, c->step, &c->tol,
+                                           &ref, &sens);
+  if (status) return status;
+  size_t n = s->n, np = (size_t)s->npar;
+  double *col = malloc(n * sizeof *col);
+  status = col ? GSL_SUCCESS : GSL_ENOMEM;
+  for (int j = 0; !status && j < sens.npar; j++) {
+    status = sim3d_observe_linear(&ref, &sens.col[j], c->obs, col);
+    double f = j == 0 ? s->truth : 1.0;
+    for (size_t k = 0; !status && k < n; k++) s->jac[k * np + (size_t)j] = f * col[k];
   }
-  gsl_multifit_linear_free(w);
-  gsl_matrix_free(cov);
-  gsl_vector_free(c);
+  /* TDI: the running sum's unknown constant. */
+  if (np > (size_t)sens.npar)
+    for (size_t k = 0; k < n; k++) s->jac[k * np + np - 1] = 1.0;
+  free(col);
+  sim3d_sensitivity_free(&sens);
+  sim3d_track_free(&ref);
   return status;
 }
 
-static int solve_case(case_ctx *x, sim3d_solution *s) {
-  size_t n = s->n;
-  double *truth = malloc(n * sizeof *truth), *cur = malloc(n * sizeof *cur);
-  double *plus = malloc(n * sizeof *plus), *r = malloc(n * sizeof *r);
-  int status = truth && cur && plus && r ? GSL_SUCCESS : GSL_ENOMEM;
-  double h = PARTIAL_STEP * s->truth;
-  if (!status) status = observe_at(x, s->truth, truth);
-  if (!status) status = observe_at(x, s->prior + h, plus);
-  if (!status) status = observe_at(x, s->prior - h, cur);
-  if (!status) {
-    /* Columns are d obs / d(C / C_truth), so the unknown is O(0.01). */
-    for (size_t k = 0; k < n; k++) {
-      s->jac[k * (size_t)s->npar] = (plus[k] - cur[k]) / (2.0 * PARTIAL_STEP);
-      if (s->npar > 1) s->jac[k * (size_t)s->npar + 1] = 1.0;
-      /* The mean of the two is obs(C0) (= 0: the change from the prior)
-       * to O(h^2); the iteration corrects the rest with propagations. */
-      cur[k] = 0.5 * (plus[k] + cur[k]);
-    }
+/* QR of the Jacobian with unit-norm columns, and the gain row. */
+static int factorise(case_ctx *x, sim3d_solution *s) {
+  size_t n = s->n, np = (size_t)s->npar;
+  if (n < np) return GSL_EINVAL;
+  x->qr = gsl_matrix_alloc(n, np);
+  x->tau = gsl_vector_alloc(np);
+  x->scale = gsl_vector_alloc(np);
+  gsl_vector *v = gsl_vector_calloc(n);
+  if (!x->qr || !x->tau || !x->scale || !v) {
+    gsl_vector_free(v);
+    return GSL_ENOMEM;
   }
-  double est = s->prior;
-  double last = HUGE_VAL;
+  gsl_matrix_const_view J = gsl_matrix_const_view_array(s->jac, n, np);
+  gsl_matrix_memcpy(x->qr, &J.matrix);
+  for (size_t j = 0; j < np; j++) {
+    gsl_vector_view cj = gsl_matrix_column(x->qr, j);
+    double norm = gsl_blas_dnrm2(&cj.vector);
+    if (!(norm > 0)) {
+      gsl_vector_free(v);
+      return GSL_ESING;
+    }
+    gsl_vector_set(x->scale, j, norm);
+    gsl_vector_scale(&cj.vector, 1.0 / norm);
+  }
+  int status = gsl_linalg_QR_decomp(x->qr, x->tau);
+  if (!status) {
+    /* R^T z = e_0 in the first np entries, then Q (z, 0). */
+    gsl_vector_view z = gsl_vector_subvector(v, 0, np);
+    gsl_vector_set(&z.vector, 0, 1.0);
+    gsl_matrix_const_view R = gsl_matrix_const_submatrix(x->qr, 0, 0, np, np);
+    status = gsl_blas_dtrsv(CblasUpper, CblasTrans, CblasNonUnit, &R.matrix,
+                            &z.vector);
+    if (!status) status = gsl_linalg_QR_Qvec(x->qr, x->tau, v);
+    for (size_t k = 0; !status && k < n; k++)
+      s->gain[k] = gsl_vector_get(v, k) / gsl_vector_get(x->scale, 0);
+  }
+  gsl_vector_free(v);
+  return status;
+}
+
+/* Least-squares step dx (npar) for residual y. */
+static int fit(const case_ctx *x, const double *y, size_t n, double *dx) {
+  size_t np = x->tau->size;
+  gsl_vector_const_view Y = gsl_vector_const_view_array(y, n);
+  gsl_vector *sol = gsl_vector_alloc(np), *res = gsl_vector_alloc(n);
+  int status = sol && res ? gsl_linalg_QR_lssolve(x->qr, x->tau, &Y.vector,
+                                                  sol, res)
+                          : GSL_ENOMEM;
+  for (size_t j = 0; !status && j < np; j++)
+    dx[j] = gsl_vector_get(sol, j) / gsl_vector_get(x->scale, j);
+  gsl_vector_free(sol);
+  gsl_vector_free(res);
+  return status;
+}
+
+/* Gauss-Newton on the noise-free truth. */
+static int iterate(case_ctx *x, sim3d_solution *s) {
+  size_t n = s->n, np = (size_t)s->npar;
+  int ns = nstates(x->c);
+  double *truth = malloc(n * sizeof *truth), *cur = calloc(n, sizeof *cur);
+  double *r = malloc(n * sizeof *r), *dx = malloc(np * sizeof *dx);
+  double dy0[6 * SIM3D_MAX_SAT] = {0}, offset = 0.0;
+  int status = truth && cur && r && dx ? GSL_SUCCESS : GSL_ENOMEM;
+  if (!status) status = observe_at(x, s->truth, NULL, truth);
+  /* The model at the prior is the prior orbit itself: cur = 0. */
+  double est = s->prior, last = HUGE_VAL;
   for (s->iterations = 0; !status && s->iterations < FIT_MAX_ITER;) {
-    double dx[2];
-    for (size_t k = 0; k < n; k++) r[k] = truth[k] - cur[k];
-    status = fit(s, r, dx);
+    for (size_t k = 0; k < n; k++) r[k] = truth[k] - cur[k] - offset;
+    status = fit(x, r, n, dx);
     if (status) break;
     est += dx[0] * s->truth;
+    for (int j = 0; j < ns; j++) dy0[j] += dx[1 + j];
+    if (np > (size_t)(1 + ns)) offset += dx[np - 1];
     s->iterations++;
     /* Converged, or no longer contracting: the steps are then the
      * rounding noise of the orbits (the floor), and more propagations
      * would only wander within it. */
     if (fabs(dx[0]) < FIT_TOL || fabs(dx[0]) > 0.5 * last) break;
     last = fabs(dx[0]);
-    status = observe_at(x, est, cur);
+    status = observe_at(x, est, ns ? dy0 : NULL, cur);
   }
   s->estimate = est;
   free(truth);
   free(cur);
-  free(plus);
   free(r);
+  free(dx);
+  return status;
+}
+
+static int solve_case(case_ctx *x, sim3d_solution *s) {
+  int status = partials(x, s);
+  if (!status) status = factorise(x, s);
+  if (!status && x->c->linearised) s->estimate = NAN;
+  else if (!status) status = iterate(x, s);
+  gsl_matrix_free(x->qr);
+  gsl_vector_free(x->tau);
+  gsl_vector_free(x->scale);
   return status;
 }
 
@@ -154,10 +228,10 @@ int sim3d_solve(const georeport_params *p, const sim3d_field *prior,
   double sep[2] = {p->L12, p->L23};
   sim3d_initial_states(&x.f, p->h, c->inclination, c->nsat, sep, x.y0);
   s->n = (size_t)floor(c->arc / c->step + 1e-9) + 1;
-  /* TDI: the summed series carries an unknown constant (see noise). */
-  s->npar = c->obs == SIM3D_OBS_TDI ? 2 : 1;
+  s->npar = 1 + nstates(c) + (c->obs == SIM3D_OBS_TDI ? 1 : 0);
   s->jac = malloc(s->n * (size_t)s->npar * sizeof *s->jac);
-  status = s->jac ? solve_case(&x, s) : GSL_ENOMEM;
+  s->gain = malloc(s->n * sizeof *s->gain);
+  status = s->jac && s->gain ? solve_case(&x, s) : GSL_ENOMEM;
   sim3d_field_free(&x.f);
   if (status) sim3d_solution_free(s);
   return status;

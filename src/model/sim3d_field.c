@@ -1,6 +1,7 @@
 /* Gravity-field coefficient sets: allocation, truncation, the built-in
  * Kaula-rule field and coefficient names. */
 #include "georeport/sim3d.h"
+#include "sim3d_internal.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_randist.h>
@@ -116,4 +117,32 @@ double *sim3d_coef_slot(sim3d_field *f, const sim3d_coef *k) {
   if (k->n > f->nmax) return NULL;
   size_t i = sim3d_index(k->n, k->m);
   return k->is_s ? &f->s[i] : &f->c[i];
+}
+
+int sim3d_split_field(const sim3d_field *prior, const sim3d_coef *k,
+                       sim3d_field *f0, sim3d_field *unit) {
+  int status = sim3d_field_copy(f0, prior, prior->nmax);
+  if (status) return status;
+  status = sim3d_field_init(unit, k->n);
+  if (status) {
+    sim3d_field_free(f0);
+    return status;
+  }
+  f0->c[0] = 0.0;
+  unit->c[0] = 0.0;
+  unit->gm = prior->gm;
+  unit->radius = prior->radius;
+  /* unit has degree k->n, so the slot exists. */
+  size_t i = sim3d_index(k->n, k->m);
+  (k->is_s ? unit->s : unit->c)[i] = 1.0;
+  return GSL_SUCCESS;
+}
+
+int sim3d_propagation_fields(const sim3d_field *prior, const sim3d_coef *k,
+                             int nsat, double arc, double step,
+                             sim3d_field *f0, sim3d_field *unit) {
+  if (nsat < 1 || nsat > SIM3D_MAX_SAT || !(step > 0) || !(arc >= 0) ||
+      arc / step > 1e8 || k->n > prior->nmax)
+    return GSL_EINVAL;
+  return sim3d_split_field(prior, k, f0, unit);
 }

@@ -49,15 +49,22 @@ typedef struct {
   double r, rate, dr, drate;
 } link_delta;
 
-static link_delta link_change(const double *a, const double *b, const double *da,
-                              const double *db) {
-  double d[3], v[3], e[3], w[3];
+/* Relative position d and velocity v of b from a, and their changes e, w. */
+static void relative(const double *a, const double *b, const double *da,
+                     const double *db, double d[3], double v[3], double e[3],
+                     double w[3]) {
   for (int j = 0; j < 3; j++) {
     d[j] = b[j] - a[j];
     v[j] = b[3 + j] - a[3 + j];
     e[j] = db[j] - da[j];
     w[j] = db[3 + j] - da[3 + j];
   }
+}
+
+static link_delta link_change(const double *a, const double *b, const double *da,
+                              const double *db) {
+  double d[3], v[3], e[3], w[3];
+  relative(a, b, da, db, d, v, e, w);
   link_delta L;
   double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
   double de = d[0] * e[0] + d[1] * e[1] + d[2] * e[2];
@@ -76,28 +83,60 @@ static link_delta link_change(const double *a, const double *b, const double *da
   return L;
 }
 
-int sim3d_observe_change(const sim3d_track *ref, const sim3d_track *dev,
-                         sim3d_obs obs, double *out) {
+/* The same to first order in da, db (derivatives of the states). */
+static link_delta link_linear(const double *a, const double *b, const double *da,
+                              const double *db) {
+  double d[3], v[3], e[3], w[3];
+  relative(a, b, da, db, d, v, e, w);
+  link_delta L;
+  L.r = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  double dv = d[0] * v[0] + d[1] * v[1] + d[2] * v[2];
+  L.rate = dv / L.r;
+  L.dr = (d[0] * e[0] + d[1] * e[1] + d[2] * e[2]) / L.r;
+  double dw = d[0] * w[0] + d[1] * w[1] + d[2] * w[2];
+  double ev = e[0] * v[0] + e[1] * v[1] + e[2] * v[2];
+  L.drate = (dw + ev) / L.r - L.rate * L.dr / L.r;
+  return L;
+}
+
+typedef link_delta (*link_fn)(const double *, const double *, const double *,
+                              const double *);
+
+/* Change of the series from the link changes; quadratic says whether the
+ * products of two changes count (finite changes) or not (first order). */
+static int observe_delta(const sim3d_track *ref, const sim3d_track *dev,
+                         sim3d_obs obs, link_fn link, int quadratic,
+                         double *out) {
   if (ref->n != dev->n || ref->nsat != dev->nsat) return GSL_EINVAL;
   if (obs == SIM3D_OBS_TDI && ref->nsat != 3) return GSL_EINVAL;
   if (obs != SIM3D_OBS_TDI && ref->nsat < 2) return GSL_EINVAL;
-  double sum = 0.0, k2 = 2.0 / GR_C_LIGHT;
+  double sum = 0.0, k2 = 2.0 / GR_C_LIGHT, q = quadratic ? 1.0 : 0.0;
   for (size_t k = 0; k < ref->n; k++) {
-    link_delta a = link_change(sim3d_track_state(ref, k, 1), sim3d_track_state(ref, k, 0),
-                               sim3d_track_state(dev, k, 1), sim3d_track_state(dev, k, 0));
+    link_delta a = link(sim3d_track_state(ref, k, 1), sim3d_track_state(ref, k, 0),
+                        sim3d_track_state(dev, k, 1), sim3d_track_state(dev, k, 0));
     if (obs == SIM3D_OBS_RANGE) {
       out[k] = a.dr;
     } else if (obs == SIM3D_OBS_RANGE_RATE) {
       out[k] = a.drate;
     } else {
-      link_delta b = link_change(sim3d_track_state(ref, k, 1), sim3d_track_state(ref, k, 2),
-                                 sim3d_track_state(dev, k, 1), sim3d_track_state(dev, k, 2));
+      link_delta b = link(sim3d_track_state(ref, k, 1), sim3d_track_state(ref, k, 2),
+                          sim3d_track_state(dev, k, 1), sim3d_track_state(dev, k, 2));
       /* Change of d12 rate10 - d10 rate12 (see sim3d_observe). */
-      double p = b.r * a.drate + b.dr * a.rate + b.dr * a.drate;
-      double q = a.r * b.drate + a.dr * b.rate + a.dr * b.drate;
-      sum += k2 * (p - q);
+      double p = b.r * a.drate + b.dr * a.rate + q * b.dr * a.drate;
+      double r = a.r * b.drate + a.dr * b.rate + q * a.dr * b.drate;
+      sum += k2 * (p - r);
       out[k] = sum;
     }
   }
   return GSL_SUCCESS;
+}
+
+int sim3d_observe_linear(const sim3d_track *ref, const sim3d_track *d,
+                         sim3d_obs obs, double *out) {
+  return observe_delta(ref, d, obs, link_linear, 0, out);
+}
+
+int sim3d_observe_change(const sim3d_track *ref, const sim3d_track *dev,
+                         sim3d_obs obs, double *out) {
+  return observe_delta(ref, dev, obs, link_change, 1, out);
 }

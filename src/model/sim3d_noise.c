@@ -23,41 +23,11 @@
 #include "georeport/constants.h"
 #include "georeport/optics.h"
 
-/* Inverse of the (npar <= 2) normal matrix J^T J. */
-static int normal_inverse(const sim3d_solution *s, double inv[4]) {
-  double a = 0, b = 0, d = 0;
-  size_t np = (size_t)s->npar;
-  for (size_t k = 0; k < s->n; k++) {
-    double j0 = s->jac[k * np];
-    a += j0 * j0;
-    if (np > 1) {
-      b += j0 * s->jac[k * np + 1];
-      d += s->jac[k * np + 1] * s->jac[k * np + 1];
-    }
-  }
-  if (np == 1) {
-    if (!(a > 0)) return GSL_ESING;
-    inv[0] = 1.0 / a;
-    return GSL_SUCCESS;
-  }
-  double det = a * d - b * b;
-  if (!(det > 0)) return GSL_ESING;
-  inv[0] = d / det;
-  inv[1] = inv[2] = -b / det;
-  inv[3] = a / det;
-  return GSL_SUCCESS;
-}
-
 /* Relative coefficient error of the least-squares fit of noise alone. */
-static double fit_noise(const sim3d_solution *s, const double inv[4],
-                        const double *noise) {
-  size_t np = (size_t)s->npar;
-  double g0 = 0, g1 = 0;
-  for (size_t k = 0; k < s->n; k++) {
-    g0 += s->jac[k * np] * noise[k];
-    if (np > 1) g1 += s->jac[k * np + 1] * noise[k];
-  }
-  return np > 1 ? inv[0] * g0 + inv[1] * g1 : inv[0] * g0;
+static double fit_noise(const sim3d_solution *s, const double *noise) {
+  double g = 0;
+  for (size_t k = 0; k < s->n; k++) g += s->gain[k] * noise[k];
+  return g;
 }
 
 static void draw_noise(const sim3d_solution *s, const sim3d_config *c,
@@ -75,18 +45,20 @@ static void draw_noise(const sim3d_solution *s, const sim3d_config *c,
 
 int sim3d_solution_noise(const sim3d_solution *s, const georeport_params *p,
                          const sim3d_config *c, sim3d_result *r) {
-  double inv[4] = {0, 0, 0, 0};
   /* White range noise is not a range-rate noise: refuse rather than
    * report a wrong formal error. */
   if (c->obs == SIM3D_OBS_RANGE_RATE && !c->noise_free) return GSL_EUNIMPL;
-  int status = normal_inverse(s, inv);
-  if (status) return status;
+  int status = GSL_SUCCESS;
+  /* Linearised: no noise-free estimate, the truth stands in for it. */
+  double base = isnan(s->estimate) ? s->truth : s->estimate;
   *r = (sim3d_result){.truth = s->truth, .prior = s->prior,
                       .noise_free_estimate = s->estimate, .sep12 = s->sep12,
                       .sep23 = c->nsat == 3 ? s->sep23 : 0.0,
                       .samples = s->n, .degree = s->degree,
-                      .iterations = s->iterations};
+                      .iterations = s->iterations, .parameters = s->npar};
   r->noise_free_relative_error = fabs(s->truth - s->estimate) / fabs(s->truth);
+  double gg = 0;
+  for (size_t k = 0; k < s->n; k++) gg += s->gain[k] * s->gain[k];
   double jj = 0;
   for (size_t k = 0; k < s->n; k++) jj += s->jac[k * (size_t)s->npar] * s->jac[k * (size_t)s->npar];
   r->partial_rms = sqrt(jj / (double)s->n);
@@ -104,8 +76,10 @@ int sim3d_solution_noise(const sim3d_solution *s, const georeport_params *p,
     amp[1] = 2.0 * s->sep12 / GR_C_LIGHT / c->step * r->range_noise[1];
   }
   r->obs_noise = hypot(amp[0], amp[1]);
-  /* The unknown is C / C_truth: its sigma is the relative error. */
-  r->formal_relative_error = r->obs_noise * sqrt(inv[0]);
+  /* The unknown is C / C_truth: its sigma is the relative error.  The
+   * gain is orthogonal to the TDI offset column, so the constant part of
+   * the TDI noise drops out. */
+  r->formal_relative_error = r->obs_noise * sqrt(gg);
   if (c->noise_free || c->realisations < 1) {
     r->estimate = s->estimate;
     r->relative_error = r->rms_relative_error = r->noise_free_relative_error;
@@ -136,10 +110,12 @@ int sim3d_solution_noise(const sim3d_solution *s, const georeport_params *p,
     if (colored) status = sim3d_colored_add(s, p, c, w, crng, noise + s->n,
                                             noise + 2 * s->n, noise);
     if (status) break;
-    double dn = fit_noise(s, inv, noise);
-    double est = s->estimate + dn * s->truth;
+    double dn = fit_noise(s, noise);
+    double est = base + dn * s->truth;
     sumn += dn * dn;
-    double e = (est - s->truth) / s->truth;
+    /* Not (est - truth) / truth: at 1e-16 relative, est cannot hold the
+     * noise part (one ulp of C is 1.1e-16 of it). */
+    double e = (base - s->truth) / s->truth + dn;
     if (k == 0) r->estimate = est;
     sum += fabs(e);
     sum2 += e * e;

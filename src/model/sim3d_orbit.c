@@ -3,6 +3,7 @@
  * Earth-fixed: positions are rotated by -omega t before the gradient is
  * taken and the acceleration rotated back. */
 #include "georeport/sim3d.h"
+#include "sim3d_internal.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
@@ -49,6 +50,7 @@ typedef struct {
   const sim3d_field *f;
   sim3d_workspace *w;
   int nsat;
+  double *out;             /* n * 6 nsat samples                      */
 } ode_ctx;
 
 static int rhs(double t, const double y[], double dydt[], void *vctx) {
@@ -57,17 +59,19 @@ static int rhs(double t, const double y[], double dydt[], void *vctx) {
   for (int k = 0; k < c->nsat; k++) {
     const double *p = y + 6 * k;
     double *d = dydt + 6 * k;
-    double xe[3] = {ct * p[0] + st * p[1], -st * p[0] + ct * p[1], p[2]};
-    double ae[3];
+    double xe[3], ae[3];
+    sim3d_to_fixed(ct, st, p, xe);
     sim3d_gravity(c->f, c->w, xe, ae);
-    d[0] = p[3];
-    d[1] = p[4];
-    d[2] = p[5];
-    d[3] = ct * ae[0] - st * ae[1];
-    d[4] = st * ae[0] + ct * ae[1];
-    d[5] = ae[2];
+    for (int j = 0; j < 3; j++) d[j] = p[3 + j];
+    sim3d_to_inertial(ct, st, ae, d + 3);
   }
   return GSL_SUCCESS;
+}
+
+static void store(size_t k, const double *y, void *vctx) {
+  const ode_ctx *c = vctx;
+  size_t dim = 6 * (size_t)c->nsat;
+  for (size_t i = 0; i < dim; i++) c->out[k * dim + i] = y[i];
 }
 
 int sim3d_propagate(const sim3d_field *f, int nsat, const double *y0,
@@ -78,36 +82,22 @@ int sim3d_propagate(const sim3d_field *f, int nsat, const double *y0,
   if (nsat < 1 || nsat > SIM3D_MAX_SAT || !(step > 0) || !(arc >= 0) ||
       arc / step > 1e8)
     return GSL_EINVAL;
-  size_t n = (size_t)floor(arc / step + 1e-9) + 1, dim = 6 * (size_t)nsat;
-  ode_ctx ctx = {f, sim3d_workspace_alloc(f->nmax), nsat};
-  out->y = malloc(n * dim * sizeof *out->y);
+  size_t n = sim3d_sample_count(arc, step), dim = 6 * (size_t)nsat;
+  ode_ctx ctx = {f, sim3d_workspace_alloc(f->nmax), nsat,
+                 malloc(n * dim * sizeof *out->y)};
   gsl_odeiv2_system sys = {rhs, NULL, dim, &ctx};
-  gsl_odeiv2_driver *d =
-      ctx.w && out->y ? gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd,
-                                                      tol->hstart, tol->epsabs,
-                                                      tol->epsrel)
-                      : NULL;
-  int status = d ? GSL_SUCCESS : GSL_ENOMEM;
-  double y[6 * SIM3D_MAX_SAT], t = 0.0;
+  int status = ctx.w && ctx.out ? GSL_SUCCESS : GSL_ENOMEM;
+  double y[6 * SIM3D_MAX_SAT];
   for (size_t i = 0; i < dim; i++) y[i] = y0[i];
-  for (size_t k = 0; status == GSL_SUCCESS && k < n; k++) {
-    /* Sample times are k step exactly, not accumulated sums. */
-    if (k > 0 && tol->substeps > 0)
-      status = gsl_odeiv2_driver_apply_fixed_step(d, &t, step / tol->substeps,
-                                                  (unsigned long)tol->substeps, y);
-    else if (k > 0)
-      status = gsl_odeiv2_driver_apply(d, &t, (double)k * step, y);
-    for (size_t i = 0; i < dim; i++) out->y[k * dim + i] = y[i];
-  }
-  if (d) gsl_odeiv2_driver_free(d);
+  if (!status)
+    status = sim3d_integrate_samples(&sys, y, n, step,
+                                     tol->substeps > 0 ? tol->substeps : 0,
+                                     tol, store, &ctx);
   sim3d_workspace_free(ctx.w);
   if (status) {
-    free(out->y);
-    out->y = NULL;
+    free(ctx.out);
     return status;
   }
-  out->n = n;
-  out->nsat = nsat;
-  out->step = step;
+  *out = (sim3d_track){n, nsat, step, ctx.out};
   return GSL_SUCCESS;
 }

@@ -9,9 +9,9 @@
 
 #include "report_internal.h"
 
-static const char *const sim_keys[] = {"coefficient", "degree",       "arc",
-                                       "step",        "realisations", "seed",
-                                       NULL};
+static const char *const sim_keys[] = {
+    "coefficient", "degree", "arc", "step", "realisations", "seed",
+    "estimate_states", "linearised", NULL};
 static const char *const s3_names[REPORT_S3_COUNT] = {
     "precision", "noise_precision", "formal_precision", "mse_reduction"};
 
@@ -56,6 +56,8 @@ static int read_sim(rl_ctx *c, const config_setting_t *g, report_sim3d *s) {
     return cfg_fail(c->d, config_setting_get_member(g, "arc"), "arc", c->err,
                     c->errlen, "expected 10 steps <= arc <= 30 days");
   if (!rc) rc = rl_int(c, g, "realisations", 1, 100000, &s->realisations);
+  if (!rc) rc = rl_bool(c, g, "estimate_states", &s->estimate_states);
+  if (!rc) rc = rl_bool(c, g, "linearised", &s->linearised);
   const config_setting_t *seed = config_setting_get_member(g, "seed");
   if (!rc && seed) {
     rc = cfg_get_number(c->d, seed, "seed", &s->seed, c->err, c->errlen);
@@ -118,6 +120,13 @@ int rl_sim3d_curves(rl_ctx *c, const config_setting_t *g, report_panel *pn) {
       return cfg_fail(c->d, g, "curves", c->err, c->errlen,
                       "curve %d has no %s", i,
                       id[0] ? "quantity" : "formation");
+    if (pn->sim.linearised &&
+        report_curve_quantity(pn, cv) == REPORT_S3_PRECISION)
+      return cfg_fail(c->d, g, "curves", c->err, c->errlen,
+                      "curve %d: precision (1/E with the numerical floor) "
+                      "needs the noise-free fit; a linearised simulation has "
+                      "noise_precision and formal_precision",
+                      i);
     if (!flyable(formation_builtin_find(id)))
       return cfg_fail(c->d, g, "curves", c->err, c->errlen,
                       "curve %d: the 3D simulation flies 2 satellites on one "
@@ -141,6 +150,8 @@ int report_sim3d_config(const report_panel *pn, const report_curve *cv,
     out->arc = fmax(floor(pn->sim.arc * sim_scale), 10.0 * pn->sim.step);
   out->realisations = pn->sim.realisations;
   out->seed = (unsigned long)pn->sim.seed;
+  out->states = pn->sim.estimate_states;
+  out->linearised = pn->sim.linearised;
   out->squeezed = d->squeezed;
   if (d->tdi) {
     out->nsat = 3;
