@@ -310,10 +310,10 @@ int sim3d_sweep(const georeport_params *p, const sim3d_field *prior,
                 size_t first, size_t count, int threads,
                 void (*progress)(size_t done, size_t total, void *),
                 void *pctx, sim3d_sweep_point *out);
-/* The paper's grids, 15 separations log-spaced from 1 km to 1000 km:
- * fig_3Dapersq (x apertures 5, 15, 25 cm x squeezing off/on) and
- * Fig:TDI_SNlim (aperture 25 cm, no squeezing; needs c->nsat = 3 and
- * SIM3D_OBS_TDI). */
+/* The paper's grids, 15 separations log-spaced over three decades:
+ * fig_3Dapersq, 1 km to 1000 km (x apertures 5, 15, 25 cm x squeezing
+ * off/on), and Fig:TDI_SNlim, 10 km to 10 000 km (aperture 25 cm, no
+ * squeezing; needs c->nsat = 3 and SIM3D_OBS_TDI). */
 void sim3d_sweep_aperture_spec(sim3d_sweep_spec *s);
 void sim3d_sweep_tdi_spec(sim3d_sweep_spec *s);
 

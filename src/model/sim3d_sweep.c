@@ -25,21 +25,25 @@ void sim3d_sweep_shard(const sim3d_sweep_spec *s, size_t k, size_t nparts,
   *count = n * (k + 1) / nparts - *first;
 }
 
-/* The paper's grids (fig_3Dapersq: a = 5, 15, 25 cm, with and without
- * squeezing; Fig:TDI_SNlim: one aperture, no squeezing); 15 separations
- * log-spaced from 1 km to 1000 km. */
-static const double paper_seps[15] = {
+/* The paper's grids, 15 separations log-spaced over three decades,
+ * 10^(3k/14): fig_3Dapersq from 1 km to 1000 km with a = 5, 15, 25 cm,
+ * with and without squeezing; Fig:TDI_SNlim from 10 km to 10 000 km (its
+ * optimum lies at thousands of km), one aperture, no squeezing. */
+static const double aperture_seps[15] = {
     1e3,     1.638e3, 2.683e3, 4.394e3, 7.197e3, 11.79e3, 19.31e3, 31.62e3,
     51.79e3, 84.83e3, 138.9e3, 227.6e3, 372.8e3, 610.5e3, 1e6};
+static const double tdi_seps[15] = {
+    10e3,    16.38e3, 26.83e3, 43.94e3, 71.97e3, 117.9e3, 193.1e3, 316.2e3,
+    517.9e3, 848.3e3, 1.389e6, 2.276e6, 3.728e6, 6.105e6, 10e6};
 static const double paper_apertures[3] = {0.05, 0.15, 0.25};
 static const int paper_squeezing[2] = {0, 1};
 
 void sim3d_sweep_aperture_spec(sim3d_sweep_spec *s) {
-  *s = (sim3d_sweep_spec){paper_seps, 15, paper_apertures, 3, paper_squeezing, 2};
+  *s = (sim3d_sweep_spec){aperture_seps, 15, paper_apertures, 3, paper_squeezing, 2};
 }
 
 void sim3d_sweep_tdi_spec(sim3d_sweep_spec *s) {
-  *s = (sim3d_sweep_spec){paper_seps, 15, paper_apertures + 2, 1, paper_squeezing, 1};
+  *s = (sim3d_sweep_spec){tdi_seps, 15, paper_apertures + 2, 1, paper_squeezing, 1};
 }
 
 typedef struct {
