@@ -200,7 +200,9 @@ int cli_cmd_bench(const cli_options *o) {
   if (!status) {
     cli_output out;
     status = cli_output_open(&out);
-    if (!status) status = cli_output_close(&out, bench_table(out.fp, &c) == 0);
+    if (!status)
+      status = cli_output_close(&out, bench_table(out.fp, &c) == 0 &&
+                                          cli_bench_sim3d(out.fp, &s.m.p) == 0);
   }
   bench_release(&c);
   if (!status) status = bench_tui(&s);
