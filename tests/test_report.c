@@ -111,6 +111,10 @@ START_TEST(test_paper_loads) {
   /* the appendix's 3D figures: states estimated, linearised */
   const report_figure *f3 = report_find_figure(&r, "fig_3Dapersq");
   ck_assert_int_eq(f3->npanels, 2);
+  /* type = "sweep" with a simulation group: the 3D simulation */
+  ck_assert_int_eq(f3->panels[0].type, REPORT_SIM3D);
+  ck_assert_int_eq(report_find_figure(&r, "TDI_SNlim")->panels[0].type, REPORT_SIM3D);
+  ck_assert_int_eq(report_find_figure(&r, "fig4new")->panels[0].type, REPORT_SWEEP);
   ck_assert(f3->panels[0].sim.estimate_states && f3->panels[0].sim.linearised);
   ck_assert_int_eq(report_find_figure(&r, "fig5new")->npanels, 2);
   ck_assert_int_eq(report_find_figure(&r, "noise_spec")->npanels, 3);

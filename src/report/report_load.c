@@ -26,13 +26,28 @@ const char *report_type_name(int type) {
   return type >= 0 && type < REPORT_TYPE_COUNT ? type_names[type] : NULL;
 }
 
+/* A figure with a `simulation` group in it or in one of its panels. */
+static int has_simulation(const config_setting_t *g) {
+  if (config_setting_get_member(g, "simulation")) return 1;
+  const config_setting_t *list = config_setting_get_member(g, "panels");
+  int n = list && config_setting_is_list(list) ? config_setting_length(list) : 0;
+  for (int i = 0; i < n; i++) {
+    const config_setting_t *p = config_setting_get_elem(list, (unsigned)i);
+    if (config_setting_is_group(p) && config_setting_get_member(p, "simulation"))
+      return 1;
+  }
+  return 0;
+}
+
+/* "sweep" with a simulation group sweeps the 3D simulation: the same as
+ * "sim3d", its older name. */
 static int read_type(rl_ctx *c, const config_setting_t *g, int *type) {
   char word[32] = "";
   if (rl_string(c, g, "type", word, sizeof word)) return 2;
   if (!word[0] && *type >= 0) return 0;
   for (int i = 0; i < REPORT_TYPE_COUNT; i++)
     if (strcmp(word, type_names[i]) == 0) {
-      *type = i;
+      *type = i == REPORT_SWEEP && has_simulation(g) ? REPORT_SIM3D : i;
       return 0;
     }
   const config_setting_t *s = config_setting_get_member(g, "type");

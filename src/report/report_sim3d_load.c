@@ -74,7 +74,7 @@ int rl_sim3d(rl_ctx *c, const config_setting_t *g, report_panel *pn) {
   if (pn->type != REPORT_SIM3D) {
     if (!s) return 0;
     return cfg_fail(c->d, s, "simulation", c->err, c->errlen,
-                    "only sim3d panels run the simulation");
+                    "only sweep (sim3d) panels run the simulation");
   }
   sim_defaults(&pn->sim);
   pn->sim.line = pn->line;
