@@ -98,9 +98,9 @@ START_TEST(partial_matches_finite_difference) {
   double *fd = change_series(&c, h * s.truth, &n);
   ck_assert_uint_eq(n, s.n);
   for (size_t k = 0; k < n; k++) fd[k] /= h;
-  /* The one-sided difference carries the curvature, O(h), and the
-   * variational gradient its forward differences (1e-9): measured 7e-9. */
-  ck_assert(rms_rel_diff(fd, s.jac, n) < 1e-7);
+  /* The one-sided difference carries the curvature, O(h); the
+   * variational equations use the analytic gradient: measured 2e-11. */
+  ck_assert(rms_rel_diff(fd, s.jac, n) < 1e-9);
   free(fd);
   sim3d_solution_free(&s);
 }
@@ -108,8 +108,7 @@ END_TEST
 
 /* The initial-state partials against differenced propagations from
  * moved initial states: 1 mm in position, 1 um/s in velocity (curvature
- * of the range in the state: ~1 mm / L = 1e-8; measured 1e-8 for the
- * positions, 2e-7 for a velocity). */
+ * of the range in the state: ~1 mm / L = 1e-8; measured 1e-9 to 3.5e-8). */
 START_TEST(state_partials_match_finite_difference) {
   sim3d_config c;
   short_case(&c);
@@ -127,7 +126,7 @@ START_TEST(state_partials_match_finite_difference) {
     for (size_t k = 0; k < n; k++) fd[k] /= h;
     double *col = jac_column(&s, 1 + 6 * sat + j);
     double d = rms_rel_diff(fd, col, n);
-    ck_assert_msg(d < 1e-6, "sat %d state %d: %g", sat, j, d);
+    ck_assert_msg(d < 3e-7, "sat %d state %d: %g", sat, j, d);
     free(fd);
     free(col);
   }
@@ -135,7 +134,7 @@ START_TEST(state_partials_match_finite_difference) {
 }
 END_TEST
 
-/* 60 s rk8pd steps (SIM3D_FIXED_STEP) against 20 s: measured 1.2e-11 on
+/* 60 s rk8pd steps (SIM3D_FIXED_STEP) against 20 s: measured 3e-13 on
  * this arc. */
 START_TEST(fixed_step_60s) {
   sim3d_config c;
@@ -147,7 +146,7 @@ START_TEST(fixed_step_60s) {
   c.tol.substeps = 3;
   ck_assert_int_eq(sim3d_solve(&params, &prior, &c, &b), 0);
   ck_assert_uint_eq(a.n, 51);
-  ck_assert(rms_rel_diff(a.jac, b.jac, a.n) < 1e-10);
+  ck_assert(rms_rel_diff(a.jac, b.jac, a.n) < 1e-11);
   sim3d_solution_free(&a);
   sim3d_solution_free(&b);
 }

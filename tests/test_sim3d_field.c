@@ -1,6 +1,7 @@
 /* sim3d gravity field: Legendre functions (orthonormality, closed forms,
  * stability at high degree and near the poles), the gradient against the
- * potential, and the built-in field. */
+ * potential, the gradient tensor against the gradient, and the built-in
+ * field. */
 #include <gsl/gsl_integration.h>
 #include <math.h>
 
@@ -111,6 +112,139 @@ START_TEST(gradient_matches_potential) {
 }
 END_TEST
 
+/* ---- gravity gradient tensor ---- */
+
+static double frobenius(double g[3][3]) {
+  double s = 0;
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) s += g[i][j] * g[i][j];
+  return sqrt(s);
+}
+
+/* Central difference of sim3d_gravity, step h along every axis. */
+static void difference_tensor(const sim3d_field *f, sim3d_workspace *w,
+                              const double x[3], double h, double d[3][3]) {
+  for (int j = 0; j < 3; j++) {
+    double xp[3] = {x[0], x[1], x[2]}, xm[3] = {x[0], x[1], x[2]}, ap[3], am[3];
+    xp[j] += h;
+    xm[j] -= h;
+    sim3d_gravity(f, w, xp, ap);
+    sim3d_gravity(f, w, xm, am);
+    for (int i = 0; i < 3; i++) d[i][j] = (ap[i] - am[i]) / (2 * h);
+  }
+}
+
+/* Low and high latitudes, 89.9 deg, 1e-6 rad from either pole and the
+ * poles themselves (u = 0 exactly: longitude undefined, only regular
+ * forms survive). */
+enum { NPT = 9 };
+static void tensor_point(int k, double x[3]) {
+  const double deg = M_PI / 180, half = M_PI / 2;
+  const double lat[NPT] = {0.0, 0.4 * deg, -63 * deg, 89.9 * deg, -89.9 * deg,
+                           half - 1e-6, -half + 1e-6, half, -half};
+  static const double lon[NPT] = {0.3, 2.0, -2.5, 1.0, -0.7, 0.9, 3.0, 0.0, 0.0};
+  double r = k % 2 ? 6.9e6 : 7.4e6, u = k >= 7 ? 0.0 : cos(lat[k]);
+  x[0] = r * u * cos(lon[k]);
+  x[1] = r * u * sin(lon[k]);
+  x[2] = r * sin(lat[k]);
+}
+
+/* Default field of degree n without C00, all degrees (J2-dominated) or
+ * degree n alone (so that its orders, m = 1 and 2 near the poles among
+ * them, dominate the tensor). */
+static void tensor_field(sim3d_field *f, int n, int only) {
+  ck_assert_int_eq(sim3d_field_default(f, n, 11), 0);
+  for (int l = 0; l < (only ? n : 1); l++)
+    for (int m = 0; m <= l; m++) f->c[sim3d_index(l, m)] = f->s[sim3d_index(l, m)] = 0;
+}
+
+/* Against central differences of sim3d_gravity (h = 10 m: truncation
+ * (n h / r)^2 / 6 < 1e-8 at degree 60, rounding 1e-16 r / (n h) < 1e-12
+ * of the tensor): 1e-6 of the tensor's norm allowed, measured 1e-9. */
+START_TEST(gradient_tensor_matches_differences) {
+  static const int degs[] = {2, 10, 60};
+  sim3d_workspace *w = sim3d_workspace_alloc(60);
+  for (size_t d = 0; d < 3; d++)
+    for (int only = 0; only < 2; only++) {
+      sim3d_field f;
+      tensor_field(&f, degs[d], only);
+      for (int k = 0; k < NPT; k++) {
+        double x[3], a[3], g[3][3], fd[3][3];
+        tensor_point(k, x);
+        sim3d_gravity_gradient(&f, w, x, a, g);
+        difference_tensor(&f, w, x, 10.0, fd);
+        double norm = frobenius(g), err = 0;
+        for (int i = 0; i < 3; i++)
+          for (int j = 0; j < 3; j++) err = fmax(err, fabs(g[i][j] - fd[i][j]));
+        ck_assert_msg(norm > 0 && err <= 1e-6 * norm,
+                      "degree %d%s point %d: %g of the norm", degs[d],
+                      only ? " only" : "", k, err / norm);
+      }
+      sim3d_field_free(&f);
+    }
+  sim3d_workspace_free(w);
+}
+END_TEST
+
+/* The full field with C00, and degree n alone: symmetric (1e-12),
+ * traceless (Laplace, 1e-10; with C00 the central term is 1e3 x the
+ * rest, so degree n alone checks the rest's algebra) and the
+ * acceleration that of sim3d_gravity (1e-14).  Measured: 1e-14, 2e-16
+ * and bit for bit. */
+START_TEST(gradient_tensor_symmetric_traceless) {
+  static const int degs[] = {2, 10, 60};
+  sim3d_workspace *w = sim3d_workspace_alloc(60);
+  for (size_t d = 0; d < 6; d++) {
+    sim3d_field f;
+    if (d < 3)
+      ck_assert_int_eq(sim3d_field_default(&f, degs[d], 11), 0);
+    else
+      tensor_field(&f, degs[d - 3], 1);
+    for (int k = 0; k < NPT; k++) {
+      double x[3], a[3], b[3], g[3][3];
+      tensor_point(k, x);
+      sim3d_gravity_gradient(&f, w, x, a, g);
+      sim3d_gravity(&f, w, x, b);
+      double norm = frobenius(g), an = sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
+      double tr = g[0][0] + g[1][1] + g[2][2];
+      ck_assert_msg(fabs(tr) <= 1e-10 * norm, "degree %d%s point %d: trace %g of the norm",
+                    degs[d % 3], d < 3 ? "" : " only", k, tr / norm);
+      for (int i = 0; i < 3; i++) {
+        ck_assert_msg(fabs(a[i] - b[i]) <= 1e-14 * an, "degree %d point %d: a[%d]",
+                      degs[d % 3], k, i);
+        for (int j = 0; j < i; j++)
+          ck_assert_msg(fabs(g[i][j] - g[j][i]) <= 1e-12 * norm,
+                        "degree %d point %d: g[%d][%d] asymmetric", degs[d % 3], k, i, j);
+      }
+    }
+    sim3d_field_free(&f);
+  }
+  sim3d_workspace_free(w);
+}
+END_TEST
+
+/* C00 alone: GM (3 x x^T / r^5 - I / r^3). */
+START_TEST(gradient_tensor_central_term) {
+  sim3d_field f;
+  ck_assert_int_eq(sim3d_field_init(&f, 4), 0);
+  sim3d_workspace *w = sim3d_workspace_alloc(4);
+  for (int k = 0; k < NPT; k++) {
+    double x[3], a[3], g[3][3];
+    tensor_point(k, x);
+    sim3d_gravity_gradient(&f, w, x, a, g);
+    double r2 = x[0] * x[0] + x[1] * x[1] + x[2] * x[2], r = sqrt(r2);
+    double scale = SIM3D_GM / (r2 * r);
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++) {
+        double want = scale * (3 * x[i] * x[j] / r2 - (i == j));
+        ck_assert_msg(fabs(g[i][j] - want) <= 1e-14 * scale, "point %d g[%d][%d]", k, i, j);
+      }
+  }
+  sim3d_workspace_free(w);
+  sim3d_field_free(&f);
+}
+END_TEST
+
 START_TEST(central_term_and_default_field) {
   sim3d_field f, g;
   ck_assert_int_eq(sim3d_field_init(&f, 0), 0);
@@ -158,6 +292,9 @@ int main(void) {
   tcase_add_test(tc, closed_forms);
   tcase_add_test(tc, high_degree_and_poles);
   tcase_add_test(tc, gradient_matches_potential);
+  tcase_add_test(tc, gradient_tensor_matches_differences);
+  tcase_add_test(tc, gradient_tensor_symmetric_traceless);
+  tcase_add_test(tc, gradient_tensor_central_term);
   tcase_add_test(tc, central_term_and_default_field);
   tcase_add_test(tc, coefficient_names);
   suite_add_tcase(s, tc);

@@ -75,6 +75,11 @@ double sim3d_potential(const sim3d_field *f, sim3d_workspace *w,
                        const double x[3]);
 void sim3d_gravity(const sim3d_field *f, sim3d_workspace *w,
                    const double x[3], double a[3]);
+/* The same acceleration a (to the bit) and, in the same pass over the
+ * Legendre functions, the gradient tensor g[i][j] = d a_i / d x_j, both
+ * Earth-fixed; analytic and regular at the poles. */
+void sim3d_gravity_gradient(const sim3d_field *f, sim3d_workspace *w,
+                            const double x[3], double a[3], double g[3][3]);
 
 /* ---- orbits --------------------------------------------------------- */
 #define SIM3D_MAX_SAT 3

@@ -12,16 +12,20 @@
  * is formed without cancellation: the central term by the identity
  *   b/|b|^3 - a/|a|^3 = dx/|b|^3 + a (|a|^3 - |b|^3)/(|a|^3 |b|^3),
  *   |a| - |b| = -(2 a.dx + dx.dx) / (|a| + |b|),
- * and the rest g_r (10^-3 of g) as the directional derivative along dx by
- * a central difference of step H_DIR: plain differencing of g_r(x + dx)
- * and g_r(x) rounds at 1e-17 m s^-2, which over a day left a floor of
- * 1e-10 in the estimated coefficient (measured); the directional
- * difference rounds (H_DIR / |dx|) times lower.  Its truncation,
- * (H_DIR / r)^2 = 2e-8 of the coupling term, and the neglected dx^2 term
- * (|dx|^2 g_r / r^2 ~ 1e-20 m s^-2 for dx = 1 cm) are smooth in dc, the
- * same in the truth and the model, so they do not bias the estimate.
- * What remains is rounding: measured floor 1e-15 relative on one orbit,
- * 1e-13 .. 1e-10 on one day (depending on the separation). */
+ * and the rest g_r (10^-3 of g) as its linear term G_r(x) dx, with the
+ * gradient tensor G_r analytic (sim3d_gravity_gradient, second
+ * derivatives of eq:grav_pot) from the same pass as g_r(x): plain
+ * differencing of g_r(x + dx) and g_r(x) rounds at 1e-17 m s^-2, which
+ * over a day left a floor of 1e-10 in the estimated coefficient
+ * (measured); G_r dx has no cancellation at all.  (It replaces a
+ * directional central difference of step 1 km, two more field
+ * evaluations with a truncation of 2e-8 of the term.)  The neglected
+ * dx^2 term, |dx|^2 |g_r| / r^2 ~ 1e-20 m s^-2 for dx = 1 cm (the
+ * difference neglected it too), is smooth in dc and the initial-state
+ * corrections, the same in the truth and the model, so it does not bias
+ * the estimate.  What remains is rounding: measured floor 1e-16 ..
+ * 1e-13 relative on half an orbit (3000 s), 1e-14 .. 1e-10 on one day
+ * (2000 km .. 1 km separation). */
 #include "georeport/sim3d.h"
 #include "sim3d_internal.h"
 
@@ -29,8 +33,6 @@
 #include <gsl/gsl_odeiv2.h>
 #include <math.h>
 #include <stdlib.h>
-
-#define H_DIR 1000.0 /* m */
 
 typedef struct {
   const sim3d_field *f0;     /* prior, without C00                     */
@@ -52,6 +54,19 @@ static void central_diff(double gm, const double a[3], const double d[3], double
   for (int j = 0; j < 3; j++) out[j] = -gm * (d[j] / rb3 + a[j] * k);
 }
 
+/* Earth-fixed: g_r at the reference ref, and the deviation's part
+ * G_r(ref) dx + dc g_k(x), x = ref + dx: G_r dx is the linear term of
+ * g_r(x) - g_r(ref), without cancellation. */
+static void rest_and_change(const dev_ctx *c, const double ref[3],
+                            const double x[3], const double dx[3],
+                            double g_ref[3], double g_dev[3]) {
+  double gr[3][3], g_unit[3];
+  sim3d_gravity_gradient(c->f0, c->w, ref, g_ref, gr);
+  sim3d_gravity(c->unit, c->w, x, g_unit);
+  for (int j = 0; j < 3; j++)
+    g_dev[j] = sim3d_dot3(gr[j], dx) + c->dc * g_unit[j];
+}
+
 static int rhs(double t, const double y[], double dydt[], void *vctx) {
   const dev_ctx *c = vctx;
   double th = c->omega * t, ct = cos(th), st = sin(th);
@@ -59,27 +74,13 @@ static int rhs(double t, const double y[], double dydt[], void *vctx) {
     const double *r = y + 12 * k, *d = r + 6;
     double *dr = dydt + 12 * k, *dd = dr + 6;
     double x[3] = {r[0] + d[0], r[1] + d[1], r[2] + d[2]};
-    double ref_e[3], x_e[3], g_ref[3], g_unit[3], g_c[3], cdiff[3];
+    double ref_e[3], x_e[3], de[3], g_ref[3], g_c[3], cdiff[3];
     sim3d_to_fixed(ct, st, r, ref_e);
     sim3d_to_fixed(ct, st, x, x_e);
-    sim3d_gravity(c->f0, c->w, ref_e, g_ref);
-    sim3d_gravity(c->unit, c->w, x_e, g_unit);
+    sim3d_to_fixed(ct, st, d, de);
+    rest_and_change(c, ref_e, x_e, de, g_ref, g_c);
     central_diff(c->gm, r, d, cdiff);
-    double dn = sqrt(sim3d_dot3(d, d)), rr = sqrt(sim3d_dot3(r, r)), rr3 = rr * rr * rr;
-    double dir[3] = {0, 0, 0};
-    if (dn > 0) {
-      double de[3], xp[3], xm[3], gp[3], gm[3];
-      sim3d_to_fixed(ct, st, d, de);
-      for (int j = 0; j < 3; j++) {
-        xp[j] = ref_e[j] + H_DIR * de[j] / dn;
-        xm[j] = ref_e[j] - H_DIR * de[j] / dn;
-      }
-      sim3d_gravity(c->f0, c->w, xp, gp);
-      sim3d_gravity(c->f0, c->w, xm, gm);
-      for (int j = 0; j < 3; j++) dir[j] = (gp[j] - gm[j]) * (dn / (2.0 * H_DIR));
-    }
-    /* Earth-fixed parts, rotated back to inertial below. */
-    for (int j = 0; j < 3; j++) g_c[j] = dir[j] + c->dc * g_unit[j];
+    double rr = sqrt(sim3d_dot3(r, r)), rr3 = rr * rr * rr;
     double gin[3], gref[3];
     sim3d_to_inertial(ct, st, g_c, gin);
     sim3d_to_inertial(ct, st, g_ref, gref);

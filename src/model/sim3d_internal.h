@@ -13,9 +13,11 @@ void sim3d_legendre_column(int nmax, double t, const double *a,
 
 struct sim3d_workspace {
   int nmax;
-  double *a, *b, *q;          /* sim3d_ncoef(nmax + 1): q_n,m+1 is read */
+  double *a, *b, *q;          /* sim3d_ncoef(nmax + 1): q_n,m+1, +2 read */
   double *k;                  /* k_nm of dP/dlat (sim3d_gravity.c)     */
-  double *rn, *um, *cm, *sm;  /* (R/r)^n, u^m, cos m lon, sin m lon     */
+  double *k2;                 /* k_nm k_n,m+1 of d2P/dlat2, 0 if m+2 > n */
+  double *rn, *um, *cm, *sm;  /* (R/r)^n, u^m, cos m lon, sin m lon:
+                                 nmax + 3 entries, u^(m+2) is read      */
 };
 
 /* sim3d_sampling.c: integrates sys from t = 0 with rk8pd and calls

@@ -7,20 +7,24 @@
  * with G the gravity gradient along the prior orbit and dg/dp the
  * coefficient's own acceleration g_k (zero for the initial states, whose
  * sensitivities start at the unit vectors).  G is the central term's
- * GM (3 x x^T / r^5 - I / r^3), exact, plus the rest of the field's
- * gradient by forward differences of step H_GRAD in the Earth-fixed
- * frame: that rest is 1e-3 of G, its truncation H_GRAD / r = 1.4e-6 of it
- * and its rounding (1e-18 m s^-2 / H_GRAD) 1e-10 of it, so the partials
- * are good to ~1e-9 (tests/test_sim3d_estimate.c compares them with
- * differenced propagations). */
+ * GM (3 x x^T / r^5 - I / r^3) plus the rest of the field's gradient
+ * tensor, both analytic: the rest from sim3d_gravity_gradient (second
+ * derivatives of eq:grav_pot) in the same pass as its acceleration.
+ * That is one field pass per satellite and stage where forward
+ * differences (step h = 10 m) took four, and exact to rounding where
+ * those had a truncation of h / r = 1.4e-6 of the rest (~1e-9 of G):
+ * the coefficient's partial now matches differenced propagations to
+ * 2e-11 on the 3000 s test arc, where it was 7e-9
+ * (tests/test_sim3d_estimate.c).  One-day formal errors moved by 1e-7 ..
+ * 3e-6 (2e-5 .. 2e-4 with TDI and the states estimated), to within 1e-8
+ * of those from a central-difference gradient at 200 and 2000 km (2e-6
+ * with TDI); at 1 km both scatter by rounding (1e-6, 1e-2 with TDI). */
 #include "georeport/sim3d.h"
 #include "sim3d_internal.h"
 
 #include <gsl/gsl_errno.h>
 #include <stdlib.h>
 #include <string.h>
-
-#define H_GRAD 10.0 /* m */
 
 typedef struct {
   const sim3d_field *f0, *unit;
@@ -32,17 +36,6 @@ typedef struct {
 } var_ctx;
 
 static size_t sat_dim(const var_ctx *c) { return 6 * (1 + (size_t)c->ncol); }
-
-/* Earth-fixed gradient of the field without its central term. */
-static void gradient_rest(const var_ctx *c, const double xe[3],
-                          const double g0[3], double ge[3][3]) {
-  for (int j = 0; j < 3; j++) {
-    double xp[3] = {xe[0], xe[1], xe[2]}, gp[3];
-    xp[j] += H_GRAD;
-    sim3d_gravity(c->f0, c->w, xp, gp);
-    for (int i = 0; i < 3; i++) ge[i][j] = (gp[i] - g0[i]) / H_GRAD;
-  }
-}
 
 /* G p in the inertial frame. */
 static void gradient_times(const var_ctx *c, double ct, double st,
@@ -67,10 +60,11 @@ static int rhs(double t, const double y[], double dydt[], void *vctx) {
     double *dr = dydt + dim * (size_t)k;
     double xe[3], g0[3], gk[3], ge[3][3], a[3];
     sim3d_to_fixed(ct, st, r, xe);
-    sim3d_gravity(c->f0, c->w, xe, g0);
+    /* f0 has no C00: ge is the rest's gradient, the central term's is
+     * added in gradient_times. */
+    sim3d_gravity_gradient(c->f0, c->w, xe, g0, ge);
     sim3d_gravity(c->unit, c->w, xe, a);
     sim3d_to_inertial(ct, st, a, gk);
-    gradient_rest(c, xe, g0, ge);
     sim3d_to_inertial(ct, st, g0, a);
     double rr = sqrt(sim3d_dot3(r, r)), r3 = rr * rr * rr;
     for (int j = 0; j < 3; j++) {
