@@ -84,11 +84,11 @@ void sim3d_gravity_gradient(const sim3d_field *f, sim3d_workspace *w,
 /* ---- orbits --------------------------------------------------------- */
 #define SIM3D_MAX_SAT 3
 /* The longest fixed rk8pd step of the estimation's propagations: on a
- * 95 min orbit (n h)^9 ~ 1e-11 per step; the one-day partials at 60 s and
- * at 10 s steps agree to 1e-8 at 200 km and 2000 km (4e-6 at 1 km, where
- * they differ by rounding, as between 10 s and 20 s), and the same step
- * sequence in truth and model keeps the rest smooth in the parameters,
- * so that it cancels in the fit (tests/test_sim3d_estimate.c). */
+ * 95 min orbit (n h)^9 ~ 1e-11 per step; the one-day formal errors at
+ * 60 s and 10 s steps agree to 1e-10 at 200 km and 1e-8 at 1 km, and
+ * the same step sequence in truth and model keeps the rest smooth in the
+ * parameters, so that it cancels in the fit (doc/sim3d.md,
+ * tests/test_sim3d_estimate.c). */
 #define SIM3D_FIXED_STEP 60.0
 typedef struct {
   double epsabs, epsrel;   /* odeiv2 tolerances (m, m/s)           */
