@@ -57,6 +57,7 @@ enum {
   OPT_LASER_NOISE,
   OPT_STATES,
   OPT_LINEARISED,
+  OPT_OLS,
   OPT_SWEEP,
   OPT_SHARD,
   OPT_MERGE
@@ -99,6 +100,7 @@ static const struct option long_options[] = {
     {"laser-noise", no_argument, NULL, OPT_LASER_NOISE},
     {"estimate-states", no_argument, NULL, OPT_STATES},
     {"linearised", no_argument, NULL, OPT_LINEARISED},
+    {"ols", no_argument, NULL, OPT_OLS},
     {"sweep", required_argument, NULL, OPT_SWEEP},
     {"shard", required_argument, NULL, OPT_SHARD},
     {"merge", no_argument, NULL, OPT_MERGE},
@@ -183,6 +185,7 @@ static void print_help(void) {
       "      --laser-noise       add laser phase noise (lpn_model, xT, xc)\n"
       "      --estimate-states   estimate the initial states with the coefficient\n"
       "      --linearised        noise part only: no truth orbit, no iterations\n"
+      "      --ols               with coloured noise: ordinary least squares (not GLS)\n"
       "      --sweep NAME        aperture (fig_3Dapersq) or tdi (Fig:TDI_SNlim)\n"
       "      --shard K/N         with --sweep: part K (1..N) of N only\n"
       "\n"
@@ -333,6 +336,7 @@ static int handle_sim3d_option(parsed *ps, int c, const char *arg) {
       {OPT_LASER_NOISE, "--laser-noise", offsetof(cli_options, sim3d_laser_noise)},
       {OPT_STATES, "--estimate-states", offsetof(cli_options, sim3d_states)},
       {OPT_LINEARISED, "--linearised", offsetof(cli_options, sim3d_linearised)},
+      {OPT_OLS, "--ols", offsetof(cli_options, sim3d_ols)},
   };
   if (c == OPT_SIM3D) return set_mode(ps, CLI_MODE_SIM3D, "--sim3d");
   if (c == OPT_MERGE) {

@@ -40,6 +40,12 @@ run_ok 0 "coloured noise" --sim3d --json $short --realisations 2 \
   --accelerometer-noise --laser-noise --set lpn_model=requirement &&
   { grep -q '"accelerometer_noise": true' "$out" && grep -q '"laser_noise": true' "$out" ||
     fail "coloured noise keys missing with the flags"; }
+# The fit's weighting: white alone, GLS with coloured noise, OLS if asked.
+grep -q '"weighting": "gls"' "$out" || fail "coloured noise is not fitted by GLS"
+run 0 "weighting default" --sim3d --json --noise-free $short &&
+  { grep -q '"weighting": "white"' "$out" || fail "white noise weighting not 'white'"; }
+run_ok 0 "ordinary least squares" --sim3d --json $short --realisations 2 --accelerometer-noise --ols &&
+  { grep -q '"weighting": "ols"' "$out" || fail "--ols not in the JSON"; }
 run_ok 0 "coloured noise, TDI" --sim3d --tdi $short --realisations 2 --laser-noise &&
   { grep -q "coloured noise *laser" "$out" || fail "text view lacks the coloured noise"; }
 # Initial states and the linearised fit: 13 parameters, no noise-free

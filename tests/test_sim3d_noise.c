@@ -107,12 +107,13 @@ static void short_case(sim3d_config *c, int nsat) {
 }
 
 /* The accelerometer noise of a0 = 1e-10 is far above the quantum noise
- * at 100 km, so the Monte Carlo error is linear in a0 (same seed, same
- * draws): the precision ratio is 10 to 1 %.  The white formal error
- * then says nothing about it: the scatter is far larger. */
+ * at 100 km, so the ordinary least-squares error is linear in a0 (same
+ * seed, same draws): the precision ratio is 10 to 1 %.  The white formal
+ * error then says nothing about it: the scatter is far larger. */
 START_TEST(precision_scales_with_a0) {
   sim3d_config c;
   short_case(&c, 2);
+  c.ols = 1;
   sim3d_solution s;
   ck_assert_int_eq(sim3d_solve(&params, &prior, &c, &s), 0);
   sim3d_result q, r1, r2;
@@ -140,6 +141,7 @@ END_TEST
 static double laser_part(int nsat) {
   sim3d_config c;
   short_case(&c, nsat);
+  c.ols = 1; /* the same estimator for both: the data's laser noise */
   c.realisations = 1;
   sim3d_solution s;
   ck_assert_int_eq(sim3d_solve(&params, &prior, &c, &s), 0);
@@ -187,6 +189,53 @@ START_TEST(deterministic) {
 }
 END_TEST
 
+/* Generalised least squares with the accelerometer noise dominating:
+ * the formal error now describes the scatter (K = 400: rms to 1/sqrt(2K)
+ * = 3.5 %, 4 sigma allowed; measured 0.92 here, 0.98 to 1.02 with 4000
+ * realisations and three seeds, also for TDI and for laser noise), and it
+ * beats ordinary least squares on the same draws by far: the
+ * accelerometer's range noise falls as 1/f^2 above fk, and GLS weights
+ * the signal where the noise is low (measured rms 5.8e-9 against 3.7e-6;
+ * the 1D model's SNR integral weights the same way). */
+START_TEST(gls_formal_matches_scatter) {
+  sim3d_config c;
+  short_case(&c, 2);
+  c.accel_noise = 1;
+  c.realisations = 400;
+  params.a0 = 1e-10;
+  sim3d_solution s;
+  ck_assert_int_eq(sim3d_solve(&params, &prior, &c, &s), 0);
+  sim3d_result gls, ols;
+  ck_assert_int_eq(sim3d_solution_noise(&s, &params, &c, &gls), 0);
+  ck_assert_rel(gls.noise_relative_error, gls.formal_relative_error, 0.14);
+  c.ols = 1;
+  ck_assert_int_eq(sim3d_solution_noise(&s, &params, &c, &ols), 0);
+  ck_assert(gls.noise_relative_error < 1e-2 * ols.noise_relative_error);
+  sim3d_solution_free(&s);
+}
+END_TEST
+
+/* With no coloured power (a0 = 0, no laser), GLS is OLS: the same
+ * estimates and formal error to rounding (TDI: the fit's offset takes
+ * the DC component that GLS drops). */
+START_TEST(gls_white_is_ols) {
+  sim3d_config c;
+  short_case(&c, 3);
+  c.accel_noise = 1;
+  params.a0 = 0.0;
+  params.P0 = 1e-9;
+  sim3d_solution s;
+  ck_assert_int_eq(sim3d_solve(&params, &prior, &c, &s), 0);
+  sim3d_result gls, ols;
+  ck_assert_int_eq(sim3d_solution_noise(&s, &params, &c, &gls), 0);
+  c.ols = 1;
+  ck_assert_int_eq(sim3d_solution_noise(&s, &params, &c, &ols), 0);
+  ck_assert_rel(gls.formal_relative_error, ols.formal_relative_error, 1e-9);
+  ck_assert_rel(gls.noise_relative_error, ols.noise_relative_error, 1e-9);
+  sim3d_solution_free(&s);
+}
+END_TEST
+
 int main(void) {
   Suite *s = suite_create("sim3d_noise");
   TCase *tc = tcase_create("noise");
@@ -198,6 +247,8 @@ int main(void) {
   tcase_add_test(tc, precision_scales_with_a0);
   tcase_add_test(tc, tdi_cancels_laser);
   tcase_add_test(tc, deterministic);
+  tcase_add_test(tc, gls_formal_matches_scatter);
+  tcase_add_test(tc, gls_white_is_ols);
   suite_add_tcase(s, tc);
   return testutil_run(s);
 }

@@ -224,6 +224,8 @@ typedef struct {
   int accel_noise;         /* add accelerometer noise (a0, fk)       */
   int laser_noise;         /* add laser phase noise (lpn_model, xT, xc) */
   int states;              /* estimate the initial states too        */
+  int ols;                 /* with coloured noise: ordinary least
+                              squares instead of the default GLS    */
   int linearised;          /* no truth orbit and no iterations: the
                               estimate is the truth plus the linear
                               estimator's response to the noise (the
@@ -261,6 +263,7 @@ typedef struct {
 typedef struct {
   size_t n;
   int npar;
+  int offset;              /* the offset's column, or -1              */
   double *jac;             /* n * npar, the partials d obs / d p       */
   double *gain;            /* n: the fit's coefficient (C^ - C)/C_truth =
                               sum_k gain_k (noise)_k, to first order   */
@@ -277,6 +280,20 @@ void sim3d_solution_free(sim3d_solution *s);
 int sim3d_colored_add(const sim3d_solution *s, const georeport_params *p,
                       const sim3d_config *c, sim3d_colored *w, gsl_rng *rng,
                       double *hc, double *acc, double *noise);
+
+/* The one-sided PSD [m^2/Hz] at f of the coloured noise that
+ * sim3d_colored_add puts into the fitted series (nyquist: of the real
+ * Nyquist bin); 0 with neither enabled. */
+double sim3d_colored_psd(const sim3d_solution *s, const georeport_params *p,
+                         const sim3d_config *c, double f, int nyquist);
+
+/* Generalised least squares (sim3d_gls.c) for white noise of variance
+ * white_var per sample plus the coloured noise enabled in c: the gain
+ * row (s->n; (C^ - C)/C_truth = gain . noise) and the formal relative
+ * error.  w: FFT tables for s->n samples. */
+int sim3d_gls_gain(const sim3d_solution *s, const georeport_params *p,
+                   const sim3d_config *c, double white_var, sim3d_colored *w,
+                   double *gain, double *formal);
 
 /* prior: the known field (degree >= c->degree is truncated to it);
  * separations from p->L12 (and p->L23), height from p->h. */

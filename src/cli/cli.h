@@ -73,6 +73,7 @@ typedef struct {
   int sim3d_noise_free, sim3d_tdi;
   int sim3d_accel_noise, sim3d_laser_noise; /* --accelerometer-noise, --laser-noise */
   int sim3d_states, sim3d_linearised; /* --estimate-states, --linearised */
+  int sim3d_ols;              /* --ols                              */
   int sim3d_option;           /* an option only --sim3d takes was given */
   int sim3d_merge;            /* --merge: the operands are shard files */
   char **operands;            /* non-option arguments (--merge only) */

@@ -12,6 +12,13 @@ static const char *obs_name(const sim3d_config *c) {
                                                                            : "range";
 }
 
+/* white: the quantum noise alone (OLS is GLS); gls or ols with the
+ * coloured noise. */
+static const char *sim3d_cli_weighting(const sim3d_config *c) {
+  if (!c->accel_noise && !c->laser_noise) return "white";
+  return c->ols ? "ols" : "gls";
+}
+
 static void print_json(FILE *out, const sim3d_config *c, const sim3d_result *r) {
   char name[32];
   json_writer w;
@@ -34,6 +41,7 @@ static void print_json(FILE *out, const sim3d_config *c, const sim3d_result *r) 
   json_bool(&w, "laser_noise", c->laser_noise);
   json_bool(&w, "estimate_states", c->states);
   json_bool(&w, "linearised", c->linearised);
+  json_string(&w, "weighting", sim3d_cli_weighting(c));
   json_number(&w, "parameters", r->parameters);
   json_number(&w, "realisations", r->realisations);
   json_number(&w, "seed", (double)c->seed);
@@ -78,11 +86,13 @@ int cli_print_sim3d(FILE *out, const sim3d_config *c, const sim3d_result *r,
     fprintf(out, "  relative error E        %.4e (%s)\n", r->relative_error,
             c->noise_free ? "noise-free" : "mean over realisations");
     fprintf(out, "  precision 1/E           %.4e\n", r->precision);
+    int colored = c->accel_noise || c->laser_noise;
     fprintf(out, "  formal relative error   %.4e%s\n", r->formal_relative_error,
-            c->accel_noise || c->laser_noise ? " (white quantum noise only)" : "");
-    if (c->accel_noise || c->laser_noise)
-      fprintf(out, "  coloured noise          %s%s%s\n", c->accel_noise ? "accelerometer" : "",
-              c->accel_noise && c->laser_noise ? ", " : "", c->laser_noise ? "laser" : "");
+            colored && c->ols ? " (white quantum noise only)" : "");
+    if (colored)
+      fprintf(out, "  coloured noise          %s%s%s, %s\n", c->accel_noise ? "accelerometer" : "",
+              c->accel_noise && c->laser_noise ? ", " : "", c->laser_noise ? "laser" : "",
+              c->ols ? "ordinary least squares" : "generalised least squares");
     fprintf(out, "  noise part (rms)        %.4e\n", r->noise_relative_error);
     fprintf(out, "  noise-free floor        %.4e\n", r->noise_free_relative_error);
   }

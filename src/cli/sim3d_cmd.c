@@ -81,6 +81,7 @@ static int build_config(const cli_options *o, sim3d_config *c) {
   c->laser_noise = o->sim3d_laser_noise;
   c->states = o->sim3d_states;
   c->linearised = o->sim3d_linearised;
+  c->ols = o->sim3d_ols;
   if (c->linearised && c->noise_free) {
     cli_error("--linearised and --noise-free: the linearised fit has no "
               "noise-free estimate");

@@ -31,5 +31,6 @@ libgeoreport_a_SOURCES += include/georeport/sim3d.h src/model/sim3d_internal.h \
 	src/model/sim3d_encke.c src/model/sim3d_measure.c \
 	src/model/sim3d_estimate.c src/model/sim3d_noise.c \
 	src/model/sim3d_colored.c src/model/sim3d_sampling.c \
-	src/model/sim3d_variational.c \
+	src/model/sim3d_variational.c src/model/sim3d_lsq.c \
+	src/model/sim3d_gls.c \
 	src/model/sim3d_sweep.c

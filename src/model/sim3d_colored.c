@@ -26,6 +26,7 @@
  * the TDI cancellation.  All combinations are linear, so they are formed
  * on the Fourier coefficients and one inverse FFT gives the sum. */
 #include "georeport/sim3d.h"
+#include "sim3d_internal.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_fft_halfcomplex.h>
@@ -37,13 +38,6 @@
 
 #include "georeport/constants.h"
 #include "georeport/spectra.h"
-
-struct sim3d_colored {
-  size_t n;
-  gsl_fft_real_wavetable *real;
-  gsl_fft_halfcomplex_wavetable *hc;
-  gsl_fft_real_workspace *work;
-};
 
 sim3d_colored *sim3d_colored_alloc(size_t n) {
   if (n < 2) return NULL;
@@ -158,25 +152,36 @@ static void tdi_laser(double f, const double d[2], double step, double *hr,
   *hi = (d[1] * ai - d[0] * bi) / step;
 }
 
+/* Weights of the satellites' accelerometer noises U0, U1, U2 in the
+ * fitted series: n10 = U0 - U1 (range) or (d12 n10 - d10 n12) / step with
+ * n12 = U1 - U2 (TDI); d the round-trip delays of links 1-0 and 1-2. */
+static void accel_weights(const sim3d_config *c, const double d[2], double g[3]) {
+  g[0] = 1.0;
+  g[1] = -1.0;
+  g[2] = 0.0;
+  if (c->obs == SIM3D_OBS_TDI) {
+    g[0] = d[1] / c->step;
+    g[1] = -(d[1] + d[0]) / c->step;
+    g[2] = d[0] / c->step;
+  }
+}
+
+static void link_delays(const sim3d_solution *s, double d[2]) {
+  d[0] = 2.0 * s->sep12 / GR_C_LIGHT;
+  d[1] = 2.0 * s->sep23 / GR_C_LIGHT;
+}
+
 int sim3d_colored_add(const sim3d_solution *s, const georeport_params *p,
                       const sim3d_config *c, sim3d_colored *w, gsl_rng *rng,
                       double *hc, double *acc, double *noise) {
   if (!c->accel_noise && !c->laser_noise) return GSL_SUCCESS;
   if (w->n != s->n) return GSL_EBADLEN;
   size_t n = s->n;
-  int tdi = c->obs == SIM3D_OBS_TDI;
-  /* Round-trip delays of links 1-0 and 1-2. */
-  double d[2] = {2.0 * s->sep12 / GR_C_LIGHT, 2.0 * s->sep23 / GR_C_LIGHT};
+  double d[2], g[3];
+  link_delays(s, d);
   memset(acc, 0, n * sizeof *acc);
   if (c->accel_noise) {
-    /* Weights of U0, U1, U2 in n10 = U0 - U1 (range) or in
-     * (d12 n10 - d10 n12) / step with n12 = U1 - U2 (TDI). */
-    double g[3] = {1.0, -1.0, 0.0};
-    if (tdi) {
-      g[0] = d[1] / c->step;
-      g[1] = -(d[1] + d[0]) / c->step;
-      g[2] = d[0] / c->step;
-    }
+    accel_weights(c, d, g);
     for (int i = 0; i < c->nsat; i++) {
       sim3d_colored_draw(w, c->step, sim3d_accel_range_asd, p, rng, hc);
       add_scaled(n, g[i], hc, acc);
@@ -184,10 +189,30 @@ int sim3d_colored_add(const sim3d_solution *s, const georeport_params *p,
   }
   if (c->laser_noise) {
     sim3d_colored_draw(w, c->step, sim3d_laser_range_asd, p, rng, hc);
-    add_filtered(n, c->step, tdi ? tdi_laser : range_laser, d, hc, acc);
+    add_filtered(n, c->step, c->obs == SIM3D_OBS_TDI ? tdi_laser : range_laser,
+                 d, hc, acc);
   }
   int status = sim3d_colored_series(w, acc);
   if (status) return status;
   for (size_t k = 0; k < n; k++) noise[k] += acc[k];
   return GSL_SUCCESS;
+}
+
+double sim3d_colored_psd(const sim3d_solution *s, const georeport_params *p,
+                         const sim3d_config *c, double f, int nyquist) {
+  double d[2], g[3], psd = 0.0;
+  link_delays(s, d);
+  if (c->accel_noise) {
+    double a = sim3d_accel_range_asd(f, p), sum = 0.0;
+    accel_weights(c, d, g);
+    for (int i = 0; i < c->nsat; i++) sum += g[i] * g[i];
+    psd += sum * a * a;
+  }
+  if (c->laser_noise) {
+    double a = sim3d_laser_range_asd(f, p), hr, hi;
+    (c->obs == SIM3D_OBS_TDI ? tdi_laser : range_laser)(f, d, c->step, &hr, &hi);
+    /* add_filtered's real Nyquist bin keeps Re H only. */
+    psd += (hr * hr + (nyquist ? 0.0 : hi * hi)) * a * a;
+  }
+  return psd;
 }

@@ -10,9 +10,8 @@
  * change and initial-state corrections, sim3d_encke.c) until the
  * coefficient's step is below 1e-12 relative or stops contracting (the
  * numerical floor: 1e-15 relative on one orbit, 1e-13 to 1e-10 on one
- * day).  The least squares use the QR decomposition of the Jacobian with
- * its columns scaled to unit norm (the coefficient's partial is ~1 cm,
- * a state's ~1 m/m), computed once per case.
+ * day).  The least squares (sim3d_lsq.c) factor the Jacobian once per
+ * case.
  *
  * Noise realisations add the least-squares response to the noise alone,
  * the estimator linearised at the converged point: exact to first order
@@ -21,10 +20,9 @@
  * g = Q R^-T e_0 / d_0 (d_0 the coefficient column's scale), so that
  * (C^ - C)/C = g . noise and the formal error is sigma |g|. */
 #include "georeport/sim3d.h"
+#include "sim3d_internal.h"
 
-#include <gsl/gsl_blas.h>
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_linalg.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -58,8 +56,7 @@ typedef struct {
   sim3d_field f;      /* the prior, truncated to the degree          */
   double prior;
   double y0[6 * SIM3D_MAX_SAT];
-  gsl_matrix *qr;     /* QR of the scaled Jacobian                   */
-  gsl_vector *tau, *scale;
+  sim3d_lsq lsq;      /* the Jacobian's QR                           */
 } case_ctx;
 
 static int nstates(const sim3d_config *c) { return c->states ? 6 * c->nsat : 0; }
@@ -104,61 +101,6 @@ static int partials(case_ctx *x, sim3d_solution *s) {
   return status;
 }
 
-/* QR of the Jacobian with unit-norm columns, and the gain row. */
-static int factorise(case_ctx *x, sim3d_solution *s) {
-  size_t n = s->n, np = (size_t)s->npar;
-  if (n < np) return GSL_EINVAL;
-  x->qr = gsl_matrix_alloc(n, np);
-  x->tau = gsl_vector_alloc(np);
-  x->scale = gsl_vector_alloc(np);
-  gsl_vector *v = gsl_vector_calloc(n);
-  if (!x->qr || !x->tau || !x->scale || !v) {
-    gsl_vector_free(v);
-    return GSL_ENOMEM;
-  }
-  gsl_matrix_const_view J = gsl_matrix_const_view_array(s->jac, n, np);
-  gsl_matrix_memcpy(x->qr, &J.matrix);
-  for (size_t j = 0; j < np; j++) {
-    gsl_vector_view cj = gsl_matrix_column(x->qr, j);
-    double norm = gsl_blas_dnrm2(&cj.vector);
-    if (!(norm > 0)) {
-      gsl_vector_free(v);
-      return GSL_ESING;
-    }
-    gsl_vector_set(x->scale, j, norm);
-    gsl_vector_scale(&cj.vector, 1.0 / norm);
-  }
-  int status = gsl_linalg_QR_decomp(x->qr, x->tau);
-  if (!status) {
-    /* R^T z = e_0 in the first np entries, then Q (z, 0). */
-    gsl_vector_view z = gsl_vector_subvector(v, 0, np);
-    gsl_vector_set(&z.vector, 0, 1.0);
-    gsl_matrix_const_view R = gsl_matrix_const_submatrix(x->qr, 0, 0, np, np);
-    status = gsl_blas_dtrsv(CblasUpper, CblasTrans, CblasNonUnit, &R.matrix,
-                            &z.vector);
-    if (!status) status = gsl_linalg_QR_Qvec(x->qr, x->tau, v);
-    for (size_t k = 0; !status && k < n; k++)
-      s->gain[k] = gsl_vector_get(v, k) / gsl_vector_get(x->scale, 0);
-  }
-  gsl_vector_free(v);
-  return status;
-}
-
-/* Least-squares step dx (npar) for residual y. */
-static int fit(const case_ctx *x, const double *y, size_t n, double *dx) {
-  size_t np = x->tau->size;
-  gsl_vector_const_view Y = gsl_vector_const_view_array(y, n);
-  gsl_vector *sol = gsl_vector_alloc(np), *res = gsl_vector_alloc(n);
-  int status = sol && res ? gsl_linalg_QR_lssolve(x->qr, x->tau, &Y.vector,
-                                                  sol, res)
-                          : GSL_ENOMEM;
-  for (size_t j = 0; !status && j < np; j++)
-    dx[j] = gsl_vector_get(sol, j) / gsl_vector_get(x->scale, j);
-  gsl_vector_free(sol);
-  gsl_vector_free(res);
-  return status;
-}
-
 /* Gauss-Newton on the noise-free truth. */
 static int iterate(case_ctx *x, sim3d_solution *s) {
   size_t n = s->n, np = (size_t)s->npar;
@@ -172,7 +114,7 @@ static int iterate(case_ctx *x, sim3d_solution *s) {
   double est = s->prior, last = HUGE_VAL;
   for (s->iterations = 0; !status && s->iterations < FIT_MAX_ITER;) {
     for (size_t k = 0; k < n; k++) r[k] = truth[k] - cur[k] - offset;
-    status = fit(x, r, n, dx);
+    status = sim3d_lsq_solve(&x->lsq, r, dx);
     if (status) break;
     est += dx[0] * s->truth;
     for (int j = 0; j < ns; j++) dy0[j] += dx[1 + j];
@@ -195,12 +137,12 @@ static int iterate(case_ctx *x, sim3d_solution *s) {
 
 static int solve_case(case_ctx *x, sim3d_solution *s) {
   int status = partials(x, s);
-  if (!status) status = factorise(x, s);
+  if (!status) status = sim3d_lsq_factor(&x->lsq, s->jac, s->n, (size_t)s->npar);
+  if (status) return status;
+  status = sim3d_lsq_gain(&x->lsq, s->gain);
   if (!status && x->c->linearised) s->estimate = NAN;
   else if (!status) status = iterate(x, s);
-  gsl_matrix_free(x->qr);
-  gsl_vector_free(x->tau);
-  gsl_vector_free(x->scale);
+  sim3d_lsq_free(&x->lsq);
   return status;
 }
 
@@ -229,6 +171,7 @@ int sim3d_solve(const georeport_params *p, const sim3d_field *prior,
   sim3d_initial_states(&x.f, p->h, c->inclination, c->nsat, sep, x.y0);
   s->n = (size_t)floor(c->arc / c->step + 1e-9) + 1;
   s->npar = 1 + nstates(c) + (c->obs == SIM3D_OBS_TDI ? 1 : 0);
+  s->offset = c->obs == SIM3D_OBS_TDI ? s->npar - 1 : -1;
   s->jac = malloc(s->n * (size_t)s->npar * sizeof *s->jac);
   s->gain = malloc(s->n * sizeof *s->gain);
   status = s->jac && s->gain ? solve_case(&x, s) : GSL_ENOMEM;

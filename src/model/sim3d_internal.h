@@ -1,7 +1,11 @@
 /* Shared between the sim3d_*.c files only. */
 #ifndef GEOREPORT_SIM3D_INTERNAL_H
 #define GEOREPORT_SIM3D_INTERNAL_H
+#include <gsl/gsl_fft_halfcomplex.h>
+#include <gsl/gsl_fft_real.h>
+#include <gsl/gsl_matrix.h>
 #include <gsl/gsl_odeiv2.h>
+#include <gsl/gsl_vector.h>
 #include <math.h>
 #include "georeport/sim3d.h"
 
@@ -48,6 +52,26 @@ int sim3d_split_field(const sim3d_field *prior, const sim3d_coef *k,
 int sim3d_propagation_fields(const sim3d_field *prior, const sim3d_coef *k,
                              int nsat, double arc, double step,
                              sim3d_field *f0, sim3d_field *unit);
+
+/* sim3d_lsq.c: least squares on a Jacobian (n x np, row-major). */
+typedef struct {
+  gsl_matrix *qr;              /* QR of the column-scaled Jacobian   */
+  gsl_vector *tau, *scale;
+} sim3d_lsq;
+int sim3d_lsq_factor(sim3d_lsq *q, const double *jac, size_t n, size_t np);
+/* gain (n): parameter 0 of the solution is gain . y. */
+int sim3d_lsq_gain(const sim3d_lsq *q, double *gain);
+/* dx (np): the least-squares solution for data y (n). */
+int sim3d_lsq_solve(const sim3d_lsq *q, const double *y, double *dx);
+void sim3d_lsq_free(sim3d_lsq *q);
+
+/* The FFT tables of sim3d_colored.c, shared with sim3d_gls.c. */
+struct sim3d_colored {
+  size_t n;
+  gsl_fft_real_wavetable *real;
+  gsl_fft_halfcomplex_wavetable *hc;
+  gsl_fft_real_workspace *work;
+};
 
 /* Earth-fixed <-> inertial: rotation by -/+ omega t about z. */
 static inline void sim3d_to_fixed(double ct, double st, const double *x,

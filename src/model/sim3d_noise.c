@@ -9,9 +9,10 @@
  * constant that the fit absorbs in its offset parameter.
  *
  * Optional accelerometer and laser noise (sim3d_colored.c) are added to
- * each realisation.  They are coloured, and the fit stays ordinary least
- * squares: unbiased, but its formal error (white quantum noise only) no
- * longer describes them, so the Monte Carlo scatter is the precision. */
+ * each realisation.  They are coloured: the fit is then generalised least
+ * squares (sim3d_gls.c), whose formal error includes them, unless c->ols
+ * asks for ordinary least squares (unbiased, but its formal error is the
+ * white quantum noise's only, and the Monte Carlo scatter the precision). */
 #include "georeport/sim3d.h"
 
 #include <gsl/gsl_errno.h>
@@ -24,10 +25,29 @@
 #include "georeport/optics.h"
 
 /* Relative coefficient error of the least-squares fit of noise alone. */
-static double fit_noise(const sim3d_solution *s, const double *noise) {
+static double fit_noise(size_t n, const double *gain, const double *noise) {
   double g = 0;
-  for (size_t k = 0; k < s->n; k++) g += s->gain[k] * noise[k];
+  for (size_t k = 0; k < n; k++) g += gain[k] * noise[k];
   return g;
+}
+
+/* The gain row and the formal error: ordinary least squares (s->gain)
+ * for white noise, generalised least squares (sim3d_gls.c) with coloured
+ * noise unless c->ols.  The OLS formal error assumes the white noise
+ * alone; the gain is orthogonal to the TDI offset column, so the constant
+ * part of the TDI noise drops out either way. */
+static int fit_gain(const sim3d_solution *s, const georeport_params *p,
+                    const sim3d_config *c, double white_var, sim3d_colored *w,
+                    double *buf, const double **gain, double *formal) {
+  if (w && !c->ols) {
+    *gain = buf;
+    return sim3d_gls_gain(s, p, c, white_var, w, buf, formal);
+  }
+  double gg = 0;
+  for (size_t k = 0; k < s->n; k++) gg += s->gain[k] * s->gain[k];
+  *gain = s->gain;
+  *formal = sqrt(white_var * gg);
+  return GSL_SUCCESS;
 }
 
 static void draw_noise(const sim3d_solution *s, const sim3d_config *c,
@@ -43,22 +63,16 @@ static void draw_noise(const sim3d_solution *s, const sim3d_config *c,
   }
 }
 
-int sim3d_solution_noise(const sim3d_solution *s, const georeport_params *p,
-                         const sim3d_config *c, sim3d_result *r) {
-  /* White range noise is not a range-rate noise: refuse rather than
-   * report a wrong formal error. */
-  if (c->obs == SIM3D_OBS_RANGE_RATE && !c->noise_free) return GSL_EUNIMPL;
-  int status = GSL_SUCCESS;
-  /* Linearised: no noise-free estimate, the truth stands in for it. */
-  double base = isnan(s->estimate) ? s->truth : s->estimate;
+/* The result's fields that need no noise: geometry, noise levels and
+ * the amplitudes amp of the two white terms of one fitted sample. */
+static void describe(const sim3d_solution *s, const georeport_params *p,
+                     const sim3d_config *c, sim3d_result *r, double amp[2]) {
   *r = (sim3d_result){.truth = s->truth, .prior = s->prior,
                       .noise_free_estimate = s->estimate, .sep12 = s->sep12,
                       .sep23 = c->nsat == 3 ? s->sep23 : 0.0,
                       .samples = s->n, .degree = s->degree,
                       .iterations = s->iterations, .parameters = s->npar};
   r->noise_free_relative_error = fabs(s->truth - s->estimate) / fabs(s->truth);
-  double gg = 0;
-  for (size_t k = 0; k < s->n; k++) gg += s->gain[k] * s->gain[k];
   double jj = 0;
   for (size_t k = 0; k < s->n; k++) jj += s->jac[k * (size_t)s->npar] * s->jac[k * (size_t)s->npar];
   r->partial_rms = sqrt(jj / (double)s->n);
@@ -68,55 +82,43 @@ int sim3d_solution_noise(const sim3d_solution *s, const georeport_params *p,
     r->delta_qn[i] = optics_delta_qn(seps[i], c->squeezed, p);
     r->range_noise[i] = sim3d_range_sigma(r->delta_qn[i], c->step);
   }
-  /* Amplitudes of the two white terms of one fitted sample. */
-  double amp[2] = {r->range_noise[0], 0.0};
+  amp[0] = r->range_noise[0];
+  amp[1] = 0.0;
   if (c->obs == SIM3D_OBS_TDI) {
     /* Link 1-0 is delayed by the other arm's light time and vice versa. */
     amp[0] = 2.0 * s->sep23 / GR_C_LIGHT / c->step * r->range_noise[0];
     amp[1] = 2.0 * s->sep12 / GR_C_LIGHT / c->step * r->range_noise[1];
   }
   r->obs_noise = hypot(amp[0], amp[1]);
-  /* The unknown is C / C_truth: its sigma is the relative error.  The
-   * gain is orthogonal to the TDI offset column, so the constant part of
-   * the TDI noise drops out. */
-  r->formal_relative_error = r->obs_noise * sqrt(gg);
-  if (c->noise_free || c->realisations < 1) {
-    r->estimate = s->estimate;
-    r->relative_error = r->rms_relative_error = r->noise_free_relative_error;
-    r->precision = 1.0 / r->relative_error;
-    return GSL_SUCCESS;
-  }
-  /* noise, then two scratch series for the coloured noise. */
-  int colored = c->accel_noise || c->laser_noise;
-  double *noise = malloc((colored ? 3 : 1) * s->n * sizeof *noise);
+}
+
+/* The noise realisations: noise has 3 s->n doubles (the series and two
+ * scratch series for the coloured noise, w non-NULL with it). */
+static int realise(const sim3d_solution *s, const georeport_params *p,
+                   const sim3d_config *c, const double amp[2],
+                   const double *gain, sim3d_colored *w, double *noise,
+                   sim3d_result *r) {
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
   /* The coloured noise has its own stream (another generator, same
    * seed), so that switching it on leaves the quantum draws of every
    * realisation unchanged. */
-  gsl_rng *crng = colored ? gsl_rng_alloc(gsl_rng_taus2) : NULL;
-  sim3d_colored *w = colored ? sim3d_colored_alloc(s->n) : NULL;
-  if (!noise || !rng || (colored && (!w || !crng))) {
-    free(noise);
-    if (rng) gsl_rng_free(rng);
-    if (crng) gsl_rng_free(crng);
-    sim3d_colored_free(w);
-    return GSL_ENOMEM;
-  }
-  gsl_rng_set(rng, c->seed);
+  gsl_rng *crng = w ? gsl_rng_alloc(gsl_rng_taus2) : NULL;
+  int status = rng && (!w || crng) ? GSL_SUCCESS : GSL_ENOMEM;
+  if (rng) gsl_rng_set(rng, c->seed);
   if (crng) gsl_rng_set(crng, c->seed);
+  /* Linearised: no noise-free estimate, the truth stands in for it. */
+  double base = isnan(s->estimate) ? s->truth : s->estimate;
   double sum = 0, sum2 = 0, sumn = 0;
-  for (int k = 0; k < c->realisations; k++) {
+  for (int k = 0; !status && k < c->realisations; k++) {
     draw_noise(s, c, amp, rng, noise);
-    if (colored) status = sim3d_colored_add(s, p, c, w, crng, noise + s->n,
-                                            noise + 2 * s->n, noise);
-    if (status) break;
-    double dn = fit_noise(s, noise);
-    double est = base + dn * s->truth;
+    if (w) status = sim3d_colored_add(s, p, c, w, crng, noise + s->n,
+                                      noise + 2 * s->n, noise);
+    double dn = fit_noise(s->n, gain, noise);
     sumn += dn * dn;
     /* Not (est - truth) / truth: at 1e-16 relative, est cannot hold the
      * noise part (one ulp of C is 1.1e-16 of it). */
     double e = (base - s->truth) / s->truth + dn;
-    if (k == 0) r->estimate = est;
+    if (k == 0) r->estimate = base + dn * s->truth;
     sum += fabs(e);
     sum2 += e * e;
   }
@@ -125,9 +127,37 @@ int sim3d_solution_noise(const sim3d_solution *s, const georeport_params *p,
   r->rms_relative_error = sqrt(sum2 / c->realisations);
   r->noise_relative_error = sqrt(sumn / c->realisations);
   r->precision = 1.0 / r->relative_error;
-  free(noise);
-  gsl_rng_free(rng);
+  if (rng) gsl_rng_free(rng);
   if (crng) gsl_rng_free(crng);
+  return status;
+}
+
+int sim3d_solution_noise(const sim3d_solution *s, const georeport_params *p,
+                         const sim3d_config *c, sim3d_result *r) {
+  /* White range noise is not a range-rate noise: refuse rather than
+   * report a wrong formal error. */
+  if (c->obs == SIM3D_OBS_RANGE_RATE && !c->noise_free) return GSL_EUNIMPL;
+  double amp[2];
+  describe(s, p, c, r, amp);
+  /* the series, two scratch series for the coloured noise, the GLS gain */
+  int colored = c->accel_noise || c->laser_noise;
+  double *buf = malloc((colored ? 4 : 1) * s->n * sizeof *buf);
+  sim3d_colored *w = colored ? sim3d_colored_alloc(s->n) : NULL;
+  const double *gain = NULL;
+  int status = buf && (!colored || w) ? GSL_SUCCESS : GSL_ENOMEM;
+  /* The unknown is C / C_truth: its sigma is the relative error. */
+  if (!status)
+    status = fit_gain(s, p, c, r->obs_noise * r->obs_noise, w,
+                      buf + (colored ? 3 * s->n : 0), &gain,
+                      &r->formal_relative_error);
+  if (!status && !c->noise_free && c->realisations >= 1) {
+    status = realise(s, p, c, amp, gain, w, buf, r);
+  } else {
+    r->estimate = s->estimate;
+    r->relative_error = r->rms_relative_error = r->noise_free_relative_error;
+    r->precision = 1.0 / r->relative_error;
+  }
+  free(buf);
   sim3d_colored_free(w);
   return status;
 }
