@@ -123,9 +123,11 @@ START_TEST(test_paper_loads) {
   /* the same with known initial states and the full estimation */
   data_path("reports/sim3d.cfg", path, sizeof path);
   ck_assert_msg(report_load(path, &r, err, sizeof err) == 0, "%s", err);
-  ck_assert_int_eq(r.nfig, 2);
+  ck_assert_int_eq(r.nfig, 3);
   ck_assert_str_eq(r.fig[0].id, "fig_3Dapersq_known_states");
   ck_assert_str_eq(r.fig[1].id, "TDI_SNlim_known_states");
+  ck_assert_str_eq(r.fig[2].id, "TDI_laser_noise");
+  ck_assert(r.fig[2].panels[0].sim.laser_noise && !r.fig[2].panels[0].sim.accel_noise);
   ck_assert_int_eq(r.fig[0].npanels, 2);
   ck_assert(!r.fig[0].panels[0].sim.estimate_states && !r.fig[0].panels[0].sim.linearised);
   report_free(&r);

@@ -106,6 +106,7 @@ typedef struct {
   double seed;                /* integer 0 .. 2^32-1                   */
   int estimate_states;        /* fit the initial states too            */
   int linearised;             /* noise part only (sim3d_config)        */
+  int accel_noise, laser_noise; /* coloured noise, fitted by GLS       */
   int line;
 } report_sim3d;
 

@@ -10,8 +10,10 @@
 #include "report_internal.h"
 
 static const char *const sim_keys[] = {
-    "coefficient", "degree", "arc", "step", "realisations", "seed",
-    "estimate_states", "linearised", NULL};
+    "coefficient",     "degree",     "arc",
+    "step",            "realisations", "seed",
+    "estimate_states", "linearised", "accelerometer_noise",
+    "laser_noise",     NULL};
 static const char *const s3_names[REPORT_S3_COUNT] = {
     "precision", "noise_precision", "formal_precision", "mse_reduction"};
 
@@ -58,6 +60,8 @@ static int read_sim(rl_ctx *c, const config_setting_t *g, report_sim3d *s) {
   if (!rc) rc = rl_int(c, g, "realisations", 1, 100000, &s->realisations);
   if (!rc) rc = rl_bool(c, g, "estimate_states", &s->estimate_states);
   if (!rc) rc = rl_bool(c, g, "linearised", &s->linearised);
+  if (!rc) rc = rl_bool(c, g, "accelerometer_noise", &s->accel_noise);
+  if (!rc) rc = rl_bool(c, g, "laser_noise", &s->laser_noise);
   const config_setting_t *seed = config_setting_get_member(g, "seed");
   if (!rc && seed) {
     rc = cfg_get_number(c->d, seed, "seed", &s->seed, c->err, c->errlen);
@@ -152,6 +156,8 @@ int report_sim3d_config(const report_panel *pn, const report_curve *cv,
   out->seed = (unsigned long)pn->sim.seed;
   out->states = pn->sim.estimate_states;
   out->linearised = pn->sim.linearised;
+  out->accel_noise = pn->sim.accel_noise;
+  out->laser_noise = pn->sim.laser_noise;
   out->squeezed = d->squeezed;
   if (d->tdi) {
     out->nsat = 3;
