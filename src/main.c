@@ -58,6 +58,7 @@ enum {
   OPT_STATES,
   OPT_LINEARISED,
   OPT_OLS,
+  OPT_OBSERVABLE,
   OPT_SWEEP,
   OPT_SHARD,
   OPT_MERGE
@@ -101,6 +102,7 @@ static const struct option long_options[] = {
     {"estimate-states", no_argument, NULL, OPT_STATES},
     {"linearised", no_argument, NULL, OPT_LINEARISED},
     {"ols", no_argument, NULL, OPT_OLS},
+    {"observable", required_argument, NULL, OPT_OBSERVABLE},
     {"sweep", required_argument, NULL, OPT_SWEEP},
     {"shard", required_argument, NULL, OPT_SHARD},
     {"merge", no_argument, NULL, OPT_MERGE},
@@ -186,6 +188,7 @@ static void print_help(void) {
       "      --estimate-states   estimate the initial states with the coefficient\n"
       "      --linearised        noise part only: no truth orbit, no iterations\n"
       "      --ols               with coloured noise: ordinary least squares (not GLS)\n"
+      "      --observable OBS    range (default) or range-rate (derived from the range)\n"
       "      --sweep NAME        aperture (fig_3Dapersq) or tdi (Fig:TDI_SNlim)\n"
       "      --shard K/N         with --sweep: part K (1..N) of N only\n"
       "\n"
@@ -329,6 +332,7 @@ static int handle_sim3d_option(parsed *ps, int c, const char *arg) {
       {OPT_SEED, "--seed", offsetof(cli_options, sim3d_seed)},
       {OPT_SWEEP, "--sweep", offsetof(cli_options, sim3d_sweep)},
       {OPT_SHARD, "--shard", offsetof(cli_options, sim3d_shard)},
+      {OPT_OBSERVABLE, "--observable", offsetof(cli_options, sim3d_observable)},
   }, flag[] = {
       {OPT_NOISE_FREE, "--noise-free", offsetof(cli_options, sim3d_noise_free)},
       {OPT_TDI, "--tdi", offsetof(cli_options, sim3d_tdi)},

@@ -42,6 +42,9 @@ run_ok 0 "coloured noise" --sim3d --json $short --realisations 2 \
     fail "coloured noise keys missing with the flags"; }
 # The fit's weighting: white alone, GLS with coloured noise, OLS if asked.
 grep -q '"weighting": "gls"' "$out" || fail "coloured noise is not fitted by GLS"
+run_ok 0 "range rate" --sim3d --json $short --realisations 2 --observable range-rate &&
+  { grep -q '"observable": "range_rate"' "$out" && grep -q '"weighting": "gls"' "$out" ||
+    fail "range rate: observable or weighting"; }
 run 0 "weighting default" --sim3d --json --noise-free $short &&
   { grep -q '"weighting": "white"' "$out" || fail "white noise weighting not 'white'"; }
 run_ok 0 "ordinary least squares" --sim3d --json $short --realisations 2 --accelerometer-noise --ols &&
@@ -76,6 +79,9 @@ bad "bad --coefficient" --sim3d --coefficient C56
 bad "bad --coefficient name" --sim3d --coefficient X55
 bad "coefficient above degree" --sim3d --coefficient C:12:3 --degree 10
 bad "linearised and noise-free" --sim3d --linearised --noise-free
+bad "bad --observable" --sim3d --observable rate
+bad "range rate with --ols" --sim3d --observable range-rate --ols
+bad "range rate with --tdi" --sim3d --observable range-rate --tdi
 bad "bad --arc" --sim3d --arc -5
 bad "bad --realisations" --sim3d --realisations 0
 bad "sim3d option without --sim3d" --coefficient C55

@@ -236,6 +236,55 @@ START_TEST(gls_white_is_ols) {
 }
 END_TEST
 
+/* The spectral derivative of a sampled periodic series is its exact
+ * derivative: sin(2 pi m t / T) -> (2 pi m / T) cos(...), odd and even
+ * lengths, to 1e-12 (measured 1.5e-13). */
+START_TEST(spectral_derivative_exact) {
+  for (size_t n = 999; n <= 1000; n++) {
+    double step = 10.0, T = (double)n * step, om = 2.0 * M_PI * 7.0 / T;
+    sim3d_colored *w = sim3d_colored_alloc(n);
+    double *x = malloc(n * sizeof *x), err = 0;
+    for (size_t j = 0; j < n; j++) x[j] = 3.0 * sin(om * step * (double)j) + 2.0;
+    ck_assert_int_eq(sim3d_spectral_derivative(w, step, x), 0);
+    for (size_t j = 0; j < n; j++)
+      err = fmax(err, fabs(x[j] - 3.0 * om * cos(om * step * (double)j)));
+    ck_assert_msg(err < 1e-12 * 3.0 * om, "n = %zu: %g", n, err);
+    free(x);
+    sim3d_colored_free(w);
+  }
+}
+END_TEST
+
+/* The range rate, derived from the range, carries the range's
+ * information less its mean: its formal error equals that of the range
+ * fitted with the mean dropped (GLS with no coloured power, odd length:
+ * no Nyquist bin) to 1e-9 (measured 3e-15), is larger than the range's
+ * OLS one, where the mean counts (measured 1.72 x on this half orbit),
+ * and its Monte Carlo rms matches it (K = 400, 14 %; measured 0.96). */
+START_TEST(range_rate_is_range_without_mean) {
+  sim3d_config c;
+  short_case(&c, 2);
+  c.arc = 3000.0;
+  c.step = 10.0;
+  c.realisations = 400;
+  params.P0 = 1e-9;
+  params.a0 = 0.0;
+  sim3d_result range, mean_dropped, rate;
+  ck_assert_int_eq(sim3d_run(&params, &prior, &c, &range), 0);
+  c.accel_noise = 1; /* at a0 = 0: GLS, the mean dropped */
+  ck_assert_int_eq(sim3d_run(&params, &prior, &c, &mean_dropped), 0);
+  c.accel_noise = 0;
+  c.obs = SIM3D_OBS_RANGE_RATE;
+  ck_assert_int_eq(sim3d_run(&params, &prior, &c, &rate), 0);
+  ck_assert_uint_eq(rate.samples, 301);
+  ck_assert_rel(rate.formal_relative_error, mean_dropped.formal_relative_error, 1e-9);
+  ck_assert(rate.formal_relative_error > 1.2 * range.formal_relative_error);
+  ck_assert_rel(rate.noise_relative_error, rate.formal_relative_error, 0.14);
+  c.ols = 1;
+  ck_assert_int_eq(sim3d_run(&params, &prior, &c, &rate), GSL_EINVAL);
+}
+END_TEST
+
 int main(void) {
   Suite *s = suite_create("sim3d_noise");
   TCase *tc = tcase_create("noise");
@@ -249,6 +298,8 @@ int main(void) {
   tcase_add_test(tc, deterministic);
   tcase_add_test(tc, gls_formal_matches_scatter);
   tcase_add_test(tc, gls_white_is_ols);
+  tcase_add_test(tc, spectral_derivative_exact);
+  tcase_add_test(tc, range_rate_is_range_without_mean);
   suite_add_tcase(s, tc);
   return testutil_run(s);
 }

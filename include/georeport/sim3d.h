@@ -154,8 +154,11 @@ int sim3d_propagate_sensitivity(const sim3d_field *prior, const sim3d_coef *k,
 /* ---- measurement ---------------------------------------------------- */
 typedef enum {
   SIM3D_OBS_RANGE = 0,     /* |x1 - x0|                              */
-  SIM3D_OBS_RANGE_RATE = 1,/* d/dt |x1 - x0|: noise-free only (no
-                              range-rate noise model yet)          */
+  SIM3D_OBS_RANGE_RATE = 1,/* d/dt |x1 - x0| (sim3d_observe); the
+                              estimation derives it from the range as
+                              from the phase: the spectral derivative
+                              of the range series, signal and noise,
+                              fitted by GLS (sim3d_gls.c)          */
   SIM3D_OBS_TDI = 2        /* three satellites, see sim3d_observe    */
 } sim3d_obs;
 /* The noise-free series (n values).  TDI: the combination TDIcomb of
@@ -197,6 +200,10 @@ void sim3d_colored_draw(const sim3d_colored *w, double step, sim3d_asd_fn asd,
                         const void *ctx, gsl_rng *rng, double *hc);
 /* hc -> time series, in place. */
 int sim3d_colored_series(sim3d_colored *w, double *hc);
+/* In place: x (n samples at step) <- its spectral derivative, DFT times
+ * i 2 pi f with the DC and Nyquist bins zeroed: how a range-rate
+ * measurement differentiates the range noise. */
+int sim3d_spectral_derivative(sim3d_colored *w, double step, double *x);
 /* One-sided periodogram 2 |X_k|^2 step / n of series x (destroyed) at
  * f_k, k = 0 .. n/2 (n/2 + 1 values in psd); E psd_k = S(f_k). */
 int sim3d_colored_periodogram(sim3d_colored *w, double step, double *x,
@@ -225,7 +232,8 @@ typedef struct {
   int laser_noise;         /* add laser phase noise (lpn_model, xT, xc) */
   int states;              /* estimate the initial states too        */
   int ols;                 /* with coloured noise: ordinary least
-                              squares instead of the default GLS    */
+                              squares instead of the default GLS
+                              (not for the range rate)             */
   int linearised;          /* no truth orbit and no iterations: the
                               estimate is the truth plus the linear
                               estimator's response to the noise (the

@@ -69,7 +69,7 @@ typedef struct {
   /* --sim3d (issue 5): option text as given, parsed by sim3d_cmd.c */
   const char *sim3d_coefficient, *sim3d_degree, *sim3d_gravity_file;
   const char *sim3d_arc, *sim3d_step, *sim3d_realisations, *sim3d_seed;
-  const char *sim3d_sweep, *sim3d_shard;
+  const char *sim3d_sweep, *sim3d_shard, *sim3d_observable;
   int sim3d_noise_free, sim3d_tdi;
   int sim3d_accel_noise, sim3d_laser_noise; /* --accelerometer-noise, --laser-noise */
   int sim3d_states, sim3d_linearised; /* --estimate-states, --linearised */

@@ -12,9 +12,11 @@ static const char *obs_name(const sim3d_config *c) {
                                                                            : "range";
 }
 
-/* white: the quantum noise alone (OLS is GLS); gls or ols with the
- * coloured noise. */
+/* white: the quantum noise alone on the range or TDI series (OLS is
+ * GLS); gls or ols with the coloured noise; the range rate's noise is
+ * never white (gls). */
 static const char *sim3d_cli_weighting(const sim3d_config *c) {
+  if (c->obs == SIM3D_OBS_RANGE_RATE) return "gls";
   if (!c->accel_noise && !c->laser_noise) return "white";
   return c->ols ? "ols" : "gls";
 }

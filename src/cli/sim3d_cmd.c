@@ -87,7 +87,23 @@ static int build_config(const cli_options *o, sim3d_config *c) {
               "noise-free estimate");
     return CLI_EXIT_USAGE;
   }
-  if (o->sim3d_tdi || (o->sim3d_sweep && strcmp(o->sim3d_sweep, "tdi") == 0)) {
+  int tdi = o->sim3d_tdi || (o->sim3d_sweep && strcmp(o->sim3d_sweep, "tdi") == 0);
+  if (o->sim3d_observable) {
+    if (strcmp(o->sim3d_observable, "range-rate") == 0 && !tdi) {
+      c->obs = SIM3D_OBS_RANGE_RATE;
+    } else if (strcmp(o->sim3d_observable, "range") != 0 || tdi) {
+      cli_error("--observable: expected range or range-rate%s, got '%.40s'",
+                tdi ? " (and none with TDI, which fits its combination)" : "",
+                o->sim3d_observable);
+      return CLI_EXIT_USAGE;
+    }
+  }
+  if (c->obs == SIM3D_OBS_RANGE_RATE && c->ols) {
+    cli_error("--ols: the range rate's noise is not white; it is fitted by "
+              "generalised least squares only");
+    return CLI_EXIT_USAGE;
+  }
+  if (tdi) {
     c->nsat = 3;
     c->obs = SIM3D_OBS_TDI;
   }

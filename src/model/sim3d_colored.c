@@ -216,3 +216,21 @@ double sim3d_colored_psd(const sim3d_solution *s, const georeport_params *p,
   }
   return psd;
 }
+
+/* In place: x <- the derivative of the band-limited series x, by
+ * multiplying its DFT by i 2 pi f (the DC and the Nyquist bin, which a
+ * real derivative cannot carry, set to 0). */
+int sim3d_spectral_derivative(sim3d_colored *w, double step, double *x) {
+  size_t n = w->n;
+  int status = gsl_fft_real_transform(x, 1, n, w->real, w->work);
+  if (status) return status;
+  double dw = 2.0 * M_PI / ((double)n * step);
+  x[0] = 0.0;
+  for (size_t k = 1; 2 * k < n; k++) {
+    double re = x[2 * k - 1], im = x[2 * k], om = (double)k * dw;
+    x[2 * k - 1] = -om * im;
+    x[2 * k] = om * re;
+  }
+  if (n % 2 == 0) x[n - 1] = 0.0;
+  return gsl_fft_halfcomplex_inverse(x, 1, n, w->hc, w->work);
+}

@@ -57,9 +57,24 @@ typedef struct {
   double prior;
   double y0[6 * SIM3D_MAX_SAT];
   sim3d_lsq lsq;      /* the Jacobian's QR                           */
+  sim3d_colored *fft; /* range rate: the spectral derivative's tables */
 } case_ctx;
 
 static int nstates(const sim3d_config *c) { return c->states ? 6 * c->nsat : 0; }
+
+/* The range rate is derived from the measured range, as from the phase:
+ * its series is the range series' spectral derivative, the same operator
+ * as on its noise (sim3d_noise.c), so that signal and noise agree and the
+ * range rate carries the range's information less its mean.  Returns the
+ * observable to form before that. */
+static sim3d_obs formed(const sim3d_config *c) {
+  return c->obs == SIM3D_OBS_RANGE_RATE ? SIM3D_OBS_RANGE : c->obs;
+}
+
+static int derive(const case_ctx *x, double *series) {
+  return x->fft ? sim3d_spectral_derivative(x->fft, x->c->step, series)
+                : GSL_SUCCESS;
+}
 
 /* The noise-free observations for coefficient value v and initial-state
  * corrections dy0 (NULL: none), as the change from the prior orbit's. */
@@ -68,7 +83,8 @@ static int observe_at(case_ctx *x, double v, const double *dy0, double *out) {
   int status = sim3d_propagate_deviation(&x->f, &x->c->coef, v - x->prior,
                                          x->c->nsat, x->y0, dy0, x->c->arc,
                                          x->c->step, &x->c->tol, &ref, &dev);
-  if (!status) status = sim3d_observe_change(&ref, &dev, x->c->obs, out);
+  if (!status) status = sim3d_observe_change(&ref, &dev, formed(x->c), out);
+  if (!status) status = derive(x, out);
   sim3d_track_free(&ref);
   sim3d_track_free(&dev);
   return status;
@@ -88,7 +104,8 @@ static int partials(case_ctx *x, sim3d_solution *s) {
   double *col = malloc(n * sizeof *col);
   status = col ? GSL_SUCCESS : GSL_ENOMEM;
   for (int j = 0; !status && j < sens.npar; j++) {
-    status = sim3d_observe_linear(&ref, &sens.col[j], c->obs, col);
+    status = sim3d_observe_linear(&ref, &sens.col[j], formed(c), col);
+    if (!status) status = derive(x, col);
     double f = j == 0 ? s->truth : 1.0;
     for (size_t k = 0; !status && k < n; k++) s->jac[k * np + (size_t)j] = f * col[k];
   }
@@ -174,7 +191,11 @@ int sim3d_solve(const georeport_params *p, const sim3d_field *prior,
   s->offset = c->obs == SIM3D_OBS_TDI ? s->npar - 1 : -1;
   s->jac = malloc(s->n * (size_t)s->npar * sizeof *s->jac);
   s->gain = malloc(s->n * sizeof *s->gain);
-  status = s->jac && s->gain ? solve_case(&x, s) : GSL_ENOMEM;
+  x.fft = c->obs == SIM3D_OBS_RANGE_RATE ? sim3d_colored_alloc(s->n) : NULL;
+  status = s->jac && s->gain && (x.fft || c->obs != SIM3D_OBS_RANGE_RATE)
+               ? solve_case(&x, s)
+               : GSL_ENOMEM;
+  sim3d_colored_free(x.fft);
   sim3d_field_free(&x.f);
   if (status) sim3d_solution_free(s);
   return status;

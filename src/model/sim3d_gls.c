@@ -15,7 +15,9 @@
  * its gain row g_w has the formal error |g_w| (the whitened noise has unit
  * variance): the Cramer-Rao bound for this Gaussian noise.  The gain is
  * brought back to the time domain, g = F^T (g_w / sigma), so that each
- * realisation stays one dot product with the noise.
+ * realisation stays one dot product with the noise.  The range rate's
+ * noise is the spectral derivative of all that, which the component
+ * variances take as the factor (2 pi f)^2.
  *
  * The DC component is dropped (its variance taken as infinite): the
  * coloured range spectra diverge at f -> 0 and the simulation draws no
@@ -31,24 +33,31 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Standard deviations of the halfcomplex components. */
+/* Standard deviations of the halfcomplex components.  Range rate: the
+ * spectral derivative of the range noise (sim3d_spectral_derivative), so
+ * every component is scaled by w = 2 pi f and the Nyquist bin, which a
+ * real series' derivative cannot carry, is dropped like the DC. */
 static int component_sigmas(const sim3d_solution *s, const georeport_params *p,
                             const sim3d_config *c, double white_var,
                             double *sig) {
   size_t n = s->n;
+  int rate = c->obs == SIM3D_OBS_RANGE_RATE;
   double df = 1.0 / ((double)n * c->step), nn = (double)n;
-  sig[0] = INFINITY;
+  sig[0] = HUGE_VAL;
   for (size_t k = 1; 2 * k < n; k++) {
+    double f = (double)k * df, d = rate ? 2.0 * M_PI * f : 1.0;
     double v = 0.5 * nn * white_var +
-               nn * sim3d_colored_psd(s, p, c, (double)k * df, 0) / (4.0 * c->step);
-    sig[2 * k - 1] = sig[2 * k] = sqrt(v);
+               nn * sim3d_colored_psd(s, p, c, f, 0) / (4.0 * c->step);
+    sig[2 * k - 1] = sig[2 * k] = d * sqrt(v);
   }
   if (n % 2 == 0)
-    sig[n - 1] = sqrt(nn * white_var +
-                      nn * sim3d_colored_psd(s, p, c, 0.5 / c->step, 1) /
-                          (2.0 * c->step));
+    sig[n - 1] = rate ? HUGE_VAL
+                      : sqrt(nn * white_var +
+                             nn * sim3d_colored_psd(s, p, c, 0.5 / c->step, 1) /
+                                 (2.0 * c->step));
   for (size_t i = 1; i < n; i++)
-    if (!(sig[i] > 0 && isfinite(sig[i]))) return GSL_EDOM;
+    if (!(sig[i] > 0) || isnan(sig[i]) || (!rate && !isfinite(sig[i])))
+      return GSL_EDOM;
   return GSL_SUCCESS;
 }
 

@@ -63,6 +63,14 @@ static void draw_noise(const sim3d_solution *s, const sim3d_config *c,
   }
 }
 
+/* The rms factor of the spectral derivative on white noise: the
+ * range-rate noise of one sample is the range noise times this. */
+static double derivative_gain(size_t n, double step) {
+  double sum = 0, dw = 2.0 * M_PI / ((double)n * step);
+  for (size_t k = 1; 2 * k < n; k++) sum += 2.0 * (double)(k * k) * dw * dw;
+  return sqrt(sum / (double)n);
+}
+
 /* The result's fields that need no noise: geometry, noise levels and
  * the amplitudes amp of the two white terms of one fitted sample. */
 static void describe(const sim3d_solution *s, const georeport_params *p,
@@ -90,10 +98,12 @@ static void describe(const sim3d_solution *s, const georeport_params *p,
     amp[1] = 2.0 * s->sep12 / GR_C_LIGHT / c->step * r->range_noise[1];
   }
   r->obs_noise = hypot(amp[0], amp[1]);
+  if (c->obs == SIM3D_OBS_RANGE_RATE) r->obs_noise *= derivative_gain(s->n, c->step);
 }
 
 /* The noise realisations: noise has 3 s->n doubles (the series and two
- * scratch series for the coloured noise, w non-NULL with it). */
+ * scratch series for the coloured noise); w: FFT tables, with coloured
+ * noise or the range rate. */
 static int realise(const sim3d_solution *s, const georeport_params *p,
                    const sim3d_config *c, const double amp[2],
                    const double *gain, sim3d_colored *w, double *noise,
@@ -102,8 +112,9 @@ static int realise(const sim3d_solution *s, const georeport_params *p,
   /* The coloured noise has its own stream (another generator, same
    * seed), so that switching it on leaves the quantum draws of every
    * realisation unchanged. */
-  gsl_rng *crng = w ? gsl_rng_alloc(gsl_rng_taus2) : NULL;
-  int status = rng && (!w || crng) ? GSL_SUCCESS : GSL_ENOMEM;
+  int colored = c->accel_noise || c->laser_noise;
+  gsl_rng *crng = colored ? gsl_rng_alloc(gsl_rng_taus2) : NULL;
+  int status = rng && (!colored || crng) ? GSL_SUCCESS : GSL_ENOMEM;
   if (rng) gsl_rng_set(rng, c->seed);
   if (crng) gsl_rng_set(crng, c->seed);
   /* Linearised: no noise-free estimate, the truth stands in for it. */
@@ -111,8 +122,10 @@ static int realise(const sim3d_solution *s, const georeport_params *p,
   double sum = 0, sum2 = 0, sumn = 0;
   for (int k = 0; !status && k < c->realisations; k++) {
     draw_noise(s, c, amp, rng, noise);
-    if (w) status = sim3d_colored_add(s, p, c, w, crng, noise + s->n,
-                                      noise + 2 * s->n, noise);
+    if (crng) status = sim3d_colored_add(s, p, c, w, crng, noise + s->n,
+                                         noise + 2 * s->n, noise);
+    if (!status && c->obs == SIM3D_OBS_RANGE_RATE)
+      status = sim3d_spectral_derivative(w, c->step, noise);
     double dn = fit_noise(s->n, gain, noise);
     sumn += dn * dn;
     /* Not (est - truth) / truth: at 1e-16 relative, est cannot hold the
@@ -134,22 +147,21 @@ static int realise(const sim3d_solution *s, const georeport_params *p,
 
 int sim3d_solution_noise(const sim3d_solution *s, const georeport_params *p,
                          const sim3d_config *c, sim3d_result *r) {
-  /* White range noise is not a range-rate noise: refuse rather than
-   * report a wrong formal error. */
-  if (c->obs == SIM3D_OBS_RANGE_RATE && !c->noise_free) return GSL_EUNIMPL;
+  int rate = c->obs == SIM3D_OBS_RANGE_RATE;
+  /* The range rate's noise is never white: no OLS formal error for it. */
+  if (rate && c->ols) return GSL_EINVAL;
   double amp[2];
   describe(s, p, c, r, amp);
   /* the series, two scratch series for the coloured noise, the GLS gain */
   int colored = c->accel_noise || c->laser_noise;
-  double *buf = malloc((colored ? 4 : 1) * s->n * sizeof *buf);
-  sim3d_colored *w = colored ? sim3d_colored_alloc(s->n) : NULL;
+  double *buf = malloc(4 * s->n * sizeof *buf);
+  sim3d_colored *w = colored || rate ? sim3d_colored_alloc(s->n) : NULL;
   const double *gain = NULL;
-  int status = buf && (!colored || w) ? GSL_SUCCESS : GSL_ENOMEM;
+  int status = buf && (!(colored || rate) || w) ? GSL_SUCCESS : GSL_ENOMEM;
   /* The unknown is C / C_truth: its sigma is the relative error. */
   if (!status)
-    status = fit_gain(s, p, c, r->obs_noise * r->obs_noise, w,
-                      buf + (colored ? 3 * s->n : 0), &gain,
-                      &r->formal_relative_error);
+    status = fit_gain(s, p, c, amp[0] * amp[0] + amp[1] * amp[1], w,
+                      buf + 3 * s->n, &gain, &r->formal_relative_error);
   if (!status && !c->noise_free && c->realisations >= 1) {
     status = realise(s, p, c, amp, gain, w, buf, r);
   } else {
