@@ -23,4 +23,7 @@ EXTRA_DIST += tests/test_batch.sh tests/test_batch_pages.sh \
 	tests/data/reports/bad_sim3d_param.cfg \
 	tests/data/reports/bad_sim3d_formation.cfg \
 	tests/data/reports/bad_sim3d_arc.cfg \
-	tests/data/reports/bad_sim3d_linearised.cfg
+	tests/data/reports/bad_sim3d_linearised.cfg \
+	tests/data/reports/user_formation.cfg tests/data/reports/user_t3.cfg \
+	tests/data/reports/dup_t3.cfg tests/data/reports/bad_formation_file.cfg \
+	tests/data/reports/bad_formation_dup.cfg tests/data/reports/cli_formation.cfg

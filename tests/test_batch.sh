@@ -191,5 +191,20 @@ if [ "$failures" -ne 0 ]; then
   echo "$failures check(s) failed"
   exit 1
 fi
+# --- formation files: a report naming a formation the command line adds --
+cli_report=$srcdir/tests/data/reports/cli_formation.cfg
+if "$prog" --batch -r "$cli_report" -o "$tmp/uf" --format png --dpi 72 \
+  --formation-file "$srcdir/formations/example-t3.cfg" >/dev/null 2>"$tmp/err" &&
+  [ -s "$tmp/uf/data/c.csv" ]; then
+  pass "--formation-file adds a formation a report can name"
+else
+  fail "--formation-file with --batch: $(head -c 300 "$tmp/err")"
+fi
+"$prog" --batch -r "$cli_report" -o "$tmp/uf2" >/dev/null 2>"$tmp/err"
+st=$?
+[ "$st" -eq 2 ] && grep -q "unknown formation 'T3-file'" "$tmp/err" && [ ! -e "$tmp/uf2" ] &&
+  pass "without it: exit 2, unknown formation, nothing written" ||
+  fail "report naming an unknown formation: exit $st: $(head -c 300 "$tmp/err")"
+
 echo "all batch checks passed"
 exit 0

@@ -75,7 +75,7 @@ static void compute_csv(const char *src, const char *id, report *r,
   ck_assert_msg(f != NULL, "no figure %s", id);
   registry_defaults(base);
   ck_assert_int_eq(report_apply_sets(r, &r->mission, base, err, sizeof err), 0);
-  report_formations *fs = report_formations_new();
+  report_formations *fs = report_formations_new(r);
   int rc = report_compute(r, f, base, fs, 1.0, d, err, sizeof err);
   report_formations_free(fs);
   ck_assert_msg(rc == 0, "%s", err);
@@ -162,6 +162,31 @@ START_TEST(test_sweep_csv) {
     }
   engine_formation_free(&t3);
   engine_formation_free(&o2);
+  csv_free(&c);
+  report_figure_data_free(&d);
+  report_free(&r);
+}
+END_TEST
+
+/* A report's own formation file (formation_files, relative to the
+ * report): alpha^T_3 written as a file gives the built-in T3's MDM (their
+ * transfers agree to 1e-12, test_formation_file; here 1e-9 asked). */
+START_TEST(test_user_formation) {
+  report r;
+  report_figure_data d;
+  csv_t c;
+  georeport_params base;
+  compute_csv("tests/data/reports/user_formation.cfg", "u", &r, &d, &c, &base);
+  ck_assert_int_eq(r.nuser, 1);
+  ck_assert_str_eq(r.user[0].id, "T3-user");
+  ck_assert_ptr_eq(report_formation_find(&r, "T3-user"), &r.user[0]);
+  ck_assert_ptr_eq(report_formation_find(&r, "T3"), formation_builtin_find("T3"));
+  ck_assert_int_eq(c.ncols, 3);
+  ck_assert_int_eq(c.nrows, 4);
+  for (int i = 0; i < c.nrows; i++) {
+    ck_assert(c.v[1][i] > 0);
+    ck_assert_rel(c.v[1][i], c.v[2][i], 1e-9);
+  }
   csv_free(&c);
   report_figure_data_free(&d);
   report_free(&r);
@@ -359,6 +384,37 @@ START_TEST(test_bad_reports) {
 }
 END_TEST
 
+/* Bad formation files: the report's file and line, then the formation
+ * file's own message; a file cannot redefine a built-in formation. */
+START_TEST(test_bad_formation_files) {
+  static const char *const cases[][2] = {
+      {"bad_formation_file.cfg", "no_such_formation.cfg: cannot open"},
+      {"bad_formation_dup.cfg", "dup_t3.cfg: formation 'T3' is already defined (built in)"},
+  };
+  for (size_t i = 0; i < 2; i++) {
+    char path[1024], err[1024] = "", want[1200];
+    report r;
+    snprintf(path, sizeof path, "%s/tests/data/reports/%s", testutil_srcdir(),
+             cases[i][0]);
+    ck_assert_int_eq(report_load(path, &r, err, sizeof err), REPORT_EINVAL);
+    snprintf(want, sizeof want, "%s:2: formation_files: ", path);
+    ck_assert_msg(strncmp(err, want, strlen(want)) == 0, "got '%s'", err);
+    ck_assert_msg(strstr(err, cases[i][1]) != NULL, "got '%s'", err);
+  }
+  /* The caller's files (--formation-file) after the report's own. */
+  char path[1024], file[1024], err[1024] = "";
+  const char *files[1] = {file};
+  report r;
+  snprintf(path, sizeof path, "%s/tests/data/reports/cli_formation.cfg", testutil_srcdir());
+  snprintf(file, sizeof file, "%s/formations/example-t3.cfg", testutil_srcdir());
+  ck_assert_int_eq(report_load(path, &r, err, sizeof err), REPORT_EINVAL);
+  ck_assert_msg(strstr(err, "unknown formation 'T3-file'") != NULL, "got '%s'", err);
+  ck_assert_msg(report_load_with(path, files, 1, &r, err, sizeof err) == 0, "%s", err);
+  ck_assert_str_eq(r.user[0].id, "T3-file");
+  report_free(&r);
+}
+END_TEST
+
 START_TEST(test_units) {
   char err[256];
   double v;
@@ -379,6 +435,8 @@ static Suite *suite(void) {
   tcase_add_test(tc, test_spectrum_csv);
   tcase_add_test(tc, test_map_csv);
   tcase_add_test(tc, test_sim3d_csv);
+  tcase_add_test(tc, test_user_formation);
+  tcase_add_test(tc, test_bad_formation_files);
   tcase_add_test(tc, test_bad_reports);
   tcase_add_test(tc, test_units);
   suite_add_tcase(s, tc);

@@ -72,4 +72,13 @@ int formation_builtin_count(void);
 const formation_def *formation_builtin(int i);
 const formation_def *formation_builtin_find(const char *id);
 
+/* The formations a caller knows: its user definitions (formation files,
+ * searched first), then the built-ins.  NULL: the built-ins alone. */
+typedef struct {
+  const formation_def *user;
+  int nuser;
+} formation_catalog;
+const formation_def *formation_catalog_find(const formation_catalog *c,
+                                            const char *id);
+
 #endif

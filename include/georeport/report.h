@@ -193,11 +193,21 @@ typedef struct {
   report_sets mission;        /* applied over the defaults             */
   int nfig;
   report_figure *fig;         /* nfig figures                          */
+  formation_def *user;        /* formation files: the report's
+                                 formation_files, then the caller's   */
+  int nuser;
 } report;
 
 /* Loads and validates a report file.  Returns 0, or REPORT_EINVAL with
  * "FILE:LINE: SETTING: problem" in err. */
 int report_load(const char *path, report *out, char *err, size_t errlen);
+/* The same with formation files of the caller's (--formation-file), which
+ * the report's figures may name as they name the built-ins. */
+int report_load_with(const char *path, const char *const *formation_files,
+                     int nfiles, report *out, char *err, size_t errlen);
+/* The formation of that id: the report's formation files first, then
+ * the built-ins; NULL if none. */
+const formation_def *report_formation_find(const report *r, const char *id);
 void report_free(report *r);
 /* The figure with that id, or NULL. */
 const report_figure *report_find_figure(const report *r, const char *id);
@@ -268,7 +278,7 @@ typedef struct {
 
 /* Compiled formations shared by the panels of a run. */
 typedef struct report_formations report_formations;
-report_formations *report_formations_new(void);
+report_formations *report_formations_new(const report *r);
 void report_formations_free(report_formations *fs);
 
 /* Computes every panel of f (sweeps through sweep_run on all cores).
@@ -307,6 +317,8 @@ typedef struct {
   double points_scale;        /* 1: as the report says                */
   double sim3d_scale;         /* sim3d arcs x this; 0: from the
                                  environment (GEOREPORT_SIM3D_SCALE), else 1 */
+  const char *const *formation_files; /* --formation-file FILE...      */
+  int nformation_files;
 } report_batch_options;
 
 /* Renders the report; progress on stderr.  Returns an exit status

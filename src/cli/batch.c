@@ -49,13 +49,28 @@ int cli_cmd_batch(const cli_options *o) {
   report_batch_options b;
   char err[1024];
   memset(&b, 0, sizeof b);
-  if (o->nforms) {
-    cli_error("--formation-file does not apply to --batch (reports name "
-              "built-in formations)");
-    return CLI_EXIT_USAGE;
-  }
   int rc = parse_formats(o->formats, &b.formats);
   if (rc) return rc;
+  /* Formation files join the report's; a report names its own curves. */
+  const char **files = o->nforms ? calloc((size_t)o->nforms, sizeof *files) : NULL;
+  int nfiles = 0;
+  if (o->nforms && !files) {
+    cli_error("out of memory");
+    return CLI_EXIT_FAILURE;
+  }
+  for (int i = 0; i < o->nforms; i++) {
+    if (!o->forms[i].is_file) {
+      cli_error("--formation %s does not apply to --batch (a report names "
+                "the formations of its curves; --formation-file FILE adds "
+                "formations it can name)",
+                o->forms[i].text);
+      free(files);
+      return CLI_EXIT_USAGE;
+    }
+    files[nfiles++] = o->forms[i].text;
+  }
+  b.formation_files = files;
+  b.nformation_files = nfiles;
   b.report_path = o->report;
   b.outdir = o->outdir;
   b.theme = o->theme;
@@ -68,6 +83,7 @@ int cli_cmd_batch(const cli_options *o) {
   b.nsets = o->nsets;
   b.points_scale = points_scale();
   rc = report_batch(&b, err, sizeof err);
+  free(files);
   if (rc) cli_error("%s", err);
   return rc == REPORT_EINVAL ? CLI_EXIT_USAGE
          : rc             ? CLI_EXIT_FAILURE

@@ -48,9 +48,8 @@ void cli_known_formations(char *buf, size_t len) {
 }
 
 const formation_def *cli_setup_find(const cli_setup *s, const char *id) {
-  for (int i = 0; i < s->nuser; i++)
-    if (strcmp(s->user[i].id, id) == 0) return &s->user[i];
-  return formation_builtin_find(id);
+  formation_catalog c = {s->user, s->nuser};
+  return formation_catalog_find(&c, id);
 }
 
 static int unknown_formation(const char *where, const char *id, char *err,

@@ -232,3 +232,10 @@ const formation_def *formation_builtin_find(const char *id) {
     if (strcmp(builtin[i]->id, id) == 0) return builtin[i];
   return NULL;
 }
+
+const formation_def *formation_catalog_find(const formation_catalog *c,
+                                            const char *id) {
+  for (int i = 0; c && i < c->nuser; i++)
+    if (strcmp(c->user[i].id, id) == 0) return &c->user[i];
+  return formation_builtin_find(id);
+}

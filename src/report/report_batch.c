@@ -60,7 +60,8 @@ static int load_report(batch *b, char *err, size_t errlen) {
     }
     p = path;
   }
-  return report_load(p, &b->r, err, errlen);
+  return report_load_with(p, b->o->formation_files, b->o->nformation_files,
+                          &b->r, err, errlen);
 }
 
 static int unknown_only(const batch *b, const char *id, char *err,
@@ -179,7 +180,7 @@ static int one_figure(batch *b, report_formations *fs, int k, char *err,
 }
 
 static int run_figures(batch *b, char *err, size_t errlen) {
-  report_formations *fs = report_formations_new();
+  report_formations *fs = report_formations_new(&b->r);
   if (!fs) {
     snprintf(err, errlen, "out of memory");
     return REPORT_EFAIL;

@@ -25,14 +25,14 @@ static int fill_params(const report *r, const report_axis *a,
   return 0;
 }
 
-static void curve_name(const report_panel *pn, const report_curve *c, int q,
-                       char *out, size_t len) {
+static void curve_name(const report *r, const report_panel *pn,
+                       const report_curve *c, int q, char *out, size_t len) {
   char sym[REPORT_STR];
   if (c->label[0]) {
     snprintf(out, len, "%s", c->label);
     return;
   }
-  report_formation_markup(report_curve_formation(pn, c), sym, sizeof sym);
+  report_formation_markup(r, report_curve_formation(pn, c), sym, sizeof sym);
   snprintf(out, len, "%s %s", sweep_quantity_name(q), sym);
 }
 
@@ -66,7 +66,7 @@ static int sweep_curve(const report *r, const report_figure *f,
   int rc = report_curve_params(r, f, pn, c, base, &p0, err, errlen);
   if (!rc) rc = spec_of(r, pn, c, fs, &spec, err, errlen);
   if (rc) return rc;
-  curve_name(pn, c, spec.quantity, name, sizeof name);
+  curve_name(r, pn, c, spec.quantity, name, sizeof name);
   report_column *col = report_data_add(d, REPORT_COL_Y, ci, 0, name,
                                        sweep_quantity_unit(spec.quantity), n);
   georeport_params *ps = malloc(n * sizeof *ps);

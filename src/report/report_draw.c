@@ -81,7 +81,7 @@ static int draw_schematic(const report_draw_ctx *c, const report_panel *pn,
   int rc = report_curve_params(c->r, c->f, pn, NULL, c->base, &p, err, errlen);
   if (rc) return rc;
   memset(&a, 0, sizeof a);
-  a.formation = pn->formation[0] ? formation_builtin_find(pn->formation) : NULL;
+  a.formation = pn->formation[0] ? report_formation_find(c->r, pn->formation) : NULL;
   a.p = &p;
   a.flags = SCHEMATIC_NOISES;
   double top = 0;

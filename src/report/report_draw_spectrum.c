@@ -23,19 +23,20 @@ static const report_column *find(const report_panel_data *d, int curve,
   return NULL;
 }
 
-static void symbol_of(const report_panel *pn, int ci, char *out, size_t len) {
+static void symbol_of(const report *r, const report_panel *pn, int ci,
+                      char *out, size_t len) {
   const report_curve *c = &pn->curves[ci];
   if (c->label[0])
     snprintf(out, len, "%s", c->label);
   else
-    report_formation_markup(report_curve_formation(pn, c), out, len);
+    report_formation_markup(r, report_curve_formation(pn, c), out, len);
 }
 
-static void shade_one(plot_axes *ax, const report_panel *pn, size_t n,
-                      const double *x, const report_column *sig,
+static void shade_one(plot_axes *ax, const report *r, const report_panel *pn,
+                      size_t n, const double *x, const report_column *sig,
                       const report_column *tot, int ci, unsigned char *mask) {
   char sym[REPORT_STR], label[REPORT_STR + 32];
-  symbol_of(pn, ci, sym, sizeof sym);
+  symbol_of(r, pn, ci, sym, sizeof sym);
   for (size_t i = 0; i < n; i++) mask[i] = sig->v[i] > tot->v[i];
   if (pn->ncurves > 1)
     snprintf(label, sizeof label, "only %s", sym);
@@ -68,7 +69,7 @@ static int shade_both(plot_axes *ax, size_t n, const double *x,
   return 0;
 }
 
-static int shade(plot_axes *ax, const report_panel *pn,
+static int shade(plot_axes *ax, const report *r, const report_panel *pn,
                  const report_panel_data *d, const double *x) {
   const report_column *sig[2] = {NULL, NULL}, *tot[2] = {NULL, NULL};
   size_t n = d->col[0].n;
@@ -78,7 +79,8 @@ static int shade(plot_axes *ax, const report_panel *pn,
   for (int ci = 0; ci < m; ci++) {
     sig[ci] = find(d, ci, REPORT_KIND_SIGNAL);
     tot[ci] = find(d, ci, REPORT_KIND_TOTAL);
-    if (sig[ci] && tot[ci]) shade_one(ax, pn, n, x, sig[ci], tot[ci], ci, mask);
+    if (sig[ci] && tot[ci])
+      shade_one(ax, r, pn, n, x, sig[ci], tot[ci], ci, mask);
   }
   int rc = 0;
   if (m == 2 && sig[0] && sig[1] && tot[0] && tot[1])
@@ -87,12 +89,12 @@ static int shade(plot_axes *ax, const report_panel *pn,
   return rc;
 }
 
-static void style_of(plot_axes *ax, const report_panel *pn,
+static void style_of(plot_axes *ax, const report *r, const report_panel *pn,
                      const report_column *c, char *label, size_t len,
                      plot_style *s) {
   const report_curve *cv = &pn->curves[c->curve];
   char sym[REPORT_STR];
-  symbol_of(pn, c->curve, sym, sizeof sym);
+  symbol_of(r, pn, c->curve, sym, sizeof sym);
   int color = cv->color >= 0 ? cv->color : c->curve;
   *s = plot_style_palette(ax->t, color, label);
   if (cv->dash >= 0) s->dash = cv->dash;
@@ -128,11 +130,11 @@ int report_draw_spectrum(const report_draw_ctx *c, const report_panel *pn,
                     pn->x.to / pn->x.factor);
   if (report_axes_layout(&ax, c, pn, err, errlen)) return REPORT_EFAIL;
   const double *fx = d->col[0].v;
-  int rc = pn->shade ? shade(&ax, pn, d, fx) : 0;
+  int rc = pn->shade ? shade(&ax, c->r, pn, d, fx) : 0;
   for (int k = 1; !rc && k < d->ncols; k++) {
     char label[REPORT_STR + 48];
     plot_style s;
-    style_of(&ax, pn, &d->col[k], label, sizeof label, &s);
+    style_of(&ax, c->r, pn, &d->col[k], label, sizeof label, &s);
     plot_line(&ax, fx, d->col[k].v, d->col[k].n, &s);
   }
   report_draw_marks(&ax, pn, d, 1);

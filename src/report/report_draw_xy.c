@@ -86,7 +86,7 @@ static void default_label(const report_panel *pn, int q, char *out,
     snprintf(out, len, "%s", report_quantity_label(q));
 }
 
-static int draw_curves(plot_axes *ax, const report_panel *pn,
+static int draw_curves(plot_axes *ax, const report *r, const report_panel *pn,
                        const report_panel_data *d, const double *x) {
   for (int k = 0; k < d->ncols; k++) {
     const report_column *c = &d->col[k];
@@ -96,7 +96,7 @@ static int draw_curves(plot_axes *ax, const report_panel *pn,
     if (cv->label[0])
       snprintf(label, sizeof label, "%s", cv->label);
     else
-      report_formation_markup(report_curve_formation(pn, cv), label,
+      report_formation_markup(r, report_curve_formation(pn, cv), label,
                               sizeof label);
     plot_style s = plot_style_palette(
         ax->t, cv->color >= 0 ? cv->color : c->curve,
@@ -133,7 +133,7 @@ int report_draw_xy(const report_draw_ctx *c, const report_panel *pn,
   if (report_axes_layout(&ax, c, pn, err, errlen)) return REPORT_EFAIL;
   report_draw_marks(&ax, pn, d, 0);
   double *xs = report_scaled(&d->col[0], pn->x.factor);
-  int rc = xs ? draw_curves(&ax, pn, d, xs) : REPORT_EFAIL;
+  int rc = xs ? draw_curves(&ax, c->r, pn, d, xs) : REPORT_EFAIL;
   free(xs);
   report_draw_marks(&ax, pn, d, 1);
   plot_axes_finish(&ax);

@@ -14,6 +14,7 @@ typedef struct {
   const cfg_doc *d;
   char *err;
   size_t errlen;
+  const report *r;            /* the report being read: its formations */
 } rl_ctx;
 
 /* Optional members: absent leaves *out untouched. */
@@ -75,7 +76,8 @@ void report_markup_plain(const char *markup, char *out, size_t len);
 const char *report_quantity_label(int q);
 const char *report_fq_label(int q);
 /* Legend symbol of a formation: "α<sup>T</sup><sub>3</sub>". */
-void report_formation_markup(const char *id, char *out, size_t len);
+void report_formation_markup(const report *r, const char *id, char *out,
+                             size_t len);
 
 /* ---- formations ---- */
 const engine_formation *report_formations_get(report_formations *fs,
@@ -108,7 +110,8 @@ int report_compute_sim3d(const report *r, const report_figure *f,
                          char *err, size_t errlen);
 /* The sim3d configuration of a panel: settings, arc x sim_scale, the
  * curve's formation (squeezing, satellites, TDI). */
-int report_sim3d_config(const report_panel *pn, const report_curve *cv,
+int report_sim3d_config(const report *r, const report_panel *pn,
+                        const report_curve *cv,
                         double sim_scale, sim3d_config *out);
 const char *report_sim3d_quantity_label(int q);
 int report_compute_table(const report *r, const report_figure *f,

@@ -15,8 +15,9 @@
 
 #include "report_internal.h"
 
-static const char *const top_keys[] = {"version", "title", "subtitle",
-                                       "mission", "figures", NULL};
+static const char *const top_keys[] = {"version", "title",   "subtitle",
+                                       "mission", "figures", "formation_files",
+                                       NULL};
 static const char *const figure_keys[] = {"id", "caption", "columns",
                                           "panels", NULL};
 static const char *const type_names[REPORT_TYPE_COUNT] = {
@@ -192,6 +193,70 @@ static int read_figures(rl_ctx *c, const config_setting_t *root, report *r) {
   return 0;
 }
 
+static int formation_fail(rl_ctx *c, const config_setting_t *where,
+                          const char *msg) {
+  if (where)
+    return cfg_fail(c->d, where, "formation_files", c->err, c->errlen, "%s", msg);
+  snprintf(c->err, c->errlen, "%s", msg);
+  return 2;
+}
+
+/* One formation file into r->user; where: the report's setting, or NULL
+ * for the caller's.  Ids must be new: a file cannot redefine a built-in
+ * or another file's formation. */
+static int add_formation(rl_ctx *c, const config_setting_t *where,
+                         const char *path, report *r) {
+  formation_def *def = &r->user[r->nuser];
+  char why[1024];
+  if (formation_load(path, def, why, sizeof why))
+    return formation_fail(c, where, why);
+  if (report_formation_find(r, def->id)) {
+    snprintf(why, sizeof why, "%s: formation '%s' is already defined%s", path,
+             def->id, formation_builtin_find(def->id) ? " (built in)" : "");
+    return formation_fail(c, where, why);
+  }
+  r->nuser++;
+  return 0;
+}
+
+/* formation_files = [ "FILE", ... ], relative to the report's directory,
+ * then the caller's files (relative to the working directory). */
+static int read_formation_files(rl_ctx *c, const config_setting_t *root,
+                                const char *const *extra, int nextra,
+                                report *r) {
+  const config_setting_t *list = config_setting_get_member(root, "formation_files");
+  if (list && !config_setting_is_array(list))
+    return cfg_fail(c->d, list, "formation_files", c->err, c->errlen,
+                    "expected a list of file names [ \"FILE\", ... ]");
+  int n = list ? config_setting_length(list) : 0;
+  if (n + nextra == 0) return 0;
+  r->user = calloc((size_t)(n + nextra), sizeof *r->user);
+  if (!r->user)
+    return cfg_fail(c->d, root, "formation_files", c->err, c->errlen,
+                    "out of memory");
+  const char *slash = strrchr(r->path, '/');
+  int dirlen = slash ? (int)(slash - r->path) : 0;
+  for (int i = 0; i < n; i++) {
+    const config_setting_t *e = config_setting_get_elem(list, (unsigned)i);
+    const char *name = config_setting_get_string(e);
+    if (!name)
+      return cfg_fail(c->d, list, "formation_files", c->err, c->errlen,
+                      "expected file names (strings)");
+    char path[4096];
+    if (name[0] == '/' || !slash)
+      snprintf(path, sizeof path, "%s", name);
+    else
+      snprintf(path, sizeof path, "%.*s/%s", dirlen, r->path, name);
+    int rc = add_formation(c, list, path, r);
+    if (rc) return rc;
+  }
+  for (int i = 0; i < nextra; i++) {
+    int rc = add_formation(c, NULL, extra[i], r);
+    if (rc) return rc;
+  }
+  return 0;
+}
+
 static void set_name(report *r, const char *path) {
   const char *base = strrchr(path, '/');
   base = base ? base + 1 : path;
@@ -201,14 +266,20 @@ static void set_name(report *r, const char *path) {
 }
 
 int report_load(const char *path, report *out, char *err, size_t errlen) {
+  return report_load_with(path, NULL, 0, out, err, errlen);
+}
+
+int report_load_with(const char *path, const char *const *formation_files,
+                     int nfiles, report *out, char *err, size_t errlen) {
   memset(out, 0, sizeof *out);
   snprintf(out->path, sizeof out->path, "%s", path);
   set_name(out, path);
   cfg_doc d;
-  rl_ctx c = {&d, err, errlen};
+  rl_ctx c = {&d, err, errlen, out};
   int rc = cfg_doc_open_file(&d, path, err, errlen);
   const config_setting_t *root = config_root_setting(&d.cfg);
   if (!rc) rc = cfg_check_top(&d, top_keys, REPORT_FORMAT_VERSION, err, errlen);
+  if (!rc) rc = read_formation_files(&c, root, formation_files, nfiles, out);
   if (!rc) rc = rl_string(&c, root, "title", out->title, sizeof out->title);
   if (!rc)
     rc = rl_string(&c, root, "subtitle", out->subtitle, sizeof out->subtitle);
@@ -225,8 +296,15 @@ int report_load(const char *path, report *out, char *err, size_t errlen) {
 
 void report_free(report *r) {
   free(r->fig);
+  free(r->user);
   r->fig = NULL;
-  r->nfig = 0;
+  r->user = NULL;
+  r->nfig = r->nuser = 0;
+}
+
+const formation_def *report_formation_find(const report *r, const char *id) {
+  formation_catalog c = {r ? r->user : NULL, r ? r->nuser : 0};
+  return formation_catalog_find(&c, id);
 }
 
 const report_figure *report_find_figure(const report *r, const char *id) {

@@ -59,12 +59,15 @@ int report_curve_quantity(const report_panel *pn, const report_curve *c) {
 /* ---- compiled formations, shared by the panels of a run ---- */
 #define CACHE_MAX 32
 struct report_formations {
+  const report *r;   /* where the definitions come from */
   int n;
   engine_formation f[CACHE_MAX];
 };
 
-report_formations *report_formations_new(void) {
-  return calloc(1, sizeof(report_formations));
+report_formations *report_formations_new(const report *r) {
+  report_formations *fs = calloc(1, sizeof(report_formations));
+  if (fs) fs->r = r;
+  return fs;
 }
 
 void report_formations_free(report_formations *fs) {
@@ -78,7 +81,7 @@ const engine_formation *report_formations_get(report_formations *fs,
                                               size_t errlen) {
   for (int i = 0; i < fs->n; i++)
     if (strcmp(fs->f[i].def.id, id) == 0) return &fs->f[i];
-  const formation_def *def = formation_builtin_find(id);
+  const formation_def *def = report_formation_find(fs->r, id);
   char msg[256];
   if (!def || fs->n >= CACHE_MAX) {
     snprintf(err, errlen, "unknown formation '%s'", id);

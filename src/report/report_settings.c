@@ -94,8 +94,12 @@ int rl_formation(rl_ctx *c, const config_setting_t *g, const char *name,
   char id[FORMATION_ID_LEN];
   if (cfg_get_string(c->d, s, name, id, sizeof id, c->err, c->errlen))
     return 2;
-  if (!formation_builtin_find(id)) {
-    char known[512] = "";
+  if (!report_formation_find(c->r, id)) {
+    char known[1024] = "";
+    for (int i = 0; c->r && i < c->r->nuser; i++) {
+      size_t n = strlen(known);
+      snprintf(known + n, sizeof known - n, "%s, ", c->r->user[i].id);
+    }
     for (int i = 0; i < formation_builtin_count(); i++) {
       size_t n = strlen(known);
       snprintf(known + n, sizeof known - n, "%s%s", i ? ", " : "",

@@ -57,7 +57,7 @@ static int curve_setup(const report *r, const report_figure *f,
   memset(out, 0, sizeof *out);
   int rc = report_curve_params(r, f, pn, cv, base, &out->p, err, errlen);
   if (rc) return rc;
-  if (report_sim3d_config(pn, cv, sim_scale, &out->c))
+  if (report_sim3d_config(r, pn, cv, sim_scale, &out->c))
     return report_fail(r, cv->line, REPORT_EINVAL, err, errlen,
                        "cannot configure the simulation");
   out->aperture = out->p.aperture;
@@ -211,8 +211,7 @@ static int fill_curve(const report *r, const report_figure *f,
     return report_fail(r, cv->line, REPORT_EFAIL, err, errlen,
                        g ? "out of memory" : "sim3d curve not prepared");
   size_t iap = aperture_index(g, k.aperture);
-  const formation_def *fd =
-      formation_builtin_find(report_curve_formation(pn, cv));
+  const formation_def *fd = report_formation_find(r, report_curve_formation(pn, cv));
   for (size_t i = 0; i < k.nsep; i++) {
     const sim3d_sweep_point *p0 = &g->pts[(i * g->nap + iap) * 2];
     col->v[i] = value_of(q, fd->squeezed, p0, p0 + 1);

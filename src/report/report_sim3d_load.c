@@ -131,7 +131,7 @@ int rl_sim3d_curves(rl_ctx *c, const config_setting_t *g, report_panel *pn) {
                       "needs the noise-free fit; a linearised simulation has "
                       "noise_precision and formal_precision",
                       i);
-    if (!flyable(formation_builtin_find(id)))
+    if (!flyable(report_formation_find(c->r, id)))
       return cfg_fail(c->d, g, "curves", c->err, c->errlen,
                       "curve %d: the 3D simulation flies 2 satellites on one "
                       "link (O2, S2) or 3 with TDI (T3), not %s",
@@ -140,10 +140,10 @@ int rl_sim3d_curves(rl_ctx *c, const config_setting_t *g, report_panel *pn) {
   return 0;
 }
 
-int report_sim3d_config(const report_panel *pn, const report_curve *cv,
-                        double sim_scale, sim3d_config *out) {
-  const formation_def *d =
-      formation_builtin_find(report_curve_formation(pn, cv));
+int report_sim3d_config(const report *r, const report_panel *pn,
+                        const report_curve *cv, double sim_scale,
+                        sim3d_config *out) {
+  const formation_def *d = report_formation_find(r, report_curve_formation(pn, cv));
   sim3d_config_default(out);
   if (!d || sim3d_coef_parse(pn->sim.coefficient, &out->coef)) return -1;
   out->degree = pn->sim.degree;

@@ -68,7 +68,7 @@ static int one_formation(const report *r, const report_figure *f,
   const char *id = report_curve_formation(pn, c);
   const engine_formation *fm = report_formations_get(fs, id, why, sizeof why);
   if (!fm) return report_fail(r, c->line, REPORT_EFAIL, err, errlen, "%s", why);
-  report_formation_markup(id, sym, sizeof sym);
+  report_formation_markup(r, id, sym, sizeof sym);
   int first = d->ncols;
   if (add_columns(d, pn, ci, c->label[0] ? c->label : sym, &sc, n) ||
       engine_bind(fm, &p, &b))

@@ -144,8 +144,9 @@ int report_fq_find(const char *name) {
   return -1;
 }
 
-void report_formation_markup(const char *id, char *out, size_t len) {
-  const formation_def *d = formation_builtin_find(id);
+void report_formation_markup(const report *r, const char *id, char *out,
+                             size_t len) {
+  const formation_def *d = report_formation_find(r, id);
   if (d && d->symbol[0])
     plot_markup_from_ascii(d->symbol, out, len);
   else
