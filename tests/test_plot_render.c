@@ -192,7 +192,7 @@ START_TEST(heatmap_cells) {
   canvas c;
   canvas_open(&c, 0, 0);
   double x[2] = {2.5, 7.5}, y[2] = {2.5, 7.5}, z[4] = {1, 2, 3, 4};
-  plot_grid g = {2, 2, x, y, z};
+  plot_grid g = {2, 2, x, y, z, 0, 0, 0};
   plot_heatmap_opts o = {0, (double)NAN, (double)NAN, "MDM", "kg", NULL};
   char err[128];
   ck_assert_int_eq(plot_heatmap(&c.ax, &g, &o, err, sizeof err), 0);
@@ -263,7 +263,7 @@ static void draw_figure(cairo_t *cr, const theme *t, double w, double h) {
   plot_axes_draw(&ax);
   double gx[3] = {1e-3, 1e-2, 1e-1}, gy[3] = {1e-14, 1e-12, 1e-10}, gz[9];
   for (int i = 0; i < 9; i++) gz[i] = 1.0 + i;
-  plot_grid g = {3, 3, gx, gy, gz};
+  plot_grid g = {3, 3, gx, gy, gz, 0, 0, 0};
   plot_heatmap_opts o = {1, (double)NAN, (double)NAN, "z", "kg", NULL};
   ck_assert_int_eq(plot_heatmap(&ax, &g, &o, err, sizeof err), 0);
   double x[64], y[64], y2[64];

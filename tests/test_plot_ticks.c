@@ -282,12 +282,45 @@ START_TEST(marching_squares) {
   double x[3] = {0, 1, 2}, y[3] = {0, 1, 2}, z[9];
   for (int j = 0; j < 3; j++)
     for (int i = 0; i < 3; i++) z[j * 3 + i] = x[i] + y[j];
-  plot_grid g = {3, 3, x, y, z};
+  plot_grid g = {3, 3, x, y, z, 0, 0, 0};
   size_t n = plot_marching_squares(&g, 1.5, NULL, NULL);
   ck_assert_uint_eq(n, 3);
   ck_assert_uint_eq(plot_marching_squares(&g, 10, NULL, NULL), 0);
   z[4] = (double)NAN; /* cells touching a NaN are skipped */
   ck_assert_uint_eq(plot_marching_squares(&g, 1.5, NULL, NULL), 0);
+}
+END_TEST
+
+static void first_x(double x0, double y0, double x1, double y1, void *ctx) {
+  (void)y0;
+  (void)x1;
+  (void)y1;
+  double *x = ctx;
+  if (isnan(*x)) *x = x0;
+}
+
+/* z = 10^x at x = 1, 2 (one cell): the contour of 10^1.5 lies halfway,
+ * x = 1.5, when z is interpolated in log (a log colour scale), at
+ * x = 1 + (10^1.5 - 10)/90 = 1.24 in linear z, and at sqrt(2), halfway
+ * in log x, on a log x axis. */
+START_TEST(marching_squares_log) {
+  double x[2] = {1, 2}, y[2] = {0, 1}, z[4] = {10, 100, 10, 100};
+  double level = pow(10.0, 1.5), at;
+  plot_grid g = {2, 2, x, y, z, 0, 0, 1};
+  at = (double)NAN;
+  ck_assert_uint_eq(plot_marching_squares(&g, level, first_x, &at), 1);
+  ck_assert_double_eq_tol(at, 1.5, 1e-12);
+  g.zlog = 0;
+  at = (double)NAN;
+  plot_marching_squares(&g, level, first_x, &at);
+  ck_assert_double_eq_tol(at, 1.0 + (level - 10.0) / 90.0, 1e-12);
+  g.zlog = g.xlog = 1;
+  at = (double)NAN;
+  plot_marching_squares(&g, level, first_x, &at);
+  ck_assert_double_eq_tol(at, sqrt(2.0), 1e-12);
+  /* zero or negative values have no log: those cells are skipped */
+  z[0] = 0.0;
+  ck_assert_uint_eq(plot_marching_squares(&g, level, NULL, NULL), 0);
 }
 END_TEST
 
@@ -305,6 +338,7 @@ static Suite *suite(void) {
   tcase_add_test(tc, markup_from_ascii);
   tcase_add_test(tc, axis_transforms);
   tcase_add_test(tc, marching_squares);
+  tcase_add_test(tc, marching_squares_log);
   suite_add_tcase(s, tc);
   return s;
 }

@@ -211,10 +211,13 @@ int plot_hline(plot_axes *ax, double y, const plot_style *s,
                const char *text);
 
 /* A grid of values: z[j * nx + i] at (x[i], y[j]), x and y ascending
- * cell centres. */
+ * cell centres.  Contours interpolate in log x, log y and log z where
+ * the flags say so (the axes' and the colour scale's): a contour on log
+ * scales then lies where the plotted surface crosses its level. */
 typedef struct {
   size_t nx, ny;
   const double *x, *y, *z;
+  int xlog, ylog, zlog;
 } plot_grid;
 
 typedef struct {

@@ -4,24 +4,34 @@
 
 #include "plot_internal.h"
 
+/* A value in the scale the interpolation works in. */
+static double scaled(int log_scale, double v) {
+  return log_scale ? (v > 0 ? log(v) : (double)NAN) : v;
+}
+
+static double unscaled(int log_scale, double v) { return log_scale ? exp(v) : v; }
+
+/* a + t (b - a) in the scale of the flag. */
+static double between(int log_scale, double a, double b, double t) {
+  double sa = scaled(log_scale, a), sb = scaled(log_scale, b);
+  return unscaled(log_scale, sa + t * (sb - sa));
+}
+
 /* Edge e of cell (i,j): 0 bottom, 1 right, 2 top, 3 left. */
 static void edge_point(const plot_grid *g, size_t i, size_t j, int e,
                        double level, double *x, double *y) {
   size_t nx = g->nx;
-  double z00 = g->z[j * nx + i], z10 = g->z[j * nx + i + 1];
-  double z01 = g->z[(j + 1) * nx + i], z11 = g->z[(j + 1) * nx + i + 1];
-  double xa = g->x[i], xb = g->x[i + 1], ya = g->y[j], yb = g->y[j + 1];
-  double za, zb, t;
-  switch (e) {
-    case 0: za = z00; zb = z10; t = (level - za) / (zb - za);
-      *x = xa + t * (xb - xa); *y = ya; break;
-    case 1: za = z10; zb = z11; t = (level - za) / (zb - za);
-      *x = xb; *y = ya + t * (yb - ya); break;
-    case 2: za = z01; zb = z11; t = (level - za) / (zb - za);
-      *x = xa + t * (xb - xa); *y = yb; break;
-    default: za = z00; zb = z01; t = (level - za) / (zb - za);
-      *x = xa; *y = ya + t * (yb - ya); break;
-  }
+  /* corners in edge order: e's start and end */
+  static const int from[4][2] = {{0, 0}, {1, 0}, {0, 1}, {0, 0}};
+  static const int to[4][2] = {{1, 0}, {1, 1}, {1, 1}, {0, 1}};
+  int e3 = e & 3;
+  size_t ia = i + (size_t)from[e3][0], ja = j + (size_t)from[e3][1];
+  size_t ib = i + (size_t)to[e3][0], jb = j + (size_t)to[e3][1];
+  double za = scaled(g->zlog, g->z[ja * nx + ia]);
+  double zb = scaled(g->zlog, g->z[jb * nx + ib]);
+  double t = (scaled(g->zlog, level) - za) / (zb - za);
+  *x = between(g->xlog, g->x[ia], g->x[ib], t);
+  *y = between(g->ylog, g->y[ja], g->y[jb], t);
 }
 
 size_t plot_marching_squares(const plot_grid *g, double level,
@@ -38,8 +48,8 @@ size_t plot_marching_squares(const plot_grid *g, double level,
     for (size_t i = 0; i + 1 < nx; i++) {
       double z00 = g->z[j * nx + i], z10 = g->z[j * nx + i + 1];
       double z01 = g->z[(j + 1) * nx + i], z11 = g->z[(j + 1) * nx + i + 1];
-      if (!isfinite(z00) || !isfinite(z10) || !isfinite(z01) ||
-          !isfinite(z11))
+      if (!isfinite(scaled(g->zlog, z00)) || !isfinite(scaled(g->zlog, z10)) ||
+          !isfinite(scaled(g->zlog, z01)) || !isfinite(scaled(g->zlog, z11)))
         continue;
       int c = (z00 > level) | (z10 > level) << 1 | (z11 > level) << 2 |
               (z01 > level) << 3;

@@ -65,7 +65,7 @@ static int draw_data(const report_draw_ctx *c, const report_panel *pn,
                      const map_arrays *a, char *why, size_t wlen) {
   char unit[PLOT_LABEL_LEN];
   int q = pn->quantity;
-  plot_grid g = {d->nx, d->ny, a->x, a->y, a->z};
+  plot_grid g = {d->nx, d->ny, a->x, a->y, a->z, pn->x.log, pn->y.log, pn->z.log};
   report_unit_markup(pn->z.unit[0] ? pn->z.unit : sweep_quantity_unit(q), unit,
                      sizeof unit);
   plot_heatmap_opts o = {pn->z.log,
