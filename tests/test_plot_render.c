@@ -89,6 +89,52 @@ START_TEST(horizontal_line_pixels) {
 }
 END_TEST
 
+/* A right axis of 1 .. 1e4 (log) beside the left 0 .. 10: a line at 100
+ * against it lies at mid-height, where the left axis reads 5, and its
+ * tick labels leave the data box narrower than without it. */
+START_TEST(right_axis_line_pixels) {
+  canvas c;
+  theme_default(&c.t);
+  c.s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, W, H);
+  c.cr = cairo_create(c.s);
+  plot_set_color(c.cr, c.t.background);
+  cairo_paint(c.cr);
+  plot_axes_init(&c.ax, c.cr, &c.t, 0, 0, W, H);
+  c.ax.grid = 0;
+  c.ax.legend_pos = PLOT_LEGEND_NONE;
+  c.ax.xa.min = 0;
+  c.ax.xa.max = 10;
+  c.ax.ya.min = 0;
+  c.ax.ya.max = 10;
+  c.ax.y2_on = 1;
+  c.ax.y2a.scale = PLOT_LOG;
+  c.ax.y2a.min = 1;
+  c.ax.y2a.max = 1e4;
+  plot_axis_set_label(&c.ax.y2a, "right", NULL);
+  char err[128];
+  ck_assert_int_eq(plot_axes_layout(&c.ax, err, sizeof err), 0);
+  double pw_with = c.ax.pw;
+  plot_axes_draw(&c.ax);
+  double x[2] = {0, 10}, y[2] = {100, 100};
+  plot_style s = plot_style_palette(&c.t, 1, NULL);
+  s.width = 3;
+  s.right = 1;
+  ck_assert_int_eq(plot_line(&c.ax, x, y, 2, &s), 0);
+  double Y = plot_y2_to_page(&c.ax, 100);
+  ck_assert_double_eq_tol(Y, plot_y_to_page(&c.ax, 5), 1e-9);
+  for (double xv = 1; xv < 10; xv += 1.5) {
+    double X = plot_x_to_page(&c.ax, xv);
+    ck_color(pixel(&c, X, Y), c.t.palette[1], 0.02);
+    ck_color(pixel(&c, X, Y - 6), c.t.background, 0.02);
+  }
+  canvas_close(&c);
+  canvas plain;
+  canvas_open(&plain, 0, 0);
+  ck_assert(pw_with < plain.ax.pw - 10);
+  canvas_close(&plain);
+}
+END_TEST
+
 START_TEST(diagonal_line_on_log_axes) {
   canvas c;
   canvas_open(&c, 1, 1);
@@ -451,6 +497,7 @@ static Suite *suite(void) {
   TCase *tc = tcase_create("core");
   tcase_set_timeout(tc, 60);
   tcase_add_test(tc, horizontal_line_pixels);
+  tcase_add_test(tc, right_axis_line_pixels);
   tcase_add_test(tc, diagonal_line_on_log_axes);
   tcase_add_test(tc, filled_band);
   tcase_add_test(tc, masked_fill_stops_at_crossing);

@@ -108,6 +108,10 @@ START_TEST(test_paper_loads) {
                        "headline"};
   for (int i = 0; i < 16; i++)
     ck_assert_str_eq(r.fig[i].id, ids[i]);
+  /* fignewreg b): effective squeezing left, delta_QN on the right axis */
+  const report_panel *nb = &report_find_figure(&r, "fignewreg")->panels[1];
+  ck_assert(nb->has_y2 && nb->y2.log && !nb->curves[0].right && nb->curves[2].right);
+  ck_assert_str_eq(nb->y2.unit_si, "m Hz^-1/2");
   /* the appendix's 3D figures: states estimated, linearised */
   const report_figure *f3 = report_find_figure(&r, "fig_3Dapersq");
   ck_assert_int_eq(f3->npanels, 2);
@@ -366,6 +370,8 @@ START_TEST(test_bad_reports) {
       {"bad_sim3d_formation.cfg", 3,
        "curves: curve 0: the 3D simulation flies 2 satellites"},
       {"bad_sim3d_arc.cfg", 4, "arc: expected 10 steps <= arc <= 30 days"},
+      {"bad_axis_side.cfg", 4, "axis: 'up': expected \"left\" or \"right\""},
+      {"bad_y2_unused.cfg", 4, "y2: no curve is drawn against it"},
       {"bad_sim3d_linearised.cfg", 3,
        "curves: curve 0: precision (1/E with the numerical floor) needs the "
        "noise-free fit"},

@@ -126,6 +126,7 @@ typedef struct {
   double width;          /* pt; <= 0: theme line_data                    */
   int dash;              /* plot_dash                                    */
   const char *label;     /* legend markup, NULL or "": no legend entry  */
+  int right;             /* plot_line: against the right axis (y2a)     */
 } plot_style;
 
 /* Style of the i-th curve: palette colour, theme dash, data width. */
@@ -146,20 +147,22 @@ typedef struct {
   double x, y, w, h;             /* outer rectangle on the page [pt]     */
   double px, py, pw, ph;         /* inner (data) box, set by layout      */
   plot_axis xa, ya;              /* x and y axes                          */
+  plot_axis y2a;                 /* right y axis, when y2_on              */
+  int y2_on;
   char title[PLOT_LABEL_LEN];    /* markup, "" none                       */
   char panel[16];                /* panel tag such as "a)", "" none       */
   int legend_pos;                /* plot_legend_pos                       */
   int grid;                      /* 1 (default): major grid lines         */
   int colorbar;                  /* 1: reserve room for a colour bar      */
   int laid_out;
-  plot_ticks xt, yt;
+  plot_ticks xt, yt, y2t;
   int nlegend;
   plot_legend_entry legend[PLOT_MAX_LEGEND];
   unsigned short occ[PLOT_OCC_NY][PLOT_OCC_NX]; /* data occupancy        */
   /* linear axes with large or tiny values are labelled in units of
    * 10^exp, shown in the axis title ("[10<sup>5</sup> m]"); set by
    * layout, 0 = plain */
-  int xexp, yexp;
+  int xexp, yexp, y2exp;
   /* colour bar, set by plot_heatmap */
   int cb_set, cb_log;
   double cb_min, cb_max;
@@ -182,6 +185,8 @@ void plot_axes_finish(plot_axes *ax);
 /* Data -> page and page -> data (needs layout). */
 double plot_x_to_page(const plot_axes *ax, double x);
 double plot_y_to_page(const plot_axes *ax, double y);
+/* The right axis (y2_on). */
+double plot_y2_to_page(const plot_axes *ax, double y);
 double plot_page_to_x(const plot_axes *ax, double px);
 double plot_page_to_y(const plot_axes *ax, double py);
 

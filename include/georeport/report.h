@@ -80,6 +80,7 @@ typedef struct {
   int color;                        /* palette index, -1 = automatic    */
   int dash;                         /* plot_dash, -1 = automatic        */
   int tdi_rescale;                  /* spectrum: divide by the TDI factor */
+  int right;                        /* against the panel's right axis y2 */
   int line;
 } report_curve;
 
@@ -152,6 +153,9 @@ typedef struct {
   char title[REPORT_STR];
   report_sets set;
   report_axis x, y, z;        /* z: colour scale of a map              */
+  report_axis y2;             /* right axis, when a curve has
+                                 axis = "right" (sweep, frequency, sim3d) */
+  int has_y2;
   int quantity;               /* quantity_t (sweep, map, frequency)    */
   char formation[FORMATION_ID_LEN];
   char ref[FORMATION_ID_LEN];

@@ -45,6 +45,7 @@ void plot_axes_init(plot_axes *ax, cairo_t *cr, const theme *t, double x,
   ax->h = h;
   ax->xa.max = 1;
   ax->ya.max = 1;
+  ax->y2a.max = 1;
   ax->legend_pos = PLOT_LEGEND_AUTO;
   ax->grid = 1;
 }
@@ -54,6 +55,9 @@ double plot_x_to_page(const plot_axes *ax, double x) {
 }
 double plot_y_to_page(const plot_axes *ax, double y) {
   return ax->py + ax->ph - plot_axis_frac(&ax->ya, y) * ax->ph;
+}
+double plot_y2_to_page(const plot_axes *ax, double y) {
+  return ax->py + ax->ph - plot_axis_frac(&ax->y2a, y) * ax->ph;
 }
 double plot_page_to_x(const plot_axes *ax, double px) {
   return plot_axis_value(&ax->xa, (px - ax->px) / ax->pw);
@@ -108,6 +112,19 @@ static int common_exponent(const plot_axis *a, plot_ticks *t) {
       plot_format_tick(t->t[i].value / sc, t->step / sc, 0, t->t[i].label,
                        sizeof t->t[i].label);
   return e;
+}
+
+/* Widest and tallest major tick label. */
+static void tick_extent(const plot_axes *ax, const plot_ticks *tk, double *w,
+                        double *h) {
+  *w = *h = 0;
+  for (int i = 0; i < tk->n; i++) {
+    if (!tk->t[i].major || !tk->t[i].label[0]) continue;
+    double tw, th;
+    plot_text_size(ax->cr, ax->t, tk->t[i].label, ax->t->font_tick, 0, &tw, &th);
+    if (tw > *w) *w = tw;
+    if (th > *h) *h = th;
+  }
 }
 
 static void axis_title(const plot_axis *a, int e, char *buf, size_t len) {
@@ -171,6 +188,17 @@ int plot_axes_layout(plot_axes *ax, char *err, size_t errlen) {
   double bottom = 4 + (ax->xa.hide ? 0 : xth + GAP) + (xlh > 0 ? xlh + GAP : 0);
   double top = th + t->font_tick * 0.6 + 2;
   double right = t->font_tick * 1.6 + 2; /* room for the last x label */
+  if (ax->y2_on) {
+    st = check_axis(&ax->y2a, "right y", err, errlen);
+    if (st) return st;
+    axis_ticks(&ax->y2a, &ax->y2t);
+    ax->y2exp = common_exponent(&ax->y2a, &ax->y2t);
+    double w2, h2, lh2 = 0;
+    tick_extent(ax, &ax->y2t, &w2, &h2);
+    axis_title(&ax->y2a, ax->y2exp, lab, sizeof lab);
+    if (lab[0]) plot_text_size(ax->cr, t, lab, t->font_label, 0, NULL, &lh2);
+    right = fmax(right, 4 + w2 + GAP + 1 + (lh2 > 0 ? lh2 + GAP : 0));
+  }
   if (ax->colorbar) right += plot_colorbar_width(ax);
   if (ax->legend_pos == PLOT_LEGEND_OUTSIDE) right += ax->w * 0.28;
   ax->px = ax->x + left;
@@ -190,6 +218,25 @@ int plot_axes_layout(plot_axes *ax, char *err, size_t errlen) {
 static int in_axis(const plot_axis *a, double v) {
   double f = plot_axis_frac(a, v);
   return f >= -1e-6 && f <= 1 + 1e-6;
+}
+
+/* The right axis's tick labels and title, read from top to bottom. */
+static void draw_right_labels(plot_axes *ax) {
+  cairo_t *cr = ax->cr;
+  const theme *t = ax->t;
+  double w2 = 0, h2 = 0;
+  tick_extent(ax, &ax->y2t, &w2, &h2);
+  for (int i = 0; i < ax->y2t.n && !ax->y2a.hide; i++) {
+    const plot_tick *k = &ax->y2t.t[i];
+    if (!k->label[0] || !in_axis(&ax->y2a, k->value)) continue;
+    plot_text(cr, t, ax->px + ax->pw + GAP + 1, plot_y2_to_page(ax, k->value),
+              k->label, t->font_tick, t->foreground, PLOT_ANCHOR_W, 0, 0);
+  }
+  char lab[3 * PLOT_LABEL_LEN];
+  axis_title(&ax->y2a, ax->y2exp, lab, sizeof lab);
+  if (lab[0])
+    plot_text(cr, t, ax->px + ax->pw + GAP + 1 + w2 + GAP, ax->py + ax->ph / 2,
+              lab, t->font_label, t->foreground, PLOT_ANCHOR_S, -M_PI / 2, 0);
 }
 
 void plot_axes_draw(plot_axes *ax) {
@@ -256,6 +303,7 @@ void plot_axes_draw(plot_axes *ax) {
   if (lab[0])
     plot_text(cr, t, ax->px - GAP - 1 - ytw - GAP, ax->py + ax->ph / 2, lab,
               t->font_label, t->foreground, PLOT_ANCHOR_S, M_PI / 2, 0);
+  if (ax->y2_on) draw_right_labels(ax);
   cairo_restore(cr);
 }
 
@@ -278,6 +326,15 @@ static void draw_ticks(plot_axes *ax) {
     double L = k->major ? TICK_MAJOR : TICK_MINOR;
     cairo_move_to(cr, ax->px, Y);
     cairo_line_to(cr, ax->px + L, Y);
+    if (ax->y2_on) continue; /* the right edge carries the right axis */
+    cairo_move_to(cr, ax->px + ax->pw, Y);
+    cairo_line_to(cr, ax->px + ax->pw - L, Y);
+  }
+  for (int i = 0; ax->y2_on && i < ax->y2t.n; i++) {
+    const plot_tick *k = &ax->y2t.t[i];
+    if (!in_axis(&ax->y2a, k->value) || ax->y2a.hide) continue;
+    double Y = plot_y2_to_page(ax, k->value);
+    double L = k->major ? TICK_MAJOR : TICK_MINOR;
     cairo_move_to(cr, ax->px + ax->pw, Y);
     cairo_line_to(cr, ax->px + ax->pw - L, Y);
   }

@@ -12,9 +12,10 @@ static double clampf(double v, double lo, double hi) {
   return v < lo ? lo : v > hi ? hi : v;
 }
 
-static int page_point(const plot_axes *ax, double x, double y, double *X,
-                      double *Y) {
-  double fx = plot_axis_frac(&ax->xa, x), fy = plot_axis_frac(&ax->ya, y);
+static int page_point(const plot_axes *ax, int right, double x, double y,
+                      double *X, double *Y) {
+  const plot_axis *ya = right && ax->y2_on ? &ax->y2a : &ax->ya;
+  double fx = plot_axis_frac(&ax->xa, x), fy = plot_axis_frac(ya, y);
   if (!isfinite(fx) || !isfinite(fy)) return 0;
   *X = clampf(ax->px + fx * ax->pw, ax->px - FAR, ax->px + ax->pw + FAR);
   *Y = clampf(ax->py + ax->ph - fy * ax->ph, ax->py - FAR,
@@ -38,7 +39,7 @@ int plot_line(plot_axes *ax, const double *x, const double *y, size_t n,
   double px = 0, py = 0;
   for (size_t i = 0; i < n; i++) {
     double X, Y;
-    if (!page_point(ax, x[i], y[i], &X, &Y)) {
+    if (!page_point(ax, s->right, x[i], y[i], &X, &Y)) {
       open = 0;
       continue;
     }
@@ -156,7 +157,7 @@ int plot_fill_between(plot_axes *ax, const double *x, const double *y0,
   plot_occ_path(ax, 1);
   cairo_fill(cr);
   cairo_restore(cr);
-  plot_style s = {fill, 0, PLOT_DASH_SOLID, NULL};
+  plot_style s = {fill, 0, PLOT_DASH_SOLID, NULL, 0};
   plot_legend_add(ax, 1, &s, label);
   return PLOT_OK;
 }
@@ -206,7 +207,7 @@ int plot_hatch_region(plot_axes *ax, double x0, double x1, double y0,
     plot_occ_path(ax, 1);
     cairo_new_path(ax->cr);
   }
-  plot_style s = {ax->t->hatch, 0, PLOT_DASH_SOLID, NULL};
+  plot_style s = {ax->t->hatch, 0, PLOT_DASH_SOLID, NULL, 0};
   plot_legend_add(ax, 2, &s, label);
   return PLOT_OK;
 }

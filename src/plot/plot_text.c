@@ -146,6 +146,7 @@ plot_style plot_style_palette(const theme *t, int i, const char *label) {
   s.width = t->line_data;
   s.dash = theme_palette_dash(t, i);
   s.label = label;
+  s.right = 0;
   return s;
 }
 

@@ -36,7 +36,7 @@ int sch_optical_loss(const sch_ctx *c) {
   cairo_fill(cr);
   cairo_pattern_destroy(pat);
   /* beam axis */
-  plot_style ax = {sch_mix(red, fg, 0.3), 0.6, PLOT_DASH_DASHDOT, NULL};
+  plot_style ax = {sch_mix(red, fg, 0.3), 0.6, PLOT_DASH_DASHDOT, NULL, 0};
   plot_apply_style(cr, t, &ax);
   cairo_move_to(cr, 0, 0);
   cairo_line_to(cr, L, 0);

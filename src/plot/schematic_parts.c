@@ -29,7 +29,7 @@ void sch_text(const sch_ctx *c, double x, double y, const char *markup,
 
 void sch_line(const sch_ctx *c, double x0, double y0, double x1, double y1,
               theme_color col, double w, int dash) {
-  plot_style s = {col, w, dash, NULL};
+  plot_style s = {col, w, dash, NULL, 0};
   cairo_save(c->cr);
   plot_apply_style(c->cr, c->t, &s);
   cairo_move_to(c->cr, x0, y0);

@@ -10,11 +10,18 @@
 
 void report_data_range(const report_panel_data *d, int role, double factor,
                        int log_scale, double *lo, double *hi) {
+  report_side_range(d, NULL, -1, role, factor, log_scale, lo, hi);
+}
+
+void report_side_range(const report_panel_data *d, const report_panel *pn,
+                       int right, int role, double factor, int log_scale,
+                       double *lo, double *hi) {
   *lo = INFINITY;
   *hi = -INFINITY;
   for (int k = 0; k < d->ncols; k++) {
     const report_column *c = &d->col[k];
     if (c->role != role || !c->v) continue;
+    if (pn && right >= 0 && pn->curves[c->curve].right != right) continue;
     for (size_t i = 0; i < c->n; i++) {
       double v = c->v[i] / factor;
       if (!isfinite(v) || (log_scale && v <= 0)) continue;
@@ -102,12 +109,29 @@ static int draw_curves(plot_axes *ax, const report *r, const report_panel *pn,
         ax->t, cv->color >= 0 ? cv->color : c->curve,
         pn->ncurves > 1 || cv->label[0] ? label : NULL);
     if (cv->dash >= 0) s.dash = cv->dash;
-    double *y = report_scaled(c, pn->y.factor);
+    s.right = cv->right;
+    double *y = report_scaled(c, cv->right ? pn->y2.factor : pn->y.factor);
     if (!y) return REPORT_EFAIL;
     plot_line(ax, x, y, c->n, &s);
     free(y);
   }
   return 0;
+}
+
+/* The right axis: the first right curve's quantity names it. */
+static void right_axis(plot_axes *ax, const report_panel *pn,
+                       const report_panel_data *d) {
+  int q = -1;
+  for (int i = 0; i < pn->ncurves && q < 0; i++)
+    if (pn->curves[i].right) q = report_curve_quantity(pn, &pn->curves[i]);
+  char label[REPORT_STR];
+  default_label(pn, q, label, sizeof label);
+  ax->y2_on = 1;
+  report_setup_axis(&ax->y2a, &pn->y2, label,
+                    pn->type == REPORT_SWEEP ? sweep_quantity_unit(q) : "");
+  double lo, hi;
+  report_side_range(d, pn, 1, REPORT_COL_Y, pn->y2.factor, pn->y2.log, &lo, &hi);
+  report_axis_range(&ax->y2a, &pn->y2, lo, hi);
 }
 
 int report_draw_xy(const report_draw_ctx *c, const report_panel *pn,
@@ -125,8 +149,10 @@ int report_draw_xy(const report_draw_ctx *c, const report_panel *pn,
                         ? ""
                         : sweep_quantity_unit(q));
   double lo, hi;
-  report_data_range(d, REPORT_COL_Y, pn->y.factor, pn->y.log, &lo, &hi);
+  report_side_range(d, pn, pn->has_y2 ? 0 : -1, REPORT_COL_Y, pn->y.factor,
+                    pn->y.log, &lo, &hi);
   report_axis_range(&ax.ya, &pn->y, lo, hi);
+  if (pn->has_y2) right_axis(&ax, pn, d);
   ax.xa.min = pn->x.from / pn->x.factor;
   ax.xa.max = pn->x.to / pn->x.factor;
   report_axis_range(&ax.xa, &pn->x, ax.xa.min, ax.xa.max);

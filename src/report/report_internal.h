@@ -156,6 +156,11 @@ int report_draw_table(const report_draw_ctx *c, const report_panel *pn,
                       double w, double h, char *err, size_t errlen);
 /* Range of the columns of a role in display units (finite, > 0 on log
  * axes), with a margin. */
+/* The same over the curves of one side (right: 0 left, 1 right, -1 both;
+ * pn may be NULL with -1). */
+void report_side_range(const report_panel_data *d, const report_panel *pn,
+                       int right, int role, double factor, int log_scale,
+                       double *lo, double *hi);
 void report_data_range(const report_panel_data *d, int role, double factor,
                        int log_scale, double *lo, double *hi);
 /* The axis's own min/max where given, else lo/hi [display units]. */

@@ -14,10 +14,10 @@ static const char *const panel_keys[] = {
     "z",         "f",      "quantity", "formation", "ref",    "freq",
     "lmin",      "lmax",   "curves", "vlines", "hatch",      "noises",
     "shade",     "ng_reference", "legend", "contours", "kind", "rows",
-    "conventions", "simulation", NULL};
+    "conventions", "simulation", "y2", NULL};
 static const char *const curve_keys[] = {"label", "formation", "ref",
                                          "quantity", "set", "color",
-                                         "style", "tdi_rescale", NULL};
+                                         "style", "tdi_rescale", "axis", NULL};
 static const char *const vline_keys[] = {"at",       "label",     "style",
                                          "color",    "quantity",  "formation",
                                          "set",      NULL};
@@ -60,6 +60,25 @@ static int each_group(rl_ctx *c, const config_setting_t *g, const char *name,
   return 0;
 }
 
+/* axis = "left" (default) or "right": which y axis a curve is drawn
+ * against; only the panels with x-y curves have a right one. */
+static int read_side(rl_ctx *c, const config_setting_t *e,
+                     const report_panel *pn, report_curve *cv) {
+  char side[16] = "";
+  if (rl_string(c, e, "axis", side, sizeof side)) return 2;
+  if (!side[0] || strcmp(side, "left") == 0) return 0;
+  const config_setting_t *s = config_setting_get_member(e, "axis");
+  if (strcmp(side, "right") != 0)
+    return cfg_fail(c->d, s, "axis", c->err, c->errlen,
+                    "'%s': expected \"left\" or \"right\"", side);
+  if (pn->type != REPORT_SWEEP && pn->type != REPORT_FREQUENCY &&
+      pn->type != REPORT_SIM3D)
+    return cfg_fail(c->d, s, "axis", c->err, c->errlen,
+                    "only sweep, frequency and sim3d panels have a right axis");
+  cv->right = 1;
+  return 0;
+}
+
 static int read_curve(rl_ctx *c, const config_setting_t *e, int i,
                       void *ctx) {
   report_panel *pn = ctx;
@@ -78,6 +97,7 @@ static int read_curve(rl_ctx *c, const config_setting_t *e, int i,
   if (!rc) rc = rl_int(c, e, "color", 0, THEME_MAX_PALETTE - 1, &cv->color);
   if (!rc) rc = rl_dash(c, e, "style", &cv->dash);
   if (!rc) rc = rl_bool(c, e, "tdi_rescale", &cv->tdi_rescale);
+  if (!rc) rc = read_side(c, e, pn, cv);
   return rc;
 }
 
@@ -204,6 +224,26 @@ int rl_default_curve(rl_ctx *c, const config_setting_t *g,
     pn->curves[0].line = pn->line;
   }
   return 0;
+}
+
+/* The right axis, once the curves are known: its SI unit is that of the
+ * first right curve's quantity. */
+static int read_right_axis(rl_ctx *c, const config_setting_t *g,
+                           report_panel *pn) {
+  const report_curve *first = NULL;
+  for (int i = 0; i < pn->ncurves && !first; i++)
+    if (pn->curves[i].right) first = &pn->curves[i];
+  const config_setting_t *s = config_setting_get_member(g, "y2");
+  if (!first) {
+    if (!s) return 0;
+    return cfg_fail(c->d, s, "y2", c->err, c->errlen,
+                    "no curve is drawn against it: set axis = \"right\" on one");
+  }
+  pn->has_y2 = 1;
+  int q = report_curve_quantity(pn, first);
+  if (pn->type == REPORT_SWEEP && q >= 0)
+    snprintf(pn->y2.unit_si, sizeof pn->y2.unit_si, "%s", sweep_quantity_unit(q));
+  return rl_axis(c, g, "y2", 0, &pn->y2);
 }
 
 static int check_curves(rl_ctx *c, const config_setting_t *g,
@@ -333,5 +373,6 @@ int rl_panel(rl_ctx *c, const config_setting_t *g, int type,
   if (!rc && type == REPORT_SCHEMATIC) rc = read_schematic(c, g, pn);
   if (!rc) rc = rl_sim3d(c, g, pn);
   if (!rc) rc = check_curves(c, g, pn);
+  if (!rc) rc = read_right_axis(c, g, pn);
   return rc;
 }
