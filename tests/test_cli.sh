@@ -63,6 +63,11 @@ usage_error "unknown preset" --print --preset no-such-preset
 usage_error "unknown --formation" --print --formation XX
 usage_error "a formation twice" --print --formation O2 --formation O2
 usage_error "--formation-file nonexistent" --print --formation-file "$tmp/none"
+if usage_error "--formation-file redefining a built-in" --print \
+  --formation-file "$srcdir/tests/data/reports/dup_t3.cfg"; then
+  grep -q "formation 'T3' is already defined (built in)" "$err" ||
+    fail "redefinition message: $(cat "$err")"
+fi
 example=$srcdir/formations/example-t3.cfg
 if [ -f "$example" ]; then
   if run 0 "--formation-file" --print --formation-file "$example"; then
