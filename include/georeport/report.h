@@ -284,6 +284,12 @@ typedef struct {
 typedef struct report_formations report_formations;
 report_formations *report_formations_new(const report *r);
 void report_formations_free(report_formations *fs);
+/* The run's sweeps report their progress to fn (points done of the
+ * sweep under way; called from the computing thread), e.g. for a live
+ * counter on a terminal.  fn NULL: none (the default). */
+typedef void (*report_progress_fn)(size_t done, size_t total, void *ctx);
+void report_formations_set_progress(report_formations *fs,
+                                    report_progress_fn fn, void *ctx);
 
 /* Computes every panel of f (sweeps through sweep_run on all cores).
  * points_scale (0 < s <= 1) thins swept axes, for quick tests. */

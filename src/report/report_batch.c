@@ -179,18 +179,41 @@ static int one_figure(batch *b, report_formations *fs, int k, char *err,
   return rc;
 }
 
+/* On a terminal, the figure's line counts the points of the sweep under
+ * way, at most ten times a second; elsewhere the line stays one line. */
+typedef struct {
+  char prefix[128];
+  double last;
+} live_line;
+
+static void live_progress(size_t done, size_t total, void *vctx) {
+  live_line *l = vctx;
+  double t = now();
+  if (done < total && t - l->last < 0.1) return;
+  l->last = t;
+  fprintf(stderr, "\r%s%zu/%zu\033[K", l->prefix, done, total);
+  fflush(stderr);
+}
+
 static int run_figures(batch *b, char *err, size_t errlen) {
   report_formations *fs = report_formations_new(&b->r);
   if (!fs) {
     snprintf(err, errlen, "out of memory");
     return REPORT_EFAIL;
   }
+  live_line live = {"", 0};
+  int tty = isatty(STDERR_FILENO);
+  if (tty) report_formations_set_progress(fs, live_progress, &live);
   int rc = 0;
   for (int k = 0; k < b->n && !rc; k++) {
     double t0 = now();
-    fprintf(stderr, "[%d/%d] %s ... ", k + 1, b->n, b->r.fig[b->which[k]].id);
+    snprintf(live.prefix, sizeof live.prefix, "[%d/%d] %s ... ", k + 1, b->n,
+             b->r.fig[b->which[k]].id);
+    live.last = t0;
+    fputs(live.prefix, stderr);
     fflush(stderr);
     rc = one_figure(b, fs, k, err, errlen);
+    if (tty) fprintf(stderr, "\r%s\033[K", live.prefix);
     if (rc)
       fputs("failed\n", stderr);
     else if (b->data[k].failed)

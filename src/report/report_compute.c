@@ -76,7 +76,9 @@ static int sweep_curve(const report *r, const report_figure *f,
   }
   for (size_t i = 0; i < n; i++) ps[i] = p0;
   rc = fill_params(r, &pn->x, ps, n, n, err, errlen);
-  if (!rc) sweep_run(&spec, ps, n, 0, col->v, NULL, NULL);
+  void *pctx;
+  report_progress_fn pf = report_formations_progress(fs, &pctx);
+  if (!rc) sweep_run(&spec, ps, n, 0, col->v, pf, pctx);
   free(ps);
   return rc;
 }
@@ -150,7 +152,9 @@ static int compute_map(const report *r, const report_figure *f,
         rc = report_fail(r, pn->y.line, REPORT_EINVAL, err, errlen, "%s: %s",
                          pn->y.param->name, why);
     }
-  if (!rc) sweep_run(&spec, ps, n, 0, z->v, NULL, NULL);
+  void *pctx;
+  report_progress_fn pf = report_formations_progress(fs, &pctx);
+  if (!rc) sweep_run(&spec, ps, n, 0, z->v, pf, pctx);
   free(ps);
   return rc;
 }
@@ -244,8 +248,8 @@ int report_compute_scaled(const report *r, const report_figure *f,
         rc = report_compute_table(r, f, pn, base, fs, d, err, errlen);
         break;
       case REPORT_SIM3D:
-        rc = report_compute_sim3d(r, f, pn, base, scale, sim_scale, &cache, d,
-                                  err, errlen);
+        rc = report_compute_sim3d(r, f, pn, base, fs, scale, sim_scale,
+                                  &cache, d, err, errlen);
         break;
       default:
         break; /* schematics need no numbers */

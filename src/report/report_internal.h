@@ -105,9 +105,12 @@ typedef struct report_sim3d_cache report_sim3d_cache;
 void report_sim3d_cache_free(report_sim3d_cache *c);
 int report_compute_sim3d(const report *r, const report_figure *f,
                          const report_panel *pn, const georeport_params *base,
-                         double points_scale, double sim_scale,
-                         report_sim3d_cache **cache, report_panel_data *d,
-                         char *err, size_t errlen);
+                         report_formations *fs, double points_scale,
+                         double sim_scale, report_sim3d_cache **cache,
+                         report_panel_data *d, char *err, size_t errlen);
+/* The progress sink of the run (report_formations_set_progress). */
+report_progress_fn report_formations_progress(const report_formations *fs,
+                                              void **ctx);
 /* The sim3d configuration of a panel: settings, arc x sim_scale, the
  * curve's formation (squeezing, satellites, TDI). */
 int report_sim3d_config(const report *r, const report_panel *pn,

@@ -60,9 +60,23 @@ int report_curve_quantity(const report_panel *pn, const report_curve *c) {
 #define CACHE_MAX 32
 struct report_formations {
   const report *r;   /* where the definitions come from */
+  report_progress_fn progress;
+  void *progress_ctx;
   int n;
   engine_formation f[CACHE_MAX];
 };
+
+void report_formations_set_progress(report_formations *fs,
+                                    report_progress_fn fn, void *ctx) {
+  fs->progress = fn;
+  fs->progress_ctx = ctx;
+}
+
+report_progress_fn report_formations_progress(const report_formations *fs,
+                                              void **ctx) {
+  *ctx = fs ? fs->progress_ctx : NULL;
+  return fs ? fs->progress : NULL;
+}
 
 report_formations *report_formations_new(const report *r) {
   report_formations *fs = calloc(1, sizeof(report_formations));

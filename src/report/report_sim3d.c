@@ -126,8 +126,8 @@ static const int both_squeezing[2] = {0, 1};
 
 /* One sweep: separations x apertures x squeezing off/on (the noise of a
  * solved separation is cheap, so both settings are always computed). */
-static int run_group(const report *r, s3_group *g, char *err,
-                     size_t errlen) {
+static int run_group(const report *r, s3_group *g, report_formations *fs,
+                     char *err, size_t errlen) {
   sim3d_sweep_spec spec = {g->seps, g->nsep, g->ap, g->nap, both_squeezing, 2};
   size_t n = sim3d_sweep_count(&spec);
   sim3d_field field;
@@ -136,16 +136,18 @@ static int run_group(const report *r, s3_group *g, char *err,
     return report_fail(r, g->line, REPORT_EFAIL, err, errlen,
                        "out of memory");
   /* a failed point keeps its status and becomes NaN; the rest is drawn */
-  g->status = sim3d_sweep(&g->p, &field, &g->c, &spec, 0, n, 0, NULL, NULL,
+  void *pctx;
+  report_progress_fn pf = report_formations_progress(fs, &pctx);
+  g->status = sim3d_sweep(&g->p, &field, &g->c, &spec, 0, n, 0, pf, pctx,
                           g->pts);
   sim3d_field_free(&field);
   return 0;
 }
 
 static int prepare(const report *r, const report_figure *f,
-                   const georeport_params *base, double points_scale,
-                   double sim_scale, report_sim3d_cache *cache, char *err,
-                   size_t errlen) {
+                   const georeport_params *base, report_formations *fs,
+                   double points_scale, double sim_scale,
+                   report_sim3d_cache *cache, char *err, size_t errlen) {
   for (int i = 0; i < f->npanels; i++) {
     const report_panel *pn = &f->panels[i];
     if (pn->type != REPORT_SIM3D) continue;
@@ -158,7 +160,7 @@ static int prepare(const report *r, const report_figure *f,
     }
   }
   for (int i = 0; i < cache->n; i++) {
-    int rc = run_group(r, &cache->g[i], err, errlen);
+    int rc = run_group(r, &cache->g[i], fs, err, errlen);
     if (rc) return rc;
   }
   return 0;
@@ -221,15 +223,16 @@ static int fill_curve(const report *r, const report_figure *f,
 
 int report_compute_sim3d(const report *r, const report_figure *f,
                          const report_panel *pn, const georeport_params *base,
-                         double points_scale, double sim_scale,
-                         report_sim3d_cache **cache, report_panel_data *d,
-                         char *err, size_t errlen) {
+                         report_formations *fs, double points_scale,
+                         double sim_scale, report_sim3d_cache **cache,
+                         report_panel_data *d, char *err, size_t errlen) {
   if (!*cache) {
     *cache = calloc(1, sizeof **cache);
     if (!*cache)
       return report_fail(r, pn->line, REPORT_EFAIL, err, errlen,
                          "out of memory");
-    int rc = prepare(r, f, base, points_scale, sim_scale, *cache, err, errlen);
+    int rc = prepare(r, f, base, fs, points_scale, sim_scale, *cache, err,
+                     errlen);
     if (rc) return rc;
   }
   size_t n = (size_t)report_axis_points(&pn->x, points_scale);
