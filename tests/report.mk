@@ -27,4 +27,5 @@ EXTRA_DIST += tests/test_batch.sh tests/test_batch_pages.sh \
 	tests/data/reports/user_formation.cfg tests/data/reports/user_t3.cfg \
 	tests/data/reports/dup_t3.cfg tests/data/reports/bad_formation_file.cfg \
 	tests/data/reports/bad_formation_dup.cfg tests/data/reports/cli_formation.cfg \
-	tests/data/reports/bad_axis_side.cfg tests/data/reports/bad_y2_unused.cfg
+	tests/data/reports/bad_axis_side.cfg tests/data/reports/bad_y2_unused.cfg \
+	tests/data/reports/same_line.cfg tests/data/reports/bad_same_line.cfg

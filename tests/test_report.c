@@ -124,6 +124,12 @@ START_TEST(test_paper_loads) {
   ck_assert_int_eq(report_find_figure(&r, "noise_spec")->npanels, 3);
   ck_assert_int_eq(report_find_figure(&r, "MDM_sat_height")->npanels, 4);
   report_free(&r);
+  /* two settings of one name on one line (the integer check) */
+  data_path("tests/data/reports/same_line.cfg", path, sizeof path);
+  report same;
+  ck_assert_msg(report_load(path, &same, err, sizeof err) == 0, "%s", err);
+  ck_assert_int_eq(same.fig[0].panels[0].curves[1].color, 3);
+  report_free(&same);
   /* the same with known initial states and the full estimation */
   data_path("reports/sim3d.cfg", path, sizeof path);
   ck_assert_msg(report_load(path, &r, err, sizeof err) == 0, "%s", err);
@@ -372,6 +378,7 @@ START_TEST(test_bad_reports) {
       {"bad_sim3d_arc.cfg", 4, "arc: expected 10 steps <= arc <= 30 days"},
       {"bad_axis_side.cfg", 4, "axis: 'up': expected \"left\" or \"right\""},
       {"bad_y2_unused.cfg", 4, "y2: no curve is drawn against it"},
+      {"bad_same_line.cfg", 4, "color: integer too large for libconfig"},
       {"bad_sim3d_linearised.cfg", 3,
        "curves: curve 0: precision (1/E with the numerical floor) needs the "
        "noise-free fit"},

@@ -159,13 +159,14 @@ static int ident_char(char c) {
   return isalnum((unsigned char)c) || c == '_' || c == '-' || c == '*';
 }
 
-/* The literal after "name =" (or "name :") on that line, or NULL. */
-static const char *literal_after(const char *line, const char *name) {
+/* The literal after the first "name =" (or "name :") at or after from,
+ * up to the end of its line, or NULL. */
+static const char *literal_after(const char *from, const char *name) {
   size_t n = strlen(name);
-  const char *end = strchr(line, '\n');
-  if (!end) end = line + strlen(line);
-  for (const char *p = line; p + n <= end; p++) {
-    if (strncmp(p, name, n) != 0 || (p > line && ident_char(p[-1])) ||
+  const char *end = strchr(from, '\n');
+  if (!end) end = from + strlen(from);
+  for (const char *p = from; p + n <= end; p++) {
+    if (strncmp(p, name, n) != 0 || (p > from && ident_char(p[-1])) ||
         ident_char(p[n]))
       continue;
     const char *q = p + n;
@@ -177,23 +178,38 @@ static const char *literal_after(const char *line, const char *name) {
   return NULL;
 }
 
-/* libconfig 1.5 stores an integer literal in a C int and wraps without a
- * word: "M = 10000000000000;" would read as 1316134912.  Re-read the
- * literal from the source and refuse when the two differ. */
-static int int_literal_ok(const cfg_doc *d, const config_setting_t *s) {
-  const char *name = config_setting_name(s);
-  if (!name || config_setting_source_file(s) || !d->text) return 1;
-  const char *line = find_line(d->text, config_setting_source_line(s));
-  const char *lit = line ? literal_after(line, name) : NULL;
-  if (!lit) return 1; /* layout we cannot follow: trust libconfig */
+/* Whether the integer literal at lit reads as value: 0 no, 1 yes, -1 it
+ * is not an integer literal (a string, a float, another setting). */
+static int literal_is(const char *lit, long long value) {
   int neg = *lit == '-';
   const char *digits = lit + (*lit == '-' || *lit == '+');
+  if (!isdigit((unsigned char)digits[0])) return -1;
   int hex = digits[0] == '0' && (digits[1] == 'x' || digits[1] == 'X');
   errno = 0;
   unsigned long long u = strtoull(digits, NULL, hex ? 16 : 10);
   if (errno == ERANGE || u > (unsigned long long)LLONG_MAX) return 0;
   long long literal = neg ? -(long long)u : (long long)u;
-  return literal == config_setting_get_int(s);
+  return literal == value;
+}
+
+/* libconfig 1.5 stores an integer literal in a C int and wraps without a
+ * word: "M = 10000000000000;" would read as 1316134912.  Re-read the
+ * literal from the source and refuse when the two differ.  libconfig
+ * gives the line, not the column: with several settings of that name on
+ * the line (curves = ( { color = 1; }, { color = 3; } )) the value is
+ * accepted when one of their literals reads as it. */
+static int int_literal_ok(const cfg_doc *d, const config_setting_t *s) {
+  const char *name = config_setting_name(s);
+  if (!name || config_setting_source_file(s) || !d->text) return 1;
+  const char *line = find_line(d->text, config_setting_source_line(s));
+  int seen = 0;
+  for (const char *lit = line ? literal_after(line, name) : NULL; lit;
+       lit = literal_after(lit, name)) {
+    int r = literal_is(lit, config_setting_get_int(s));
+    if (r == 1) return 1;
+    seen |= r == 0;
+  }
+  return !seen; /* layout we cannot follow: trust libconfig */
 }
 
 int cfg_get_number(const cfg_doc *d, const config_setting_t *s,
