@@ -191,6 +191,25 @@ if [ "$failures" -ne 0 ]; then
   echo "$failures check(s) failed"
   exit 1
 fi
+# --- the mission report follows the mission: its table equals --print ----
+mission_report=$srcdir/reports/mission.cfg
+if "$prog" --batch -r "$mission_report" -o "$tmp/m" --format png --dpi 72 \
+  --preset grace-next >/dev/null 2>"$tmp/err"; then
+  pass "the mission report renders"
+  got=$(sed -n 's/^MDM of .O2,,kg,//p' "$tmp/m/data/design_numbers.csv")
+  want=$("$prog" --print --json --preset grace-next 2>/dev/null |
+    sed -n 's/.*"O2": *{ *"mdm_kg": *\([0-9.eE+-]*\).*/\1/p' | head -n 1)
+  if [ -z "$want" ]; then
+    want=$("$prog" --print --json --preset grace-next 2>/dev/null | tr -d '\n ' |
+      sed -n 's/.*"O2":{"mdm_kg":\([0-9.eE+-]*\).*/\1/p')
+  fi
+  awk -v a="$got" -v b="$want" 'BEGIN { exit !(a != "" && b != "" && (a - b) / b < 1e-9 && (b - a) / b < 1e-9) }' &&
+    pass "its MDM of O2 ($got kg) equals --print's with the same preset" ||
+    fail "mission report O2 MDM '$got' against --print '$want'"
+else
+  fail "mission report: $(head -c 300 "$tmp/err")"
+fi
+
 # --- formation files: a report naming a formation the command line adds --
 cli_report=$srcdir/tests/data/reports/cli_formation.cfg
 if "$prog" --batch -r "$cli_report" -o "$tmp/uf" --format png --dpi 72 \

@@ -124,6 +124,14 @@ START_TEST(test_paper_loads) {
   ck_assert_int_eq(report_find_figure(&r, "noise_spec")->npanels, 3);
   ck_assert_int_eq(report_find_figure(&r, "MDM_sat_height")->npanels, 4);
   report_free(&r);
+  /* the mission design report: its own figures, no paper numbers */
+  data_path("reports/mission.cfg", path, sizeof path);
+  ck_assert_msg(report_load(path, &r, err, sizeof err) == 0, "%s", err);
+  ck_assert_int_eq(r.nfig, 8);
+  ck_assert_ptr_nonnull(report_find_figure(&r, "design_3d_check"));
+  const report_panel *tab = &report_find_figure(&r, "design_numbers")->panels[0];
+  for (int i = 0; i < tab->nrows; i++) ck_assert_str_eq(tab->rows[i].paper, "");
+  report_free(&r);
   /* two settings of one name on one line (the integer check) */
   data_path("tests/data/reports/same_line.cfg", path, sizeof path);
   report same;

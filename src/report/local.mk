@@ -28,4 +28,4 @@ libgrreport_a_SOURCES = \
 	src/report/report_find.c \
 	src/report/report_batch.c
 CLI_BATCH_SOURCES = src/cli/batch.c
-dist_reports_DATA += reports/paper.cfg reports/sim3d.cfg
+dist_reports_DATA += reports/paper.cfg reports/sim3d.cfg reports/mission.cfg

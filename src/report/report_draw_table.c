@@ -57,10 +57,13 @@ int report_draw_table(const report_draw_ctx *c, const report_panel *pn,
               c->t->foreground, PLOT_ANCHOR_NW, 0, tw);
     top += c->t->font_title * 2;
   }
-  double wcase = tw * 0.42, wpaper = tw * 0.14;
+  /* the paper's column only when a row quotes the paper */
+  int quoted = 0;
+  for (int i = 0; i < pn->nrows; i++) quoted |= pn->rows[i].paper[0] != '\0';
+  double wcase = tw * 0.42, wpaper = quoted ? tw * 0.14 : 0.0;
   double wval = (tw - wcase - wpaper) / (nv ? nv : 1);
   cell(c, x0, top, wcase, "Case", 1);
-  cell(c, x0 + wcase, top, wpaper, "Paper", 1);
+  if (quoted) cell(c, x0 + wcase, top, wpaper, "Paper", 1);
   for (int k = 0; k < nv; k++) {
     const report_curve *cv = pn->ncurves ? &pn->curves[vals[k]->curve] : NULL;
     char head[REPORT_STR + 16];
@@ -72,7 +75,7 @@ int report_draw_table(const report_draw_ctx *c, const report_panel *pn,
   for (int i = 0; i < pn->nrows; i++) {
     double ry = top + ROW_H * (i + 1);
     cell(c, x0, ry, wcase, pn->rows[i].label, 0);
-    cell(c, x0 + wcase, ry, wpaper, pn->rows[i].paper, 0);
+    if (quoted) cell(c, x0 + wcase, ry, wpaper, pn->rows[i].paper, 0);
     for (int k = 0; k < nv; k++) {
       char text[128];
       value_text(&pn->rows[i], vals[k]->v[i], text, sizeof text);
