@@ -43,7 +43,8 @@ static void child(int out, const char *cfg, const char *dir) {
   dup2(out, STDOUT_FILENO);
   dup2(out, STDERR_FILENO);
   setpgid(0, 0); /* a Ctrl-C meant for the view does not reach it */
-  execl("/proc/self/exe", "georeport", "--batch", "-c", cfg, "-o", dir, (char *)NULL);
+  execl("/proc/self/exe", "georeport", "--batch", "-r", "mission", "-c", cfg,
+        "-o", dir, (char *)NULL);
   dprintf(STDERR_FILENO, "cannot run /proc/self/exe: %s\n", strerror(errno));
   _exit(127);
 }

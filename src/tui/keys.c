@@ -50,7 +50,7 @@ static const tui_key table[] = {
      "load a mission file (on an error the current mission is kept)"},
     {TUI_ACT_PRESETS, {KEY_F(4)}, "F4", "pick a preset mission"},
     {TUI_ACT_BATCH, {KEY_F(5)}, "F5",
-     "render the batch report of the mission in the background"},
+     "render the mission design report (reports/mission.cfg) in the background"},
     {TUI_ACT_THEME, {KEY_F(7)}, "F7", "next colour theme"},
     {TUI_ACT_QUIT, {KEY_F(10), 'q'}, "F10, q",
      "quit (asks when there are unsaved changes)"},
