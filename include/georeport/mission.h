@@ -41,5 +41,10 @@ int mission_load_preset(const char *name, mission *m, char *err,
 /* A user formation from a libconfig file (see formations/README). */
 int formation_load(const char *path, formation_def *out, char *err,
                    size_t errlen);
+/* The same for a formation that must be new: an id that known (or the
+ * built-ins) already has is refused, "FILE: formation 'ID' is already
+ * defined".  Returns 0 or 2. */
+int formation_load_new(const char *path, const formation_catalog *known,
+                       formation_def *out, char *err, size_t errlen);
 
 #endif

@@ -51,26 +51,16 @@ int cli_cmd_batch(const cli_options *o) {
   memset(&b, 0, sizeof b);
   int rc = parse_formats(o->formats, &b.formats);
   if (rc) return rc;
-  /* Formation files join the report's; a report names its own curves. */
+  /* --formation-file joins the report's formation files (main.c refuses
+   * --formation ID outside --print). */
   const char **files = o->nforms ? calloc((size_t)o->nforms, sizeof *files) : NULL;
-  int nfiles = 0;
   if (o->nforms && !files) {
     cli_error("out of memory");
     return CLI_EXIT_FAILURE;
   }
-  for (int i = 0; i < o->nforms; i++) {
-    if (!o->forms[i].is_file) {
-      cli_error("--formation %s does not apply to --batch (a report names "
-                "the formations of its curves; --formation-file FILE adds "
-                "formations it can name)",
-                o->forms[i].text);
-      free(files);
-      return CLI_EXIT_USAGE;
-    }
-    files[nfiles++] = o->forms[i].text;
-  }
+  for (int i = 0; i < o->nforms; i++) files[i] = o->forms[i].text;
   b.formation_files = files;
-  b.nformation_files = nfiles;
+  b.nformation_files = o->nforms;
   b.report_path = o->report;
   b.outdir = o->outdir;
   b.theme = o->theme;

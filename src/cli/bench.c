@@ -25,7 +25,7 @@
 #define BENCH_BATCH_S 0.02
 #define BENCH_EVAL_POINTS 1000
 
-static double now(void) {
+double cli_bench_now(void) {
   struct timespec t;
   clock_gettime(CLOCK_MONOTONIC, &t);
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
@@ -84,15 +84,15 @@ static double measure(bench_fn fn, bench_ctx *c) {
   long reps = 1;
   if (fn(c)) return -1.0; /* warm-up, and the one error check */
   for (;;) {              /* calibrate the batch length */
-    double t0 = now();
+    double t0 = cli_bench_now();
     for (long i = 0; i < reps; i++) fn(c);
-    if (now() - t0 >= BENCH_BATCH_S || reps >= (1L << 24)) break;
+    if (cli_bench_now() - t0 >= BENCH_BATCH_S || reps >= (1L << 24)) break;
     reps *= 2;
   }
   for (int k = 0; k < BENCH_BATCHES; k++) {
-    double t0 = now();
+    double t0 = cli_bench_now();
     for (long i = 0; i < reps; i++) fn(c);
-    t[k] = (now() - t0) / (double)reps;
+    t[k] = (cli_bench_now() - t0) / (double)reps;
   }
   qsort(t, BENCH_BATCHES, sizeof t[0], cmp_double);
   return t[BENCH_BATCHES / 2];

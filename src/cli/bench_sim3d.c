@@ -2,32 +2,24 @@
  * one-day arc, one case the paper report's way and the full way, and the
  * paper's aperture sweep on all cores.  Long calls are timed once: they
  * last far longer than the clock's resolution. */
-#define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include "config.h"
 
 #include <math.h>
 #include <stdlib.h>
-#include <time.h>
 
 #include "cli.h"
 #include "georeport/sim3d.h"
 
 #define ACC_SECONDS 0.2 /* how long the acceleration loop runs */
 
-static double now(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
 /* Accelerations per second at degree n, at points along a polar circle. */
 static double accel_rate(int n) {
   sim3d_field f;
   if (sim3d_field_default(&f, n, 1)) return -1;
   sim3d_workspace *w = sim3d_workspace_alloc(n);
-  double a[3], sink = 0, t0 = now(), t = 0;
+  double a[3], sink = 0, t0 = cli_bench_now(), t = 0;
   long calls = 0;
-  while (w && (t = now() - t0) < ACC_SECONDS)
+  while (w && (t = cli_bench_now() - t0) < ACC_SECONDS)
     for (int i = 0; i < 1000; i++, calls++) {
       double u = 1e-3 * (double)calls, x[3] = {6.9e6 * cos(u), 0, 6.9e6 * sin(u)};
       sim3d_gravity(&f, w, x, a);
@@ -46,9 +38,9 @@ static double arc_time(void) {
   if (sim3d_field_default(&f, 10, 1)) return -1;
   sim3d_config_default(&c);
   sim3d_initial_states(&f, 500e3, c.inclination, 2, sep, y0);
-  double t0 = now();
+  double t0 = cli_bench_now();
   int rc = sim3d_propagate(&f, 2, y0, 86400.0, 10.0, &c.tol, &tr);
-  double t = now() - t0;
+  double t = cli_bench_now() - t0;
   sim3d_track_free(&tr);
   sim3d_field_free(&f);
   return rc ? -1 : t;
@@ -65,7 +57,7 @@ static double case_time(const georeport_params *p0, int linearised, int sweep) {
   c.step = linearised ? 60.0 : 10.0;
   p.L12 = p.L23 = 200e3;
   if (sim3d_field_default(&f, c.degree, 1)) return -1;
-  double t0 = now();
+  double t0 = cli_bench_now();
   int rc;
   if (sweep) {
     sim3d_sweep_spec s;
@@ -78,7 +70,7 @@ static double case_time(const georeport_params *p0, int linearised, int sweep) {
     sim3d_result r;
     rc = sim3d_run(&p, &f, &c, &r);
   }
-  double t = now() - t0;
+  double t = cli_bench_now() - t0;
   sim3d_field_free(&f);
   return rc ? -1 : t;
 }

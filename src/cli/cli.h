@@ -124,6 +124,8 @@ int cli_cmd_print(const cli_options *o);
 int cli_cmd_spectrum(const cli_options *o);
 /* bench.c */
 int cli_cmd_bench(const cli_options *o);
+/* CLOCK_MONOTONIC in seconds (bench.c). */
+double cli_bench_now(void);
 /* bench_sim3d.c: the 3D simulation's figures, appended to --bench. */
 int cli_bench_sim3d(FILE *out, const georeport_params *p);
 /* batch.c (issue 3): --batch */

@@ -89,16 +89,11 @@ static int load_user_files(const cli_options *o, cli_setup *s, char *err,
                            size_t errlen) {
   for (int i = 0; i < o->nforms; i++) {
     if (!o->forms[i].is_file) continue;
-    if (formation_load(o->forms[i].text, &s->user[s->nuser], err, errlen) != 0)
-      return CLI_EXIT_USAGE;
     /* As in reports: a file cannot redefine a formation that exists. */
-    const char *id = s->user[s->nuser].id;
-    if (cli_setup_find(s, id)) {
-      snprintf(err, errlen, "%s: formation '%s' is already defined%s",
-               o->forms[i].text, id,
-               formation_builtin_find(id) ? " (built in)" : "");
+    formation_catalog known = {s->user, s->nuser};
+    if (formation_load_new(o->forms[i].text, &known, &s->user[s->nuser], err,
+                           errlen) != 0)
       return CLI_EXIT_USAGE;
-    }
     s->nuser++;
   }
   return 0;

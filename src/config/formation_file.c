@@ -305,3 +305,12 @@ int formation_load(const char *path, formation_def *out, char *err,
   free(f);
   return rc;
 }
+
+int formation_load_new(const char *path, const formation_catalog *known,
+                       formation_def *out, char *err, size_t errlen) {
+  if (formation_load(path, out, err, errlen)) return 2;
+  if (!formation_catalog_find(known, out->id)) return 0;
+  snprintf(err, errlen, "%s: formation '%s' is already defined%s", path,
+           out->id, formation_builtin_find(out->id) ? " (built in)" : "");
+  return 2;
+}

@@ -186,7 +186,7 @@ int sim3d_solve(const georeport_params *p, const sim3d_field *prior,
   }
   double sep[2] = {p->L12, p->L23};
   sim3d_initial_states(&x.f, p->h, c->inclination, c->nsat, sep, x.y0);
-  s->n = (size_t)floor(c->arc / c->step + 1e-9) + 1;
+  s->n = sim3d_sample_count(c->arc, c->step);
   s->npar = 1 + nstates(c) + (c->obs == SIM3D_OBS_TDI ? 1 : 0);
   s->offset = c->obs == SIM3D_OBS_TDI ? s->npar - 1 : -1;
   s->jac = malloc(s->n * (size_t)s->npar * sizeof *s->jac);

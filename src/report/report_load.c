@@ -206,15 +206,10 @@ static int formation_fail(rl_ctx *c, const config_setting_t *where,
  * or another file's formation. */
 static int add_formation(rl_ctx *c, const config_setting_t *where,
                          const char *path, report *r) {
-  formation_def *def = &r->user[r->nuser];
+  formation_catalog known = {r->user, r->nuser};
   char why[1024];
-  if (formation_load(path, def, why, sizeof why))
+  if (formation_load_new(path, &known, &r->user[r->nuser], why, sizeof why))
     return formation_fail(c, where, why);
-  if (report_formation_find(r, def->id)) {
-    snprintf(why, sizeof why, "%s: formation '%s' is already defined%s", path,
-             def->id, formation_builtin_find(def->id) ? " (built in)" : "");
-    return formation_fail(c, where, why);
-  }
   r->nuser++;
   return 0;
 }
