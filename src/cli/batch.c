@@ -45,6 +45,23 @@ static double points_scale(void) {
   return (*end == '\0' && v > 0 && v <= 1) ? v : 1.0;
 }
 
+/* A message stays one line: control characters a report's strings may
+ * carry (a "\n" in a figure id) are shown as C escapes. */
+static void printable(const char *in, char *out, size_t len) {
+  size_t n = 0;
+  for (const unsigned char *p = (const unsigned char *)in; *p && n + 5 < len;
+       p++) {
+    if (*p >= 0x20 && *p != 0x7f)
+      out[n++] = (char)*p;
+    else
+      n += (size_t)snprintf(out + n, len - n, *p == '\n' ? "\\n"
+                                              : *p == '\t' ? "\\t"
+                                                           : "\\x%02x",
+                            *p);
+  }
+  out[n] = '\0';
+}
+
 int cli_cmd_batch(const cli_options *o) {
   report_batch_options b;
   char err[1024];
@@ -74,7 +91,11 @@ int cli_cmd_batch(const cli_options *o) {
   b.points_scale = points_scale();
   rc = report_batch(&b, err, sizeof err);
   free(files);
-  if (rc) cli_error("%s", err);
+  if (rc) {
+    char shown[4 * sizeof err];
+    printable(err, shown, sizeof shown);
+    cli_error("%s", shown);
+  }
   return rc == REPORT_EINVAL ? CLI_EXIT_USAGE
          : rc             ? CLI_EXIT_FAILURE
                           : CLI_EXIT_OK;

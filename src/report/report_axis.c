@@ -1,6 +1,7 @@
 /* Axes of report panels: what is swept (a registry parameter or the
  * frequency), over which range, and how it is shown. */
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -40,21 +41,66 @@ static int read_param(rl_ctx *c, const config_setting_t *g, report_axis *a) {
   return 0;
 }
 
-/* The swept range must be inside the parameter's valid range. */
-static int check_range(rl_ctx *c, const config_setting_t *g,
+/* A message naming the axis's member ("f.from"), at its line (or the
+ * axis's when the member is absent). */
+static int axis_fail(rl_ctx *c, const config_setting_t *g, const char *member,
+                     const char *fmt, ...) __attribute__((format(printf, 4, 5)));
+static int axis_fail(rl_ctx *c, const config_setting_t *g, const char *member,
+                     const char *fmt, ...) {
+  const config_setting_t *s = config_setting_get_member(g, member);
+  char what[64], msg[200];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  snprintf(what, sizeof what, "%s.%s", config_setting_name(g), member);
+  return cfg_fail(c->d, s ? s : g, what, c->err, c->errlen, "%s", msg);
+}
+
+/* The range of a sampled axis: increasing, > 0 on a log axis and for
+ * frequencies, inside the swept parameter's valid range. */
+static int check_range(rl_ctx *c, const config_setting_t *g, int mode,
                        const report_axis *a) {
-  const config_setting_t *s = config_setting_get_member(g, "to");
-  if (!(a->from > 0 || !a->log) || !(a->to > 0 || !a->log) ||
-      !isfinite(a->from) || !isfinite(a->to) || a->from == a->to)
-    return cfg_fail(c->d, s ? s : g, "to", c->err, c->errlen,
-                    "need finite from != to (> 0 on a log axis)");
+  if (!(a->from < a->to))
+    return axis_fail(c, g, "to", "need from < to, not %g .. %g", a->from,
+                     a->to);
+  if (mode == RL_AXIS_FREQUENCY && !(a->from > 0))
+    return axis_fail(c, g, "from", "%g: frequencies are > 0", a->from);
+  if (a->log && !(a->from > 0))
+    return axis_fail(c, g, "from", "%g: a log axis needs from > 0", a->from);
   if (!a->param) return 0;
   georeport_params p;
   char why[200];
   registry_defaults(&p);
   if (registry_set(&p, a->param, a->from, why, sizeof why) ||
       registry_set(&p, a->param, a->to, why, sizeof why))
-    return cfg_fail(c->d, s ? s : g, "to", c->err, c->errlen, "%s", why);
+    return axis_fail(c, g, "to", "%s", why);
+  return 0;
+}
+
+/* The shown range (min, max): increasing, > 0 on a log axis. */
+static int check_shown(rl_ctx *c, const config_setting_t *g,
+                       const report_axis *a) {
+  if (a->log && a->lo <= 0)
+    return axis_fail(c, g, "min", "%g: a log axis shows values > 0 only",
+                     a->lo);
+  if (a->log && a->hi <= 0)
+    return axis_fail(c, g, "max", "%g: a log axis shows values > 0 only",
+                     a->hi);
+  if (a->lo >= a->hi)
+    return axis_fail(c, g, "max", "need min < max, not %g .. %g", a->lo,
+                     a->hi);
+  return 0;
+}
+
+/* from, to, points and param belong to sampled axes only. */
+static int check_unsampled(rl_ctx *c, const config_setting_t *g) {
+  static const char *const names[] = {"from", "to", "points", "param"};
+  for (int i = 0; i < 4; i++)
+    if (config_setting_get_member(g, names[i]))
+      return axis_fail(c, g, names[i],
+                       "this axis shows results, it is not swept: give its "
+                       "range as min and max");
   return 0;
 }
 
@@ -72,12 +118,12 @@ static int read_unit(rl_ctx *c, const config_setting_t *g, const char *si,
 }
 
 int rl_axis(rl_ctx *c, const config_setting_t *g, const char *name,
-            int swept, report_axis *a) {
+            int mode, report_axis *a) {
   const config_setting_t *s = config_setting_get_member(g, name);
   a->lo = a->hi = (double)NAN;
   a->factor = 1.0;
   if (!s) {
-    if (swept != 1) return 0;
+    if (mode != RL_AXIS_SWEPT) return 0;
     return cfg_fail(c->d, g, name, c->err, c->errlen,
                     "missing: this panel needs the group %s = { ... }", name);
   }
@@ -86,8 +132,9 @@ int rl_axis(rl_ctx *c, const config_setting_t *g, const char *name,
     return cfg_fail(c->d, s, name, c->err, c->errlen,
                     "expected a group { param = ...; from = ...; ... }");
   int rc = cfg_check_members(c->d, s, name, axis_keys, c->err, c->errlen);
+  if (!rc && mode == RL_AXIS_SHOWN) rc = check_unsampled(c, s);
   if (!rc) rc = read_param(c, s, a);
-  if (!rc && swept == 1 && !a->param && strcmp(name, "f") != 0)
+  if (!rc && mode == RL_AXIS_SWEPT && !a->param)
     return cfg_fail(c->d, s, name, c->err, c->errlen,
                     "missing: param = \"NAME\" (a registry parameter)");
   if (a->param) snprintf(a->unit_si, sizeof a->unit_si, "%s", a->param->unit);
@@ -100,7 +147,8 @@ int rl_axis(rl_ctx *c, const config_setting_t *g, const char *name,
   if (!rc) rc = rl_value(c, s, "max", si, &a->hi);
   if (!rc) rc = rl_int(c, s, "points", 2, REPORT_MAX_POINTS, &a->points);
   if (!rc) rc = rl_string(c, s, "label", a->label, sizeof a->label);
-  if (!rc && swept == 1) rc = check_range(c, s, a);
+  if (!rc && mode != RL_AXIS_SHOWN) rc = check_range(c, s, mode, a);
+  if (!rc) rc = check_shown(c, s, a);
   return rc;
 }
 

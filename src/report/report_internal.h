@@ -40,8 +40,13 @@ int rl_quantity(rl_ctx *c, const config_setting_t *g, const char *name,
                 int kind, int *out);
 int rl_dash(rl_ctx *c, const config_setting_t *g, const char *name,
             int *out);
+/* What an axis is: shown results (min, max only), a swept registry
+ * parameter (param required), or the frequency (from, to preset). */
+#define RL_AXIS_SHOWN 0
+#define RL_AXIS_SWEPT 1
+#define RL_AXIS_FREQUENCY 2
 int rl_axis(rl_ctx *c, const config_setting_t *g, const char *name,
-            int swept, report_axis *a);
+            int mode, report_axis *a);
 /* A panel without curves but with a formation is one curve of its own
  * settings; without either, an error. */
 int rl_default_curve(rl_ctx *c, const config_setting_t *g, report_panel *pn);

@@ -133,6 +133,13 @@ static int read_vline(rl_ctx *c, const config_setting_t *e, int i,
                     "unknown colour '%s'", v->color);
   if (!rc && !isfinite(v->at))
     return cfg_fail(c->d, e, "at", c->err, c->errlen, "missing: at = value");
+  if (!rc && v->quantity < 0 && pn->x.log && !(v->at > 0)) {
+    char what[32];
+    snprintf(what, sizeof what, "vlines[%d].at", i);
+    return cfg_fail(c->d, config_setting_get_member(e, "at"), what, c->err,
+                    c->errlen, "%g: the x axis is logarithmic, need at > 0",
+                    v->at);
+  }
   if (v->quantity >= 0) v->at = (double)NAN;
   return rc;
 }
@@ -145,6 +152,27 @@ static int read_hatch(rl_ctx *c, const config_setting_t *e, int i,
   int rc = rl_value(c, e, "from", pn->x.unit_si, &h->from);
   if (!rc) rc = rl_value(c, e, "to", pn->x.unit_si, &h->to);
   if (!rc) rc = rl_string(c, e, "label", h->label, sizeof h->label);
+  const char *bad = !rc && pn->x.log && h->from <= 0 ? "from"
+                    : !rc && pn->x.log && h->to <= 0 ? "to"
+                    : !rc && h->from >= h->to        ? "to"
+                                                     : NULL;
+  if (!bad) return rc;
+  char what[32];
+  snprintf(what, sizeof what, "hatch[%d].%s", i, bad);
+  if (h->from >= h->to)
+    return cfg_fail(c->d, config_setting_get_member(e, bad), what, c->err,
+                    c->errlen, "need from < to, not %g .. %g", h->from, h->to);
+  return cfg_fail(c->d, config_setting_get_member(e, bad), what, c->err,
+                  c->errlen, "the x axis is logarithmic, need %s > 0", bad);
+}
+
+/* freq: a frequency > 0, or 0 (absent) for v0 / 2 L12 at each point. */
+static int read_freq(rl_ctx *c, const config_setting_t *g, double *out) {
+  int rc = rl_value(c, g, "freq", "Hz", out);
+  if (!rc && *out < 0)
+    return cfg_fail(c->d, config_setting_get_member(g, "freq"), "freq",
+                    c->err, c->errlen,
+                    "%g: need a frequency > 0 (or 0: v0 / 2 L12)", *out);
   return rc;
 }
 
@@ -159,7 +187,7 @@ static int read_row(rl_ctx *c, const config_setting_t *e, int i, void *ctx) {
   if (!rc) rc = rl_formation(c, e, "formation", r->formation);
   if (!rc) rc = rl_formation(c, e, "ref", r->ref);
   if (!rc) rc = rl_quantity(c, e, "quantity", 0, &r->quantity);
-  if (!rc) rc = rl_value(c, e, "freq", "Hz", &r->freq);
+  if (!rc) rc = read_freq(c, e, &r->freq);
   if (!rc) rc = rl_sets(c, e, "set", &r->set);
   if (!rc) rc = rl_string(c, e, "unit", r->unit, sizeof r->unit);
   if (rc) return rc;
@@ -243,7 +271,7 @@ static int read_right_axis(rl_ctx *c, const config_setting_t *g,
   int q = report_curve_quantity(pn, first);
   if (pn->type == REPORT_SWEEP && q >= 0)
     snprintf(pn->y2.unit_si, sizeof pn->y2.unit_si, "%s", sweep_quantity_unit(q));
-  return rl_axis(c, g, "y2", 0, &pn->y2);
+  return rl_axis(c, g, "y2", RL_AXIS_SHOWN, &pn->y2);
 }
 
 static int check_curves(rl_ctx *c, const config_setting_t *g,
@@ -286,25 +314,28 @@ static int read_axes(rl_ctx *c, const config_setting_t *g, report_panel *pn) {
     pn->x.to = 1.0;
     pn->x.points = 400;
     pn->x.log = 1;
-    int rc = rl_axis(c, g, "f", 0, &pn->x);
-    if (!rc) rc = rl_axis(c, g, "x", 0, &pn->x);
+    int rc = rl_axis(c, g, "f", RL_AXIS_FREQUENCY, &pn->x);
+    if (!rc) rc = rl_axis(c, g, "x", RL_AXIS_FREQUENCY, &pn->x);
     if (rc) return rc;
     if (t == REPORT_SPECTRUM)
       snprintf(pn->y.unit_si, sizeof pn->y.unit_si, "m s^-2 Hz^-1/2");
     pn->y.log = t == REPORT_SPECTRUM;
-    return rl_axis(c, g, "y", 0, &pn->y);
+    return rl_axis(c, g, "y", RL_AXIS_SHOWN, &pn->y);
   }
   pn->x.points = 50;
   pn->y.points = 25;
   if (t == REPORT_MAP) pn->x.points = 25;
-  int rc = rl_axis(c, g, "x", t == REPORT_SWEEP || t == REPORT_MAP, &pn->x);
+  int rc = rl_axis(c, g, "x",
+                   t == REPORT_SWEEP || t == REPORT_MAP ? RL_AXIS_SWEPT
+                                                        : RL_AXIS_SHOWN,
+                   &pn->x);
   if (t == REPORT_MAP) {
     snprintf(pn->z.unit_si, sizeof pn->z.unit_si, "%s", qunit);
-    if (!rc) rc = rl_axis(c, g, "y", 1, &pn->y);
-    if (!rc) rc = rl_axis(c, g, "z", 0, &pn->z);
+    if (!rc) rc = rl_axis(c, g, "y", RL_AXIS_SWEPT, &pn->y);
+    if (!rc) rc = rl_axis(c, g, "z", RL_AXIS_SHOWN, &pn->z);
   } else {
     snprintf(pn->y.unit_si, sizeof pn->y.unit_si, "%s", qunit);
-    if (!rc) rc = rl_axis(c, g, "y", 0, &pn->y);
+    if (!rc) rc = rl_axis(c, g, "y", RL_AXIS_SHOWN, &pn->y);
   }
   return rc;
 }
@@ -348,7 +379,7 @@ int rl_panel(rl_ctx *c, const config_setting_t *g, int type,
                             &pn->quantity);
   if (!rc) rc = rl_formation(c, g, "formation", pn->formation);
   if (!rc) rc = rl_formation(c, g, "ref", pn->ref);
-  if (!rc) rc = rl_value(c, g, "freq", "Hz", &pn->freq);
+  if (!rc) rc = read_freq(c, g, &pn->freq);
   if (!rc) rc = rl_value(c, g, "lmin", "m", &pn->lmin);
   if (!rc) rc = rl_value(c, g, "lmax", "m", &pn->lmax);
   if (!rc && (pn->lmin < 0 || pn->lmax < 0 ||

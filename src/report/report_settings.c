@@ -47,8 +47,13 @@ int rl_value(rl_ctx *c, const config_setting_t *g, const char *name,
              const char *si, double *out) {
   const config_setting_t *s = member(g, name);
   if (!s) return 0;
-  if (config_setting_type(s) != CONFIG_TYPE_STRING)
-    return cfg_get_number(c->d, s, name, out, c->err, c->errlen);
+  if (config_setting_type(s) != CONFIG_TYPE_STRING) {
+    if (cfg_get_number(c->d, s, name, out, c->err, c->errlen)) return 2;
+    if (!isfinite(*out)) /* libconfig reads 1e999 as inf */
+      return cfg_fail(c->d, s, name, c->err, c->errlen,
+                      "not a finite number (%g)", *out);
+    return 0;
+  }
   char why[200];
   if (report_parse_value(si, config_setting_get_string(s), out, why,
                          sizeof why))

@@ -94,7 +94,7 @@ int rl_sim3d(rl_ctx *c, const config_setting_t *g, report_panel *pn) {
 int rl_sim3d_axes(rl_ctx *c, const config_setting_t *g, report_panel *pn) {
   pn->x.points = 15;
   pn->y.log = 1;
-  int rc = rl_axis(c, g, "x", 1, &pn->x);
+  int rc = rl_axis(c, g, "x", RL_AXIS_SWEPT, &pn->x);
   if (!rc && strcmp(pn->x.param->name, "L") != 0 &&
       strcmp(pn->x.param->name, "L12") != 0)
     return cfg_fail(c->d, config_setting_get_member(g, "x"), "x", c->err,
@@ -102,7 +102,7 @@ int rl_sim3d_axes(rl_ctx *c, const config_setting_t *g, report_panel *pn) {
                     "a sim3d panel sweeps the separation: param = \"L\" "
                     "(both arms), not '%s'",
                     pn->x.param->name);
-  if (!rc) rc = rl_axis(c, g, "y", 0, &pn->y);
+  if (!rc) rc = rl_axis(c, g, "y", RL_AXIS_SHOWN, &pn->y);
   return rc;
 }
 

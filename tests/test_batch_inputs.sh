@@ -1,0 +1,81 @@
+#!/bin/sh
+# georeport --batch against inputs that must be refused before anything is
+# written (exit 2, one line "georeport: FILE:LINE: SETTING: ..."), and
+# against failures that must be named (exit 1): points the model cannot
+# compute, a full disk, and the temporaries a killed run leaves behind.
+set -u
+need="grep sed wc find"
+. "${srcdir:-.}/tests/testlib.sh"
+
+# a report of one figure: report FILE FIGURE-BODY
+report() {
+  printf 'version = 1;\nfigures = (\n  { %s }\n);\n' "$2" >"$tmp/$1"
+}
+
+# refused NAME [LINE] SETTING PATTERN FIGURE-BODY: exit 2, the one line
+# names the file, the line (default 3, the figure's) and the setting;
+# nothing is written.
+refused() {
+  name=$1; shift
+  line=3
+  case $1 in [0-9]*) line=$1; shift ;; esac
+  setting=$1; pattern=$2
+  report "$name.cfg" "$3"
+  rm -rf "$tmp/o"
+  run 2 "$name" --batch -r "$tmp/$name.cfg" -o "$tmp/o" || return
+  if [ "$(wc -l <"$err")" -ne 1 ] ||
+     ! grep -q -- "^georeport: $tmp/$name.cfg:$line: $setting: .*$pattern" "$err"; then
+    fail "$name: want '$name.cfg:$line: $setting: ...$pattern'"; return
+  fi
+  if [ -e "$tmp/o" ] || [ -s "$out" ]; then fail "$name: wrote something"; return; fi
+  pass "$name: $(cat "$err")"
+}
+
+spec='id = "s"; type = "spectrum"; formation = "O2";'
+sweep='id = "g"; type = "sweep"; quantity = "mdm"; formation = "O2";'
+logx='x = { param = "a0"; from = 1e-16; to = 1e-10; points = 5; scale = "log"; };'
+
+# --- ranges of axes ------------------------------------------------------
+refused freq_zero f.from "frequencies are > 0" \
+  "$spec f = { from = 0; to = 0.1; };"
+refused freq_negative f.from "frequencies are > 0" \
+  "$spec f = { from = -1e-3; to = 0.1; scale = \"linear\"; };"
+refused freq_reversed f.to "need from < to" "$spec f = { from = 0.1; to = 1e-3; };"
+refused freq_equal f.to "need from < to" "$spec f = { from = 0.1; to = 0.1; };"
+refused log_min_negative f.min "log axis shows values > 0" \
+  "$spec f = { from = 1e-4; to = 0.1; min = -1; };"
+refused log_y_min_zero y.min "log axis shows values > 0" "$spec y = { min = 0; };"
+refused log_y_max_negative y.max "log axis shows values > 0" "$spec y = { max = -2; };"
+refused min_above_max y.max "need min < max" "$spec y = { min = 1e-10; max = 1e-12; };"
+refused sweep_log_zero x.from "log axis needs from > 0" \
+  "$sweep x = { param = \"a0\"; from = 0; to = 1e-10; scale = \"log\"; };"
+refused sweep_reversed x.to "need from < to" \
+  "$sweep x = { param = \"a0\"; from = 1e-10; to = 1e-16; };"
+refused sweep_one_point points "expected an integer from 2" \
+  "$sweep x = { param = \"a0\"; from = 1e-16; to = 1e-10; points = 1; };"
+refused shown_axis_swept y.from "not swept" "$sweep $logx y = { from = 1; to = 2; };"
+refused map_y_log_zero 5 y.from "log axis needs from > 0" \
+  'id = "m"; type = "map"; quantity = "mdm"; formation = "T3";
+   x = { param = "L12"; from = "50 km"; to = "500 km"; points = 3; };
+   y = { param = "L23"; from = 0; to = "500 km"; points = 3; scale = "log"; };'
+refused vline_log_zero "vlines\\[0\\].at" "need at > 0" "$sweep $logx vlines = ( { at = 0; } );"
+refused hatch_reversed "hatch\\[0\\].to" "need from < to" \
+  "$sweep $logx hatch = ( { from = 1e-12; to = 1e-14; } );"
+refused hatch_log_negative "hatch\\[0\\].from" "need from > 0" \
+  "$sweep $logx hatch = ( { from = -1; to = 1e-14; } );"
+refused freq_setting_negative 4 freq "need a frequency > 0" \
+  'id = "m"; type = "map"; quantity = "snr_ratio"; formation = "T3"; ref = "O2";
+   freq = -1e-3; x = { param = "L12"; from = "50 km"; to = "500 km"; points = 3; };
+   y = { param = "L23"; from = "50 km"; to = "500 km"; points = 3; };'
+
+# --- messages that said the wrong thing ------------------------------------
+# libconfig reads 1e999 as inf: "not finite", not "missing"
+refused vline_at_inf at "not a finite number" "$sweep $logx vlines = ( { at = 1e999; } );"
+refused axis_to_inf x.to "need from < to\|not a finite number" \
+  "$sweep x = { param = \"a0\"; from = 1e-16; to = 1e999; };"
+# an id that is no safe file name, shown on one line (the \n escaped)
+refused id_newline id "'a\\\\nb': use letters, digits" 'id = "a\nb"; type = "spectrum"; formation = "O2";'
+refused id_slash id "use letters, digits" 'id = "../x"; type = "spectrum"; formation = "O2";'
+refused id_control id "'a\\\\x01b'" 'id = "a\x01b"; type = "spectrum"; formation = "O2";'
+
+finish
