@@ -299,6 +299,7 @@ typedef struct {
   int pages;                   /* pages shown so far (PDF)               */
   atomic_file file;            /* the temporary file and the target      */
   int failed;
+  int write_errno;             /* errno of the first failed write, or 0  */
   /* SVG is collected in memory and its cairo surface ids renumbered by
    * first appearance at close, so that the bytes do not depend on how
    * many surfaces the process made before */

@@ -60,8 +60,11 @@ static cairo_status_t write_fp(void *closure, const unsigned char *data,
     o->memlen += length;
     return CAIRO_STATUS_SUCCESS;
   }
+  errno = 0;
   if (fwrite(data, 1, length, o->file.fp) != length) {
     o->failed = 1;
+    o->write_errno = errno ? errno : EIO; /* ENOSPC: say so, not cairo's
+                                             "error while writing" */
     return CAIRO_STATUS_WRITE_ERROR;
   }
   return CAIRO_STATUS_SUCCESS;
@@ -219,14 +222,19 @@ int plot_surface_close(plot_output *o, char *err, size_t errlen) {
   cairo_surface_destroy(o->surface);
   o->surface = NULL;
   int bad = st != CAIRO_STATUS_SUCCESS || o->failed;
-  if (!bad && o->format == PLOT_FMT_SVG && renumber_svg(o) != 0) bad = 1;
+  errno = 0;
+  if (!bad && o->format == PLOT_FMT_SVG && renumber_svg(o) != 0) {
+    bad = 1;
+    o->write_errno = errno ? errno : EIO;
+  }
   free(o->mem);
   o->mem = NULL;
   o->memlen = o->memcap = 0;
   if (bad) {
     plot_seterr(err, errlen, "%s: write failed: %s", o->file.path,
-                st != CAIRO_STATUS_SUCCESS ? cairo_status_to_string(st)
-                                           : strerror(errno));
+                o->write_errno ? strerror(o->write_errno)
+                : st != CAIRO_STATUS_SUCCESS ? cairo_status_to_string(st)
+                                             : strerror(errno ? errno : EIO));
     atomic_file_abort(&o->file);
     return PLOT_EIO;
   }
