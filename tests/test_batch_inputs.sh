@@ -78,4 +78,22 @@ refused id_newline id "'a\\\\nb': use letters, digits" 'id = "a\nb"; type = "spe
 refused id_slash id "use letters, digits" 'id = "../x"; type = "spectrum"; formation = "O2";'
 refused id_control id "'a\\\\x01b'" 'id = "a\x01b"; type = "spectrum"; formation = "O2";'
 
+# --- points the model cannot compute: drawn with gaps, named, exit 1 ------
+rm -rf "$tmp/o"
+if run 1 "failed points" --batch -r "$srcdir/tests/data/reports/failed_points.cfg" \
+    -o "$tmp/o" --format png --dpi 30; then
+  last=$(grep '^georeport: ' "$err")
+  if [ "$(grep -c '^georeport: ' "$err")" -eq 1 ] &&
+     echo "$last" | grep -q '^georeport: figure eq: [1-7] of 8 points not computed (the first: equiv_a0 .* at a_0 = 1e-20 m s^-2 Hz^-1/2; model: ' &&
+     ! echo "$last" | grep -q 'figure ok' &&
+     grep -q '^\[1/2\] eq .*points not computed: gaps' "$err"; then
+    pass "failed points: $last"
+  else
+    fail "failed points: stderr does not name figure eq and its first point"
+  fi
+  for f in figures/eq.png data/eq.csv figures/ok.png data/ok.csv mission.cfg; do
+    [ -s "$tmp/o/$f" ] || fail "failed points: $f not written"
+  done
+fi
+
 finish

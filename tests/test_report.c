@@ -95,6 +95,15 @@ static const engine_formation *compiled(const char *id, engine_formation *f) {
   return f;
 }
 
+static void release(report *r, report_figure_data *d, csv_t *c,
+                    engine_formation *a, engine_formation *b) {
+  engine_formation_free(a);
+  engine_formation_free(b);
+  csv_free(c);
+  report_figure_data_free(d);
+  report_free(r);
+}
+
 START_TEST(test_paper_loads) {
   report r;
   char path[1024], err[1024] = "";
@@ -178,11 +187,50 @@ START_TEST(test_sweep_csv) {
       ck_assert_int_eq(sweep_point(&s, &p, &want), 0);
       ck_assert_rel(c.v[1 + k][i], want, 1e-9);
     }
-  engine_formation_free(&t3);
-  engine_formation_free(&o2);
-  csv_free(&c);
-  report_figure_data_free(&d);
-  report_free(&r);
+  release(&r, &d, &c, &t3, &o2);
+}
+END_TEST
+
+/* Points the model cannot compute are counted, the first named with the
+ * model's status: the same points sweep_point fails on, one by one. */
+START_TEST(test_failed_points) {
+  report r;
+  report_figure_data d;
+  csv_t c;
+  georeport_params base, p;
+  compute_csv("tests/data/reports/failed_points.cfg", "eq", &r, &d, &c, &base);
+  engine_formation t3, o2;
+  sweep_spec s = {QUANTITY_EQUIV_A0, compiled("T3", &t3),
+                  compiled("O2", &o2), 0, 0, 0};
+  size_t failed = 0;
+  int first = 0;
+  double first_x = NAN;
+  for (int i = 0; i < c.nrows; i++) {
+    double v;
+    p = base;
+    p.a0 = c.v[0][i];
+    int st = sweep_point(&s, &p, &v);
+    ck_assert_int_eq(isnan(c.v[1][i]), st != 0);
+    if (st && !failed++) {
+      first = st;
+      first_x = p.a0;
+    }
+  }
+  ck_assert_uint_gt(failed, 0);
+  ck_assert_uint_lt(failed, (size_t)c.nrows);
+  ck_assert_uint_eq(d.failed, failed);
+  ck_assert_uint_eq(d.total, (size_t)c.nrows);
+  ck_assert_int_eq(d.status, first);
+  char want[64], text[1024];
+  snprintf(want, sizeof want, "at a_0 = %.6g m s^-2 Hz^-1/2", first_x);
+  ck_assert_msg(strstr(d.first_failed, want), "'%s' lacks '%s'",
+                d.first_failed, want);
+  report_failure_text(report_find_figure(&r, "eq"), &d, text, sizeof text);
+  snprintf(want, sizeof want, "figure eq: %zu of %d points not computed",
+           failed, c.nrows);
+  ck_assert_msg(strstr(text, want) && strstr(text, gsl_strerror(first)),
+                "'%s'", text);
+  release(&r, &d, &c, &t3, &o2);
 }
 END_TEST
 
@@ -453,6 +501,7 @@ static Suite *suite(void) {
   tcase_set_timeout(tc, 60);
   tcase_add_test(tc, test_paper_loads);
   tcase_add_test(tc, test_sweep_csv);
+  tcase_add_test(tc, test_failed_points);
   tcase_add_test(tc, test_spectrum_csv);
   tcase_add_test(tc, test_map_csv);
   tcase_add_test(tc, test_sim3d_csv);

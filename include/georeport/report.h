@@ -270,6 +270,8 @@ typedef struct {
 typedef struct {
   int panel;                  /* index in the figure                   */
   size_t nx, ny;              /* map dimensions                        */
+  int status;                 /* first non-zero model status (GSL) of a
+                                 point, 0: every one computed          */
   int ncols;
   report_column col[REPORT_MAX_COLUMNS];
 } report_panel_data;
@@ -278,7 +280,15 @@ typedef struct {
   int npanels;
   report_panel_data p[REPORT_MAX_PANELS];
   size_t failed;              /* points the model could not compute   */
+  size_t total;               /* points computed or tried             */
+  int status;                 /* the first panel status, 0            */
+  char first_failed[2 * REPORT_STR]; /* "mdm O2 at a0 = 1e-20 ..."   */
 } report_figure_data;
+
+/* "figure ID: N of M points not computed (the first: ...)" when d has
+ * failed points, else "". */
+void report_failure_text(const report_figure *f, const report_figure_data *d,
+                         char *out, size_t len);
 
 /* Compiled formations shared by the panels of a run. */
 typedef struct report_formations report_formations;

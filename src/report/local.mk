@@ -12,6 +12,7 @@ libgrreport_a_SOURCES = \
 	src/report/report_units.c \
 	src/report/report_params.c \
 	src/report/report_compute.c \
+	src/report/report_failed.c \
 	src/report/report_marks.c \
 	src/report/report_sim3d_load.c \
 	src/report/report_sim3d.c \

@@ -259,6 +259,20 @@ static void where(const batch *b, double seconds) {
   fprintf(stderr, "done in %.2f s\n", seconds);
 }
 
+/* Figures drawn with gaps are written, but the run failed: one line
+ * naming each such figure and its first point not computed. */
+static int gaps(const batch *b, char *err, size_t errlen) {
+  size_t n = 0;
+  err[0] = '\0';
+  for (int k = 0; k < b->n && n + 1 < errlen; k++) {
+    char one[512];
+    report_failure_text(&b->r.fig[b->which[k]], &b->data[k], one, sizeof one);
+    if (one[0])
+      n += (size_t)snprintf(err + n, errlen - n, "%s%s", n ? "; " : "", one);
+  }
+  return n ? REPORT_EFAIL : 0;
+}
+
 int report_batch(const report_batch_options *o, char *err, size_t errlen) {
   batch b;
   double t0 = now();
@@ -274,6 +288,7 @@ int report_batch(const report_batch_options *o, char *err, size_t errlen) {
   if (!rc) rc = run_figures(&b, err, errlen);
   if (!rc) rc = write_pdf_and_mission(&b, err, errlen);
   if (!rc) where(&b, now() - t0);
+  if (!rc) rc = gaps(&b, err, errlen);
   for (int k = 0; k < b.n && b.data; k++) report_figure_data_free(&b.data[k]);
   free(b.data);
   free(b.which);

@@ -78,7 +78,10 @@ static int sweep_curve(const report *r, const report_figure *f,
   rc = fill_params(r, &pn->x, ps, n, n, err, errlen);
   void *pctx;
   report_progress_fn pf = report_formations_progress(fs, &pctx);
-  if (!rc) sweep_run(&spec, ps, n, 0, col->v, pf, pctx);
+  if (!rc) {
+    int st = sweep_run(&spec, ps, n, 0, col->v, pf, pctx);
+    if (!d->status) d->status = st; /* the NaN points: named by the caller */
+  }
   free(ps);
   return rc;
 }
@@ -154,7 +157,7 @@ static int compute_map(const report *r, const report_figure *f,
     }
   void *pctx;
   report_progress_fn pf = report_formations_progress(fs, &pctx);
-  if (!rc) sweep_run(&spec, ps, n, 0, z->v, pf, pctx);
+  if (!rc) d->status = sweep_run(&spec, ps, n, 0, z->v, pf, pctx);
   free(ps);
   return rc;
 }
@@ -256,9 +259,7 @@ int report_compute_scaled(const report *r, const report_figure *f,
     }
     if (!rc && (pn->type == REPORT_SWEEP || pn->type == REPORT_SIM3D))
       rc = report_compute_marks(r, f, pn, base, fs, d, err, errlen);
-    for (int k = 0; k < d->ncols; k++)
-      for (size_t j = 0; d->col[k].v && j < d->col[k].n; j++)
-        out->failed += d->col[k].role != REPORT_COL_X && isnan(d->col[k].v[j]);
+    report_note_failures(d, out);
   }
   report_sim3d_cache_free(cache);
   if (rc) report_figure_data_free(out);

@@ -94,6 +94,10 @@ report_column *report_data_add(report_panel_data *d, int role, int curve,
                                int kind, const char *name, const char *unit,
                                size_t n);
 void report_panel_data_free(report_panel_data *d);
+/* Counts the NaN of d's computed columns into out (failed, total,
+ * status, the first one described). */
+void report_note_failures(const report_panel_data *d,
+                          report_figure_data *out);
 int report_compute_spectrum(const report *r, const report_figure *f,
                             const report_panel *pn,
                             const georeport_params *base,

@@ -39,8 +39,8 @@ static int text_columns(report_panel_data *d, const report_panel *pn) {
 static int one_value(const report *r, const report_figure *f,
                      const report_panel *pn, const report_curve *conv,
                      const report_row *row, const georeport_params *base,
-                     report_formations *fs, double *out, char *err,
-                     size_t errlen) {
+                     report_formations *fs, double *out, int *status,
+                     char *err, size_t errlen) {
   georeport_params p;
   char why[300];
   int rc = report_curve_params(r, f, pn, NULL, base, &p, err, errlen);
@@ -56,7 +56,9 @@ static int one_value(const report *r, const report_figure *f,
     s.ref = report_formations_get(fs, row->ref, why, sizeof why);
   if (!s.f || (row->ref[0] && !s.ref))
     return report_fail(r, row->line, REPORT_EFAIL, err, errlen, "%s", why);
-  if (sweep_point(&s, &p, out)) *out = (double)NAN;
+  int st = sweep_point(&s, &p, out);
+  if (st) *out = (double)NAN;
+  if (!*status) *status = st;
   return 0;
 }
 
@@ -79,7 +81,7 @@ int report_compute_table(const report *r, const report_figure *f,
                          "out of memory");
     for (int i = 0; i < pn->nrows; i++) {
       int rc = one_value(r, f, pn, conv, &pn->rows[i], base, fs, &c->v[i],
-                         err, errlen);
+                         &d->status, err, errlen);
       if (rc) return rc;
     }
   }
