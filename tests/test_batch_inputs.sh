@@ -96,4 +96,51 @@ if run 1 "failed points" --batch -r "$srcdir/tests/data/reports/failed_points.cf
   done
 fi
 
+# --- temporaries of a killed run -------------------------------------------
+# kill -9 during a write leaves NAME.tmp-HOST-PID-XXXXXX; the next run
+# removes those of dead processes of this host, and nothing else.
+paper=$srcdir/reports/paper.cfg
+left=
+for i in 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20; do
+  rm -rf "$tmp/k"
+  "$prog" --batch -r "$paper" -o "$tmp/k" --format png,svg,pdf >/dev/null 2>&1 &
+  pid=$!
+  sleep "0.$((i % 9 + 1))" 2>/dev/null || sleep 1
+  kill -9 "$pid" 2>/dev/null
+  wait "$pid" 2>/dev/null
+  left=$(find "$tmp/k" -name '*.tmp-*' 2>/dev/null)
+  [ -n "$left" ] && break
+done
+if [ -z "$left" ]; then
+  echo "note: no kill -9 landed during a write in 20 tries; the named cases below still run"
+else
+  run 0 "run after kill -9" --batch -r "$paper" -o "$tmp/k" --only fig4new --format png
+  if [ -z "$(find "$tmp/k" -name '*.tmp-*')" ] &&
+     grep -q "^removed [0-9]* temporary file.* of an interrupted run in $tmp/k" "$err"; then
+    pass "the run after kill -9 removes $(echo "$left" | wc -l) temporary file(s)"
+  else
+    fail "after kill -9: left $(find "$tmp/k" -name '*.tmp-*')"
+  fi
+fi
+
+host=$(uname -n | tr -cd 'A-Za-z0-9-' | cut -c1-32)
+dead=$(sh -c 'echo $$')   # a process that has exited
+o=$tmp/t
+mkdir -p "$o/figures" "$o/data"
+stale="$o/x.pdf.tmp-$host-$dead-Ab12Cd $o/figures/x.png.tmp-$host-$dead-zz99ZZ
+  $o/data/x.csv.tmp-$host-$dead-000000"
+keep="$o/figures/live.png.tmp-$host-$$-Ab12Cd $o/figures/other.png.tmp-elsewhere$host-$dead-Ab12Cd
+  $o/figures/old.png.tmpAb12Cd $o/figures/notes.tmp $o/figures/x.png.tmp-$host-$dead-short
+  $o/data/mine.csv"
+for f in $stale $keep; do : >"$f"; done
+mkdir "$o/figures/dir.png.tmp-$host-$dead-Ab12Cd"
+run 0 "run over stale temporaries" --batch -r "$srcdir/tests/data/reports/small.cfg" \
+  -o "$o" --only gain --format png
+gone=1; for f in $stale; do [ -e "$f" ] && gone=0; done
+kept=1; for f in $keep "$o/figures/dir.png.tmp-$host-$dead-Ab12Cd"; do [ -e "$f" ] || kept=0; done
+[ "$gone" -eq 1 ] && pass "stale temporaries of a dead process removed" ||
+  fail "stale temporaries left: $(ls "$o" "$o/figures" "$o/data")"
+[ "$kept" -eq 1 ] && pass "a live writer's, another host's and other files kept" ||
+  fail "removed what is not a stale temporary: $(ls "$o/figures" "$o/data")"
+
 finish

@@ -8,11 +8,12 @@
 #include <stdio.h>
 
 #define ATOMIC_PATH_MAX 4096
+#define ATOMIC_HOST_LEN 33
 
 typedef struct {
   FILE *fp;                          /* write here                     */
   char path[ATOMIC_PATH_MAX];        /* the target                     */
-  char tmp[ATOMIC_PATH_MAX + 16];    /* the temporary file             */
+  char tmp[ATOMIC_PATH_MAX + 80];    /* PATH.tmp-HOST-PID-XXXXXX       */
 } atomic_file;
 
 /* Creates the temporary file with the mode the target has (an existing
@@ -24,5 +25,10 @@ int atomic_file_open(atomic_file *a, const char *path, char *err,
 int atomic_file_commit(atomic_file *a, char *err, size_t errlen);
 /* Closes and removes the temporary file; the target is untouched. */
 void atomic_file_abort(atomic_file *a);
+/* Removes from dir the temporaries a killed writer left: regular files
+ * of this naming, of this host, whose process no longer exists (a
+ * concurrent writer's are kept).  The number removed, or -1 with
+ * "DIR: problem" in err. */
+int atomic_file_clear_stale(const char *dir, char *err, size_t errlen);
 
 #endif

@@ -10,6 +10,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "georeport/atomic_file.h"
 #include "report_render.h"
 
 typedef struct {
@@ -149,15 +150,28 @@ static int make_dir(const char *path, char *err, size_t errlen) {
   return 0;
 }
 
+/* An output directory, cleared of the temporaries a killed run left
+ * (kill -9 during a write): only atomic_file's own, of dead processes. */
+static int output_dir(const char *path, char *err, size_t errlen) {
+  int rc = make_dir(path, err, errlen);
+  if (rc) return rc;
+  int n = atomic_file_clear_stale(path, err, errlen);
+  if (n < 0) return REPORT_EINVAL;
+  if (n > 0)
+    fprintf(stderr, "removed %d temporary file%s of an interrupted run in %s\n",
+            n, n > 1 ? "s" : "", path);
+  return 0;
+}
+
 static int prepare_dirs(batch *b, char *err, size_t errlen) {
   char sub[4200];
   snprintf(b->dir, sizeof b->dir, "%s", b->o->outdir ? b->o->outdir
                                                      : "georeport-out");
-  int rc = make_dir(b->dir, err, errlen);
+  int rc = output_dir(b->dir, err, errlen);
   snprintf(sub, sizeof sub, "%s/figures", b->dir);
-  if (!rc) rc = make_dir(sub, err, errlen);
+  if (!rc) rc = output_dir(sub, err, errlen);
   snprintf(sub, sizeof sub, "%s/data", b->dir);
-  if (!rc) rc = make_dir(sub, err, errlen);
+  if (!rc) rc = output_dir(sub, err, errlen);
   return rc;
 }
 
