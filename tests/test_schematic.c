@@ -1,5 +1,8 @@
-/* Schematics: every kind renders without error and is not blank; the
- * noises each formation removes follow from its data. */
+/* Schematics: the formation drawing's layout follows the formation's
+ * definition (positions to scale, the leader first, close pairs stacked,
+ * every symbol formations may use, errors named); every kind draws
+ * without error and draws something; the noises each formation removes
+ * follow from its data. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -9,88 +12,162 @@
 #include "georeport/schematic.h"
 #include "testutil.h"
 
-/* Renders kind on a w x h image; returns the share of pixels that differ
- * from the background. */
-static double render_share(const char *kind, const schematic_args *a,
-                           const theme *t, int w, int h) {
-  cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+/* Draws kind on a recording surface; returns the inked area [pt^2]. */
+static double ink(const char *kind, const schematic_args *a, const theme *t,
+                  double w, double h) {
+  cairo_surface_t *s =
+      cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, NULL);
   cairo_t *cr = cairo_create(s);
-  plot_set_color(cr, t->background);
-  cairo_paint(cr);
   char err[256] = "";
   int st = schematic_draw(cr, t, kind, a, 0, 0, w, h, err, sizeof err);
   ck_assert_msg(st == 0, "%s: %s", kind, err);
   ck_assert_int_eq(cairo_status(cr), CAIRO_STATUS_SUCCESS);
-  cairo_surface_flush(s);
-  const unsigned char *d = cairo_image_surface_get_data(s);
-  int stride = cairo_image_surface_get_stride(s);
-  unsigned bg = 0xff000000u | (unsigned)lround(t->background.r * 255) << 16 |
-                (unsigned)lround(t->background.g * 255) << 8 |
-                (unsigned)lround(t->background.b * 255);
-  long n = 0;
-  for (int j = 0; j < h; j++)
-    for (int i = 0; i < w; i++)
-      n += *(const uint32_t *)(d + j * stride + 4 * i) != bg;
+  double x0, y0, iw, ih;
+  cairo_recording_surface_ink_extents(s, &x0, &y0, &iw, &ih);
   cairo_destroy(cr);
   cairo_surface_destroy(s);
-  return (double)n / ((double)w * h);
+  return iw * ih;
 }
 
-START_TEST(every_kind_renders) {
+START_TEST(every_kind_draws) {
   theme t;
-  theme_default(&t);
+  char path[1024], err[256];
+  snprintf(path, sizeof path, "%s/themes/dark.theme", testutil_srcdir());
   georeport_params p;
   registry_defaults(&p);
   ck_assert_int_ge(schematic_kind_count(), 7);
-  for (int i = 0; i < schematic_kind_count(); i++) {
-    const char *k = schematic_kind_name(i);
-    ck_assert(schematic_kind_valid(k));
-    ck_assert_ptr_nonnull(schematic_kind_title(i));
-    double asp = schematic_kind_aspect(k);
-    ck_assert(asp > 0.3 && asp < 5);
-    schematic_args a = {formation_builtin_find("T3"), &p, SCHEMATIC_NOISES};
-    int h = 240, w = (int)(h * asp);
-    double share = render_share(k, &a, &t, w, h);
-    ck_assert_msg(share > 0.02, "%s: only %.4f of pixels drawn", k, share);
-    /* without parameters too */
-    a.p = NULL;
-    share = render_share(k, &a, &t, w, h);
-    ck_assert_msg(share > 0.02, "%s (no params): %.4f", k, share);
+  for (int th = 0; th < 2; th++) {
+    if (th == 0) theme_default(&t);
+    else ck_assert_msg(theme_load(path, &t, err, sizeof err) == 0, "%s", err);
+    for (int i = 0; i < schematic_kind_count(); i++) {
+      const char *k = schematic_kind_name(i);
+      ck_assert(schematic_kind_valid(k));
+      ck_assert_ptr_nonnull(schematic_kind_title(i));
+      double asp = schematic_kind_aspect(k);
+      ck_assert(asp > 0.3 && asp < 5);
+      schematic_args a = {formation_builtin_find("T3"), &p, SCHEMATIC_NOISES};
+      double h = 240, w = h * asp;
+      /* most of the rectangle is drawn on, with parameters and without */
+      ck_assert_msg(ink(k, &a, &t, w, h) > 0.5 * w * h, "%s", k);
+      a.p = NULL;
+      ck_assert_msg(ink(k, &a, &t, w, h) > 0.5 * w * h, "%s (no params)", k);
+    }
   }
-}
-END_TEST
-
-START_TEST(every_builtin_formation) {
-  theme t;
-  theme_default(&t);
   for (int i = 0; i < formation_builtin_count(); i++) {
-    const formation_def *f = formation_builtin(i);
-    schematic_args a = {f, NULL, 0};
-    double share = render_share("formation", &a, &t, 420, 150);
-    ck_assert_msg(share > 0.02, "%s: %.4f", f->id, share);
-    a.flags = SCHEMATIC_NO_GROUND | SCHEMATIC_NO_LABELS;
-    ck_assert(render_share("formation", &a, &t, 420, 150) > 0.01);
+    schematic_args a = {formation_builtin(i), NULL,
+                        SCHEMATIC_NO_GROUND | SCHEMATIC_NO_LABELS};
+    theme_default(&t);
+    ck_assert_msg(ink("formation", &a, &t, 420, 150) > 0, "%s",
+                  formation_builtin(i)->id);
   }
 }
 END_TEST
 
-START_TEST(dark_theme_and_vector) {
-  char path[1024], err[256];
-  snprintf(path, sizeof path, "%s/themes/dark.theme", testutil_srcdir());
-  theme t;
-  ck_assert_msg(theme_load(path, &t, err, sizeof err) == 0, "%s", err);
-  schematic_args a = {formation_builtin_find("T6-DM"), NULL, 0};
-  ck_assert(render_share("multscheme", &a, &t, 230, 260) > 0.02);
-  /* vector surfaces accept every kind */
-  cairo_surface_t *s = cairo_recording_surface_create(
-      CAIRO_CONTENT_COLOR_ALPHA, NULL);
-  cairo_t *cr = cairo_create(s);
-  for (int i = 0; i < schematic_kind_count(); i++)
-    ck_assert_int_eq(schematic_draw(cr, &t, schematic_kind_name(i), &a, 10,
-                                    10, 400, 300, err, sizeof err), 0);
-  ck_assert_int_eq(cairo_status(cr), CAIRO_STATUS_SUCCESS);
-  cairo_destroy(cr);
-  cairo_surface_destroy(s);
+/* The layout of id at p in the kind's own box (420 x 150). */
+static schematic_layout layout_of(const formation_def *f,
+                                  const georeport_params *p, unsigned flags) {
+  schematic_layout L;
+  char err[256] = "";
+  ck_assert_msg(schematic_formation_layout(f, p, flags, 0, 0, 420, 150, &L,
+                                           err, sizeof err) == 0,
+                "%s: %s", f->id, err);
+  return L;
+}
+
+/* Along track, drawn distances are the formation's distances to one
+ * scale: x_i - x_j = (pos_j - pos_i) * (right - left) / span. */
+static void check_to_scale(const schematic_layout *L) {
+  double pmin = L->pos[0], pmax = L->pos[0];
+  for (int i = 1; i < L->nsats; i++) {
+    pmin = fmin(pmin, L->pos[i]);
+    pmax = fmax(pmax, L->pos[i]);
+  }
+  double scale = (L->right - L->left) / (pmax - pmin);
+  for (int i = 0; i < L->nsats; i++)
+    ck_assert_double_eq_tol(L->x[i], L->right - (L->pos[i] - pmin) * scale,
+                            1e-9 * L->right);
+}
+
+/* The defaults with the two arm lengths [m]. */
+static georeport_params arms(double l12, double l23) {
+  georeport_params p;
+  registry_defaults(&p);
+  p.L12 = l12;
+  p.L23 = l23;
+  return p;
+}
+
+START_TEST(layout_three_satellites) {
+  georeport_params p = arms(100e3, 300e3);
+  schematic_layout L = layout_of(formation_builtin_find("T3"), &p, 0);
+  ck_assert_int_eq(L.nsats, 3);
+  ck_assert_double_eq_tol(L.pos[0], 0, 1e-9);
+  ck_assert_double_eq_tol(L.pos[1], 100e3, 1e-9);
+  ck_assert_double_eq_tol(L.pos[2], 400e3, 1e-9);
+  /* the leader first, on the right (the direction of flight) */
+  ck_assert_double_eq_tol(L.x[0], L.right, 1e-9);
+  ck_assert_double_eq_tol(L.x[2], L.left, 1e-9);
+  ck_assert(L.x[0] > L.x[1] && L.x[1] > L.x[2]);
+  /* separations proportional to L12 and L23 */
+  ck_assert_double_eq_tol((L.x[0] - L.x[1]) / (L.x[1] - L.x[2]), 1.0 / 3.0,
+                          1e-12);
+  check_to_scale(&L);
+  ck_assert_int_eq(L.maxn, 1);
+  for (int i = 0; i < 3; i++) {
+    ck_assert_int_eq(L.stacked[i], 0);
+    ck_assert_double_eq_tol(L.y[i], L.track, 1e-12);
+  }
+  /* the masses of T3-DM: mass_ratio on the middle satellite */
+  p.mass_ratio = 2.5;
+  L = layout_of(formation_builtin_find("T3-DM"), &p, 0);
+  ck_assert_double_eq_tol(L.mass[1], 2.5, 1e-15);
+  ck_assert_double_eq_tol(L.mass[0], 1.0, 1e-15);
+}
+END_TEST
+
+START_TEST(layout_six_satellites) {
+  georeport_params p = arms(200e3, 50e3);
+  const formation_def *f = formation_builtin_find("T6-DM");
+  schematic_layout L = layout_of(f, &p, SCHEMATIC_NO_GROUND);
+  ck_assert_int_eq(L.nsats, 6);
+  ck_assert_int_eq(L.maxn, 2);
+  /* three A-B pairs, each at one along-track place, stacked across */
+  for (int k = 0; k < 3; k++) {
+    int a = 2 * k, b = 2 * k + 1;
+    ck_assert_msg(f->sats[a].id[0] == 'A' && f->sats[b].id[0] == 'B', "%s %s",
+                  f->sats[a].id, f->sats[b].id);
+    ck_assert_double_eq_tol(L.x[a], L.x[b], 1e-12);
+    ck_assert(L.stacked[a] && L.stacked[b]);
+    ck_assert_double_eq_tol(L.y[b] - L.y[a], 22, 1e-12);
+    ck_assert_double_eq_tol((L.y[a] + L.y[b]) / 2, L.track, 1e-12);
+  }
+  ck_assert_double_eq_tol((L.x[0] - L.x[2]) / (L.x[2] - L.x[4]), 4.0, 1e-12);
+  check_to_scale(&L);
+}
+END_TEST
+
+/* Positions may use every name formation expressions know: each registry
+ * parameter (the old schematic table stopped at 256) and the derived
+ * light, transit and drift times. */
+START_TEST(layout_symbols) {
+  georeport_params p = arms(120e3, 80e3);
+  formation_def f = *formation_builtin_find("T3");
+  snprintf(f.sats[1].position, sizeof f.sats[1].position, "T12*c");
+  snprintf(f.sats[2].position, sizeof f.sats[2].position, "S13*v0");
+  schematic_layout L = layout_of(&f, &p, 0);
+  ck_assert_double_eq_tol(L.pos[1], 120e3, 1e-9);
+  ck_assert_double_eq_tol(L.pos[2], 200e3, 1e-9);
+  int n = 0;
+  for (size_t i = 0; i < registry_count(); i++) {
+    const registry_param *r = registry_at(i);
+    if (r->kind != PARAM_REAL) continue;
+    snprintf(f.sats[2].position, sizeof f.sats[2].position, "L12+%s", r->name);
+    L = layout_of(&f, &p, 0);
+    ck_assert_double_eq_tol(L.pos[2], 120e3 + registry_get(&p, r),
+                            1e-12 * (120e3 + fabs(registry_get(&p, r))));
+    n++;
+  }
+  ck_assert_int_ge(n, 20);
 }
 END_TEST
 
@@ -111,12 +188,27 @@ START_TEST(errors) {
   ck_assert_ptr_nonnull(strstr(err, "formation"));
   ck_assert_int_eq(schematic_draw(cr, &t, "geometry", &a, 0, 0, 0, 50, err,
                                   sizeof err), PLOT_EINVAL);
-  /* positions that cannot be evaluated fall back to definition order */
-  formation_def f = *formation_builtin_find("T3");
-  snprintf(f.sats[2].position, sizeof f.sats[2].position, "no_such_symbol");
-  a.formation = &f;
-  ck_assert_int_eq(schematic_draw(cr, &t, "formation", &a, 0, 0, 50, 50, err,
-                                  sizeof err), 0);
+  /* a position that cannot be evaluated is an error naming the formation,
+   * the satellite and the symbol, not a silent fallback layout */
+  static const struct {
+    const char *position, *mass, *says;
+  } bad[] = {{"no_such_symbol", "", "no_such_symbol"},
+             {"1/0", "", "position = inf"},
+             {"L12", "0", "mass = 0"},
+             {"L12", "-mass_ratio", "mass = -"}};
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    formation_def f = *formation_builtin_find("T3");
+    snprintf(f.sats[2].position, sizeof f.sats[2].position, "%s",
+             bad[i].position);
+    snprintf(f.sats[2].mass, sizeof f.sats[2].mass, "%s", bad[i].mass);
+    a.formation = &f;
+    err[0] = '\0';
+    ck_assert_int_eq(schematic_draw(cr, &t, "formation", &a, 0, 0, 50, 50, err,
+                                    sizeof err), PLOT_EINVAL);
+    ck_assert_msg(strstr(err, "T3") && strstr(err, "satellite 3") &&
+                      strstr(err, bad[i].says),
+                  "%s: '%s'", bad[i].position, err);
+  }
   cairo_destroy(cr);
   cairo_surface_destroy(s);
 }
@@ -145,9 +237,10 @@ static Suite *suite(void) {
   Suite *s = suite_create("schematic");
   TCase *tc = tcase_create("core");
   tcase_set_timeout(tc, 60);
-  tcase_add_test(tc, every_kind_renders);
-  tcase_add_test(tc, every_builtin_formation);
-  tcase_add_test(tc, dark_theme_and_vector);
+  tcase_add_test(tc, every_kind_draws);
+  tcase_add_test(tc, layout_three_satellites);
+  tcase_add_test(tc, layout_six_satellites);
+  tcase_add_test(tc, layout_symbols);
   tcase_add_test(tc, errors);
   tcase_add_test(tc, removed_noises);
   suite_add_tcase(s, tc);

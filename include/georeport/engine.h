@@ -123,6 +123,13 @@ typedef struct {
 
 int engine_bind(const engine_formation *f, const georeport_params *p,
                 engine_bound *out);
+
+/* Each satellite's distance behind the leader [m] (pos) and relative mass
+ * for p, f->def.nsats of each: the expressions and symbols engine_bind
+ * uses.  GSL_EDOM when a position is not finite or a mass not > 0
+ * (engine_satellites.c). */
+int engine_satellites(const engine_formation *f, const georeport_params *p,
+                      double *pos, double *mass);
 void engine_bound_free(engine_bound *b);
 
 /* Spectra at f: |signal| [m s^-2 Hz^-1] and the noise PSDs per kind

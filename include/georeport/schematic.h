@@ -47,9 +47,33 @@ typedef struct {
 #define SCHEMATIC_RM_QN 16u
 unsigned schematic_removed_noises(const formation_def *f);
 
+/* Where the "formation" drawing puts the satellites of f, in the box
+ * (x, y, w, h) of its design units (420 x 150 for the kind alone):
+ * along track to scale with the formation's own positions for p (NULL:
+ * the defaults), the leader (position 0) on the right, the direction of
+ * flight; satellites at one position (the close pairs of T6-DM) stacked
+ * across track.  Positions and masses are the engine's
+ * (engine_satellites), with every symbol formations may use. */
+typedef struct {
+  int nsats;
+  double pos[FORMATION_MAX_SATS];  /* distance behind the leader [m] */
+  double mass[FORMATION_MAX_SATS]; /* relative mass                  */
+  double x[FORMATION_MAX_SATS], y[FORMATION_MAX_SATS]; /* centres     */
+  int stacked[FORMATION_MAX_SATS]; /* one of a close pair            */
+  int maxn;                        /* most satellites at a position  */
+  double left, right, track;       /* the along-track span, its height */
+} schematic_layout;
+/* 0, or PLOT_EINVAL with a message naming the formation and satellite
+ * when an expression does not compile or a value is not finite. */
+int schematic_formation_layout(const formation_def *f,
+                               const georeport_params *p, unsigned flags,
+                               double x, double y, double w, double h,
+                               schematic_layout *out, char *err,
+                               size_t errlen);
+
 /* Draws kind into the rectangle (x, y, w, h) [pt].  Returns 0, or
  * PLOT_EINVAL (2) for an unknown kind, a missing formation or a
- * formation that does not compile, with a message in err. */
+ * formation whose layout fails (above), with a message in err. */
 int schematic_draw(cairo_t *cr, const theme *t, const char *kind,
                    const schematic_args *a, double x, double y, double w,
                    double h, char *err, size_t errlen);

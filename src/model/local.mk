@@ -8,6 +8,7 @@ libgeoreport_a_SOURCES = \
 	src/model/engine_symbols.c \
 	src/model/engine_compile.c \
 	src/model/engine_bind.c \
+	src/model/engine_satellites.c \
 	src/model/engine_eval.c \
 	src/model/engine_transfer.c \
 	src/model/mdm.c \

@@ -23,6 +23,7 @@ libgrplot_a_SOURCES = \
 	src/plot/schematic.c \
 	src/plot/schematic_parts.c \
 	src/plot/schematic_formation.c \
+	src/plot/schematic_layout.c \
 	src/plot/schematic_scheme.c \
 	src/plot/schematic_paths.c \
 	src/plot/schematic_optics.c

@@ -1,34 +1,12 @@
-/* "formation" and "multscheme": drawings generated from formation data.
- * Positions and masses are the definitions' expressions evaluated with
- * the parameters (layout only; no physics is computed here). */
+/* "formation" and "multscheme": drawings generated from formation data,
+ * at the positions schematic_formation_layout gives (no physics is
+ * computed here). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-#include "georeport/expr.h"
-#include "georeport/registry.h"
 #include "plot_internal.h"
 #include "schematic_internal.h"
-
-static int resolve(const char *name, void *ctx) {
-  (void)ctx;
-  for (size_t i = 0; i < registry_count(); i++) {
-    const registry_param *r = registry_at(i);
-    if (r->kind == PARAM_REAL && strcmp(r->name, name) == 0) return (int)i;
-  }
-  return -1;
-}
-
-/* Evaluates text with the parameters; 0 on success. */
-static int eval(const char *text, double empty, const double *sym,
-                double *out) {
-  expr_program prog;
-  char err[128];
-  if (expr_compile(text, empty, resolve, NULL, &prog, err, sizeof err) != 0)
-    return -1;
-  *out = expr_eval(&prog, sym);
-  return isfinite(*out) ? 0 : -1;
-}
 
 static void sat_label(const char *id, char *buf, size_t len) {
   /* "1" -> S_1, "A2" -> A_2 */
@@ -49,69 +27,17 @@ static int sat_index(const formation_def *f, const char *id) {
 int sch_formation(const sch_ctx *c, const formation_def *f, double x,
                   double y, double w, double h, unsigned flags, char *err,
                   size_t errlen) {
-  if (!f || f->nsats < 1 || f->nsats > FORMATION_MAX_SATS) {
-    plot_seterr(err, errlen, "schematic formation: no satellites");
-    return PLOT_EINVAL;
-  }
+  schematic_layout L;
+  int st = schematic_formation_layout(f, c->a->p, flags, x, y, w, h, &L, err,
+                                      errlen);
+  if (st) return st;
   const theme *t = c->t;
-  georeport_params p;
-  if (c->a->p) p = *c->a->p;
-  else registry_defaults(&p);
-  double sym[256];
-  size_t nreg = registry_count();
-  if (nreg > 256) nreg = 256;
-  for (size_t i = 0; i < nreg; i++) sym[i] = registry_get(&p, registry_at(i));
-
-  double pos[FORMATION_MAX_SATS] = {0}, mass[FORMATION_MAX_SATS] = {0};
-  int exact = 1;
-  for (int i = 0; i < f->nsats; i++) {
-    if (eval(f->sats[i].position, 0.0, sym, &pos[i]) != 0) {
-      exact = 0;
-      pos[i] = i;
-    }
-    if (eval(f->sats[i].mass, 1.0, sym, &mass[i]) != 0 || !(mass[i] > 0))
-      mass[i] = 1.0;
-  }
-  if (!exact) /* layout by definition order */
-    for (int i = 0; i < f->nsats; i++) pos[i] = i;
-  double pmin = pos[0], pmax = pos[0];
-  for (int i = 1; i < f->nsats; i++) {
-    pmin = fmin(pmin, pos[i]);
-    pmax = fmax(pmax, pos[i]);
-  }
+  const double *X = L.x, *Y = L.y, *mass = L.mass;
+  const int *stacked = L.stacked;
+  double left = L.left, right = L.right, ysat = L.track;
+  int maxn = L.maxn;
   int ground = !(flags & SCHEMATIC_NO_GROUND);
   int labels = !(flags & SCHEMATIC_NO_LABELS);
-  double left = x + (ground ? 128 : labels ? 78 : 30), right = x + w - 40;
-  double ysat = y + (ground ? h * 0.50 : h * 0.62);
-  /* satellites at the same position form a close pair, side by side */
-  double X[FORMATION_MAX_SATS];
-  int maxn = 1;
-  for (int i = 0; i < f->nsats; i++) {
-    int n = 0;
-    for (int j = 0; j < f->nsats; j++)
-      n += fabs(pos[j] - pos[i]) <= 1e-9 * (1 + fabs(pos[i]));
-    if (n > maxn) maxn = n;
-  }
-  /* close pairs are stacked across track, labels to their right */
-  if (maxn > 1) right -= 44;
-  double Y[FORMATION_MAX_SATS];
-  int stacked[FORMATION_MAX_SATS];
-  for (int i = 0; i < f->nsats; i++) {
-    double fr = pmax > pmin ? (pos[i] - pmin) / (pmax - pmin) : 0.5;
-    /* pos[] runs behind the leader: the leader (0) on the right, the
-     * direction of flight */
-    X[i] = right - fr * (right - left);
-  }
-  for (int i = 0; i < f->nsats; i++) {
-    int k = 0, n = 0;
-    for (int j = 0; j < f->nsats; j++)
-      if (fabs(pos[j] - pos[i]) <= 1e-9 * (1 + fabs(pos[i]))) {
-        if (j < i) k++;
-        n++;
-      }
-    Y[i] = ysat + (n > 1 ? (k - (n - 1) / 2.0) * 22 : 0);
-    stacked[i] = n > 1;
-  }
   if (labels) {
     char sym_m[160];
     plot_markup_from_ascii(f->symbol, sym_m, sizeof sym_m);
@@ -131,7 +57,7 @@ int sch_formation(const sch_ctx *c, const formation_def *f, double x,
     sch_point_mass(c, (left + right) / 2, yg + 2, 7);
     char hl[96] = "h", v[64];
     if (c->a->p) {
-      sch_value(v, sizeof v, p.h, 1e3, "km");
+      sch_value(v, sizeof v, c->a->p->h, 1e3, "km");
       snprintf(hl, sizeof hl, "h = %s", v);
     }
     double xh = x + 24;
