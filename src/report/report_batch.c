@@ -10,6 +10,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "georeport/atomic_file.h"
 #include "report_render.h"
 
 typedef struct {
@@ -149,15 +150,28 @@ static int make_dir(const char *path, char *err, size_t errlen) {
   return 0;
 }
 
+/* An output directory, cleared of the temporaries a killed run left
+ * (kill -9 during a write): only atomic_file's own, of dead processes. */
+static int output_dir(const char *path, char *err, size_t errlen) {
+  int rc = make_dir(path, err, errlen);
+  if (rc) return rc;
+  int n = atomic_file_clear_stale(path, err, errlen);
+  if (n < 0) return REPORT_EINVAL;
+  if (n > 0)
+    fprintf(stderr, "removed %d temporary file%s of an interrupted run in %s\n",
+            n, n > 1 ? "s" : "", path);
+  return 0;
+}
+
 static int prepare_dirs(batch *b, char *err, size_t errlen) {
   char sub[4200];
   snprintf(b->dir, sizeof b->dir, "%s", b->o->outdir ? b->o->outdir
                                                      : "georeport-out");
-  int rc = make_dir(b->dir, err, errlen);
+  int rc = output_dir(b->dir, err, errlen);
   snprintf(sub, sizeof sub, "%s/figures", b->dir);
-  if (!rc) rc = make_dir(sub, err, errlen);
+  if (!rc) rc = output_dir(sub, err, errlen);
   snprintf(sub, sizeof sub, "%s/data", b->dir);
-  if (!rc) rc = make_dir(sub, err, errlen);
+  if (!rc) rc = output_dir(sub, err, errlen);
   return rc;
 }
 
@@ -259,6 +273,20 @@ static void where(const batch *b, double seconds) {
   fprintf(stderr, "done in %.2f s\n", seconds);
 }
 
+/* Figures drawn with gaps are written, but the run failed: one line
+ * naming each such figure and its first point not computed. */
+static int gaps(const batch *b, char *err, size_t errlen) {
+  size_t n = 0;
+  err[0] = '\0';
+  for (int k = 0; k < b->n && n + 1 < errlen; k++) {
+    char one[512];
+    report_failure_text(&b->r.fig[b->which[k]], &b->data[k], one, sizeof one);
+    if (one[0])
+      n += (size_t)snprintf(err + n, errlen - n, "%s%s", n ? "; " : "", one);
+  }
+  return n ? REPORT_EFAIL : 0;
+}
+
 int report_batch(const report_batch_options *o, char *err, size_t errlen) {
   batch b;
   double t0 = now();
@@ -274,6 +302,7 @@ int report_batch(const report_batch_options *o, char *err, size_t errlen) {
   if (!rc) rc = run_figures(&b, err, errlen);
   if (!rc) rc = write_pdf_and_mission(&b, err, errlen);
   if (!rc) where(&b, now() - t0);
+  if (!rc) rc = gaps(&b, err, errlen);
   for (int k = 0; k < b.n && b.data; k++) report_figure_data_free(&b.data[k]);
   free(b.data);
   free(b.which);

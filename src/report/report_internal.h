@@ -40,8 +40,13 @@ int rl_quantity(rl_ctx *c, const config_setting_t *g, const char *name,
                 int kind, int *out);
 int rl_dash(rl_ctx *c, const config_setting_t *g, const char *name,
             int *out);
+/* What an axis is: shown results (min, max only), a swept registry
+ * parameter (param required), or the frequency (from, to preset). */
+#define RL_AXIS_SHOWN 0
+#define RL_AXIS_SWEPT 1
+#define RL_AXIS_FREQUENCY 2
 int rl_axis(rl_ctx *c, const config_setting_t *g, const char *name,
-            int swept, report_axis *a);
+            int mode, report_axis *a);
 /* A panel without curves but with a formation is one curve of its own
  * settings; without either, an error. */
 int rl_default_curve(rl_ctx *c, const config_setting_t *g, report_panel *pn);
@@ -89,6 +94,10 @@ report_column *report_data_add(report_panel_data *d, int role, int curve,
                                int kind, const char *name, const char *unit,
                                size_t n);
 void report_panel_data_free(report_panel_data *d);
+/* Counts the NaN of d's computed columns into out (failed, total,
+ * status, the first one described). */
+void report_note_failures(const report_panel_data *d,
+                          report_figure_data *out);
 int report_compute_spectrum(const report *r, const report_figure *f,
                             const report_panel *pn,
                             const georeport_params *base,
