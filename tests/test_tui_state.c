@@ -9,7 +9,9 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <locale.h>
 #include <string.h>
+#include <wchar.h>
 
 #include "../src/tui/canvas.h"
 #include "../src/tui/keys.h"
@@ -29,8 +31,20 @@ static void fresh(void) {
   tui_state_init(&st, &p, 10, "m.cfg");
 }
 
+/* UTF-8 text as the view's get_wch delivers it: ASCII as itself, any
+ * other character as one TUI_KEY_CHAR (main sets a UTF-8 LC_CTYPE). */
 static void keys(const char *s) {
-  for (; *s; s++) tui_state_key(&st, (unsigned char)*s, NULL);
+  mbstate_t ps;
+  memset(&ps, 0, sizeof ps);
+  size_t left = strlen(s);
+  while (left) {
+    wchar_t wc;
+    size_t n = mbrtowc(&wc, s, left, &ps);
+    ck_assert_msg(n > 0 && n <= left, "test text is not UTF-8: %s", s);
+    tui_state_key(&st, wc < 0x80 ? (int)wc : TUI_KEY_CHAR(wc), NULL);
+    s += n;
+    left -= n;
+  }
 }
 
 static void select_param(const char *name) {
@@ -153,6 +167,70 @@ START_TEST(test_typed_units) {
   keys("300 km");
   tui_state_key(&st, '\n', NULL);
   ck_assert_rel(st.p.h, 300e3, 1e-15);
+}
+END_TEST
+
+/* Issue 9: "5 µm" stored 5 m, the µ's bytes dropped by the editor.  Every
+ * spelling of micro the program prints or the unit parser takes. */
+START_TEST(test_typed_micro) {
+  static const char *const spellings[] = {"5 \u00b5m", "5 \u03bcm", "5 um",
+                                          "5um", "5\u00b5m"};
+  for (size_t i = 0; i < sizeof spellings / sizeof spellings[0]; i++) {
+    fresh();
+    select_param("wavelength");
+    type_value(spellings[i]);
+    ck_assert_msg(st.mode == TUI_MODE_NORMAL, "'%s' refused: %s", spellings[i],
+                  st.edit_err);
+    ck_assert_msg(fabs(st.p.wavelength / 5e-6 - 1.0) < 1e-15, "'%s' gave %g m",
+                  spellings[i], st.p.wavelength);
+  }
+  /* Backspace takes the whole two-byte character, not half of it. */
+  fresh();
+  select_param("wavelength");
+  tui_state_key(&st, '\n', NULL);
+  keys("5 \u00b5");
+  ck_assert_uint_eq(st.len, 4);
+  tui_state_key(&st, KEY_BACKSPACE, NULL);
+  ck_assert_str_eq(st.buf, "5 ");
+  /* control characters, C1 ones included, type nothing */
+  tui_state_key(&st, TUI_KEY_CHAR(0x85), NULL);
+  tui_state_key(&st, 127, NULL); /* DEL: backspace */
+  ck_assert_str_eq(st.buf, "5");
+  keys(" \u03bcm");
+  tui_state_key(&st, '\n', NULL);
+  ck_assert_rel(st.p.wavelength, 5e-6, 1e-15);
+  /* a full line takes no partial character */
+  fresh();
+  select_param("h");
+  tui_state_key(&st, '\n', NULL);
+  for (size_t i = 0; i < TUI_BUF_LEN; i++) keys("\u00b5");
+  ck_assert_uint_eq(st.len, TUI_BUF_LEN - 2);
+  ck_assert_uint_eq(strlen(st.buf), st.len);
+}
+END_TEST
+
+/* What the program prints for a value reads back as that value: every
+ * parameter's default, minimum and maximum as registry_format (the view
+ * and --list-params) writes them, typed into the editor.  Six
+ * significant digits are printed: 5e-6 relative is the rounding bound. */
+START_TEST(test_printed_values_parse_back) {
+  for (size_t i = 0; i < registry_count(); i++) {
+    const registry_param *r = registry_at(i);
+    const double vals[] = {r->def, r->min, r->max};
+    for (size_t k = 0; k < 3; k++) {
+      char text[96];
+      fresh();
+      registry_format(r, vals[k], text, sizeof text);
+      select_param(r->name);
+      type_value(text);
+      ck_assert_msg(st.mode == TUI_MODE_NORMAL, "%s: '%s' refused: %s", r->name,
+                    text, st.edit_err);
+      double got = registry_get(&st.p, r);
+      ck_assert_msg(got == vals[k] || fabs(got - vals[k]) <= 5e-6 * fabs(vals[k]),
+                    "%s: '%s' read back as %.17g, not %.17g", r->name, text, got,
+                    vals[k]);
+    }
+  }
 }
 END_TEST
 
@@ -450,6 +528,8 @@ static Suite *suite(void) {
   tcase_add_test(tc, test_step_linear_and_choice);
   tcase_add_test(tc, test_step_at_range_end);
   tcase_add_test(tc, test_typed_units);
+  tcase_add_test(tc, test_typed_micro);
+  tcase_add_test(tc, test_printed_values_parse_back);
   tcase_add_test(tc, test_validation_errors);
   tcase_add_test(tc, test_undo_redo);
   tcase_add_test(tc, test_reset);
@@ -469,6 +549,11 @@ int main(int argc, char **argv) {
   if (argc > 1 && strcmp(argv[1], "--man-keys") == 0) {
     tui_keys_man(stdout);
     return 0;
+  }
+  /* the view's own LC_CTYPE: keys() decodes UTF-8 as get_wch does */
+  if (!setlocale(LC_CTYPE, "C.UTF-8")) {
+    fputs("no C.UTF-8 locale: skipped\n", stderr);
+    return 77;
   }
   return testutil_run(suite());
 }

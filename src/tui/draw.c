@@ -9,13 +9,39 @@
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
+#include <wchar.h>
 
 #include "colors.h"
+
+/* Bytes of the longest prefix of text that fills at most cols columns,
+ * ending on a character boundary: w counts columns, and a multibyte
+ * character ("µm") must neither count as two nor be cut in half. */
+static int fit(const char *text, int cols) {
+  mbstate_t ps;
+  memset(&ps, 0, sizeof ps);
+  size_t off = 0, left = strlen(text);
+  while (left) {
+    wchar_t wc;
+    size_t n = mbrtowc(&wc, text + off, left, &ps);
+    int cw = 1;
+    if (n == (size_t)-1 || n == (size_t)-2) { /* not the locale's: a byte */
+      n = 1;
+      memset(&ps, 0, sizeof ps);
+    } else if ((cw = wcwidth(wc)) < 0) {
+      cw = 1;
+    }
+    if (cols < cw) break;
+    cols -= cw;
+    off += n;
+    left -= n;
+  }
+  return (int)off;
+}
 
 void tui_put(int y, int x, int w, int attr, const char *text) {
   if (w <= 0) return;
   attrset((attr_t)attr);
-  mvaddnstr(y, x, text, w);
+  mvaddnstr(y, x, text, fit(text, w));
   attrset(A_NORMAL);
 }
 

@@ -11,6 +11,17 @@
 #include "draw.h"
 #include "georeport/registry.h"
 
+#define TUI_EDIT_SHOWN 80 /* bytes of the line shown in the value column */
+
+/* The end of the line being typed, from a character boundary: what fits
+ * in the value column, the last typed character always in view. */
+static const char *edit_tail(const tui_state *st) {
+  size_t start = st->len;
+  while (start > 0 && st->len - tui_utf8_back(st->buf, start) <= TUI_EDIT_SHOWN)
+    start = tui_utf8_back(st->buf, start);
+  return st->buf + start;
+}
+
 static void param_row(const tui_view *v, int y, int pos) {
   const tui_state *st = v->st;
   const tui_rect *r = &v->lay.params;
@@ -20,7 +31,7 @@ static void param_row(const tui_view *v, int y, int pos) {
   int attr = sel && st->panel == TUI_PANEL_PARAMS ? tui_attr(TUI_ROLE_SELECTED)
              : sel ? (int)A_BOLD : (int)A_NORMAL;
   if (sel && st->mode == TUI_MODE_EDIT)
-    snprintf(val, sizeof val, "[%.80s_]", st->buf);
+    snprintf(val, sizeof val, "[%.80s_]", edit_tail(st));
   else
     registry_format(p, registry_get(&st->p, p), val, sizeof val);
   int changed = registry_get(&st->p, p) != registry_get(&st->opened, p);

@@ -70,8 +70,12 @@ static void install_signals(void) {
   atexit(restore);
 }
 
-static void start_curses(tui_app *a, const tui_config *cfg) {
-  initscr();
+/* newterm, not initscr: on a terminal it cannot drive, initscr prints
+ * its own message and exits the program; newterm returns NULL. */
+static SCREEN *start_curses(tui_app *a, const tui_config *cfg) {
+  SCREEN *scr = newterm(NULL, stdout, stdin);
+  if (!scr) return NULL;
+  set_term(scr);
   curses_on = 1;
   cbreak(); /* not raw: Ctrl-C stays SIGINT */
   noecho();
@@ -90,6 +94,7 @@ static void start_curses(tui_app *a, const tui_config *cfg) {
   a->mono = cfg->no_color || !has_colors();
   tui_theme_list_scan(&a->themes, cfg->theme);
   tui_app_colors(a, cfg->theme);
+  return scr;
 }
 
 static void frame(tui_app *a) {
@@ -126,11 +131,22 @@ static void wait_events(tui_app *a) {
   if (n > 0 && (fds[2].revents & (POLLIN | POLLHUP))) tui_batch_poll(&a->batch);
 }
 
+/* One key as the state machine takes it (state.h): get_wch, not getch,
+ * so that a multibyte character such as the µ of "5 µm" arrives whole
+ * rather than as bytes the line editor cannot take. */
+static int next_key(void) {
+  wint_t wc;
+  int r = get_wch(&wc);
+  if (r == ERR) return ERR;
+  if (r == KEY_CODE_YES || wc < 0x80) return (int)wc;
+  return TUI_KEY_CHAR(wc);
+}
+
 /* Every key waiting is handled before the next frame: a burst of
  * keystrokes costs one redraw. */
 static int handle_keys(tui_app *a) {
   int key, quit = 0;
-  while (!quit && (key = getch()) != ERR) {
+  while (!quit && (key = next_key()) != ERR) {
     tui_view v;
     int rows, cols;
     getmaxyx(stdscr, rows, cols);
@@ -153,7 +169,13 @@ int tui_run(const tui_config *cfg) {
   }
   app.utf8 = strcmp(nl_langinfo(CODESET), "UTF-8") == 0;
   install_signals();
-  start_curses(&app, cfg);
+  SCREEN *scr = start_curses(&app, cfg);
+  if (!scr) {
+    fprintf(stderr, "georeport: cannot start the interactive view on terminal '%s'\n",
+            getenv("TERM") ? getenv("TERM") : "");
+    tui_app_free(&app);
+    return 1;
+  }
   int quit = 0;
   while (!quit && !got_signal) {
     frame(&app);
@@ -161,6 +183,7 @@ int tui_run(const tui_config *cfg) {
     quit = handle_keys(&app);
   }
   restore();
+  delscreen(scr);
   tui_app_free(&app);
   return got_signal ? 128 + got_signal : 0;
 }

@@ -90,6 +90,12 @@ typedef struct {
   unsigned long param_gen;      /* bumped on every change of p        */
 } tui_state;
 
+/* A typed character outside ASCII: its code point with this bit set, so
+ * that it never reads as a curses key code (KEY_MIN..KEY_MAX overlap the
+ * code points U+0101..U+01FF).  ASCII characters are passed as they are. */
+#define TUI_KEY_TEXT 0x40000000
+#define TUI_KEY_CHAR(cp) (TUI_KEY_TEXT | (int)(cp))
+
 /* st is large (undo stack): keep it static or on the heap. */
 void tui_state_init(tui_state *st, const georeport_params *p, int nforms,
                     const char *path);
@@ -127,6 +133,10 @@ void tui_state_click_param(tui_state *st, int pos);
 void tui_state_click_formation(tui_state *st, int row);
 /* Same values for every registry parameter. */
 int tui_params_equal(const georeport_params *a, const georeport_params *b);
+
+/* The line editor's buffer is UTF-8 whatever the locale (the unit parser
+ * reads "µm" as UTF-8).  Start of the character that ends at byte i. */
+size_t tui_utf8_back(const char *s, size_t i);
 
 /* Registry index of r (-1 if not in the registry). */
 int tui_registry_index(const void *r);

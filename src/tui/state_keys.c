@@ -25,19 +25,56 @@ static void open_line(tui_state *st, tui_mode mode, const char *text) {
   st->edit_err[0] = '\0';
 }
 
+size_t tui_utf8_back(const char *s, size_t i) {
+  while (i > 0 && ((unsigned char)s[--i] & 0xC0) == 0x80) continue;
+  return i;
+}
+
+/* The UTF-8 bytes of a printable code point in out; 0 for what a line
+ * must not hold (controls, surrogates, beyond U+10FFFF). */
+static size_t utf8_encode(long cp, char out[4]) {
+  if (cp < 0x20 || cp == 0x7F || (cp >= 0x80 && cp < 0xA0) ||
+      (cp >= 0xD800 && cp < 0xE000) || cp > 0x10FFFF)
+    return 0;
+  if (cp < 0x80) {
+    out[0] = (char)cp;
+    return 1;
+  }
+  size_t n = cp < 0x800 ? 2 : cp < 0x10000 ? 3 : 4;
+  static const unsigned char lead[5] = {0, 0, 0xC0, 0xE0, 0xF0};
+  for (size_t k = n - 1; k > 0; k--, cp >>= 6) out[k] = (char)(0x80 | (cp & 0x3F));
+  out[0] = (char)(lead[n] | cp);
+  return n;
+}
+
+/* The code point a key types, or -1 for a key that types nothing. */
+static long key_text(int key) {
+  if (key & TUI_KEY_TEXT) return key & ~TUI_KEY_TEXT;
+  return key >= 32 && key < 127 ? key : -1;
+}
+
+static void line_type(tui_state *st, long cp) {
+  char u[4];
+  size_t n = cp < 0 ? 0 : utf8_encode(cp, u);
+  if (!n || st->len + n >= sizeof st->buf) return;
+  memcpy(st->buf + st->len, u, n);
+  st->len += n;
+  st->buf[st->len] = '\0';
+}
+
 /* The line editor shared by EDIT, FIND, SAVE and LOAD: returns 1 when
  * Enter commits the line, -1 when Esc cancels it, 0 otherwise. */
 static int line_key(tui_state *st, int key) {
   if (is_enter(key)) return 1;
   if (key == KEY_ESC) return -1;
   if (key == KEY_BACKSPACE || key == 127 || key == 8) {
-    if (st->len) st->buf[--st->len] = '\0';
+    st->len = tui_utf8_back(st->buf, st->len); /* a whole character */
+    st->buf[st->len] = '\0';
   } else if (key == 21) { /* Ctrl-U */
     st->len = 0;
     st->buf[0] = '\0';
-  } else if (key >= 32 && key < 127 && st->len + 1 < sizeof st->buf) {
-    st->buf[st->len++] = (char)key;
-    st->buf[st->len] = '\0';
+  } else {
+    line_type(st, key_text(key));
   }
   st->edit_err[0] = '\0';
   return 0;
