@@ -18,6 +18,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "cli/cli.h"
+#include "georeport/tui.h"
 
 /* Long-only options get values outside the char range so that optopt
  * tells them apart from short options. */
@@ -467,14 +468,18 @@ static int dispatch(const cli_options *o) {
   case CLI_MODE_SIM3D: return cli_cmd_sim3d(o);
   case CLI_MODE_DEFAULT: break;
   }
-  /* No mode: the interactive view on a terminal, else the --print table
-   * with a hint (issue 4). */
-  if (isatty(STDIN_FILENO) && isatty(STDOUT_FILENO)) return cli_cmd_tui(o);
+  /* No mode: the interactive view on a terminal that can show it, else
+   * the --print table with a hint (issues 4 and 9: no TERM, TERM=dumb). */
+  char why[128] = "not a terminal";
+  if (isatty(STDIN_FILENO) && isatty(STDOUT_FILENO) &&
+      tui_terminal_check(why, sizeof why) == 0)
+    return cli_cmd_tui(o);
   int status = cli_cmd_print(o);
   if (status == CLI_EXIT_OK)
-    fputs("georeport: not a terminal, so no interactive view; "
-          "see 'georeport --help' for the other modes\n",
-          stderr);
+    fprintf(stderr,
+            "georeport: %s, so no interactive view; "
+            "see 'georeport --help' for the other modes\n",
+            why);
   return status;
 }
 

@@ -34,10 +34,11 @@ ok() { echo "ok: $*"; }
 
 screen() { tmux -L "$sock" capture-pane -p -t "$session" 2>/dev/null; }
 
-# Waits up to 10 s for the screen to match a grep pattern.
+# Waits up to 30 s (a loaded 2-core machine) for the screen to match a
+# grep pattern, polling every 0.1 s.
 wait_for() {
   i=0
-  while [ $i -lt 100 ]; do
+  while [ $i -lt 300 ]; do
     screen | grep -q -- "$1" && return 0
     sleep 0.1
     i=$((i + 1))
@@ -97,18 +98,59 @@ screen | grep -q 'needs at least' && die "the size message stayed"
 ok "back at 120x40 the layout is restored"
 
 # --- F2 saves a mission that loads back to the same values ---
-keys F2
-wait_for 'Save mission' || die "F2 opened no save dialog"
-keys C-u
-keys -l "$work/saved.cfg"
-keys Enter
-wait_for "saved $work/saved.cfg" || die "no 'saved' message"
-"$bin" --print --json -c "$work/saved.cfg" >"$work/saved.json" || die "the saved file does not load"
-cmp -s "$work/saved.json" "$work/a0.json" || {
-  diff "$work/saved.json" "$work/a0.json" | head
-  die "the saved mission differs from the one on screen"
+# save_as FILE JSON: F2 to $work/FILE, which must print as JSON does.
+save_as() {
+  keys F2
+  wait_for 'Save mission' || die "F2 opened no save dialog"
+  keys C-u
+  keys -l "$work/$1"
+  keys Enter
+  wait_for "saved $work/$1" || die "no 'saved $1' message"
+  "$bin" --print --json -c "$work/$1" >"$work/$1.json" || die "$1 does not load"
+  cmp -s "$work/$1.json" "$2" || {
+    diff "$work/$1.json" "$2" | head
+    die "the mission saved to $1 differs from $2"
+  }
 }
+save_as saved.cfg "$work/a0.json"
 ok "F2 wrote a mission that loads back to the same values"
+
+# --- issue 9: the value editor takes every spelling of micro ---
+# The µ of "5 µm" used to be dropped (bytes read by getch): 5 m stored.
+# Each spelling sets a different value, so none can pass as "unchanged".
+keys /
+keys -l wavelength
+keys Enter
+micro=$(printf '\302\265')    # U+00B5 MICRO SIGN, as the program prints it
+greek_mu=$(printf '\316\274') # U+03BC GREEK SMALL LETTER MU
+for typed in "5 ${micro}m" "6 ${greek_mu}m" "7 um" "8um"; do
+  n=${typed%%[!0-9]*}
+  keys Enter
+  keys -l "$typed"
+  keys Enter
+  wait_for "wavelength = $n ${micro}m" || die "'$typed' did not set wavelength = $n µm"
+  ok "typed '$typed': wavelength = $n µm"
+done
+"$bin" --print --json -c "$mission" --set a0=1e-13 --set wavelength=8e-6 >"$work/micro.json" || exit 99
+save_as micro.cfg "$work/micro.json"
+ok "F2 saved wavelength = 8 µm as --set wavelength=8e-6 gives"
+
+# --- F3: a file the loader refuses shows its error; the mission stays ---
+load_bad() {
+  cp "$srcdir/tests/data/tui/$1" "$work/$1"
+  keys F3
+  wait_for 'Load mission' || die "F3 opened no load dialog"
+  keys -l "$1"
+  keys Enter
+  wait_for "$2" || die "F3 of $1: no error '$2' in the status line"
+  ok "F3 of $1 shows '$2'"
+}
+load_bad bad-range.cfg 'bad-range.cfg:7: .*h.*(mission kept)'
+# formations = ("XX"): refused by the view today; once the mission loader
+# checks ids it names the line too ("bad-formation.cfg:8:").
+load_bad bad-formation.cfg "bad-formation.cfg[:0-9]*: .*'XX'.*(mission kept)"
+save_as kept.cfg "$work/micro.json"
+ok "after both refused loads the mission is the one before them"
 
 # --- q quits with status 0 ---
 keys q
@@ -117,6 +159,28 @@ while [ ! -s "$work/status" ] && [ $i -lt 100 ]; do sleep 0.1; i=$((i + 1)); don
 [ -s "$work/status" ] || die "q did not quit"
 [ "$(cat "$work/status")" = 0 ] || die "exit status $(cat "$work/status")"
 ok "q exits with status 0"
+
+# --- issue 9: a terminal the view cannot drive gets the table and a hint ---
+# stdout stays the pane (a tty); only the hint goes to a file.  ncurses
+# used to exit 1 with its own message (no TERM) or draw garbage (dumb).
+wait_status() {
+  i=0
+  while [ ! -s "$work/status" ] && [ $i -lt 300 ]; do sleep 0.1; i=$((i + 1)); done
+  [ -s "$work/status" ]
+}
+for term in "-u TERM:TERM is not set" "TERM=dumb:terminal 'dumb' cannot move the cursor" \
+  "TERM=nonexistent:terminal 'nonexistent' is not in the terminfo database"; do
+  tmux -L "$sock" kill-session -t "$session" >/dev/null 2>&1
+  rm -f "$work/status" "$work/hint"
+  tmux -L "$sock" -f /dev/null new-session -d -s "$session" -x 120 -y 40 \
+    "cd '$work' && env ${term%%:*} '$bin' -c m.cfg 2>hint; echo \$? > status; sleep 60" || exit 99
+  wait_status || die "env ${term%%:*}: the view did not fall back to the table"
+  [ "$(cat "$work/status")" = 0 ] || die "env ${term%%:*}: exit status $(cat "$work/status")"
+  wait_for "^O2 " || die "env ${term%%:*}: no table on the terminal"
+  [ "$(wc -l <"$work/hint")" -eq 1 ] && grep -q "${term#*:}, so no interactive view" "$work/hint" ||
+    die "env ${term%%:*}: hint '$(cat "$work/hint")'"
+  ok "env ${term%%:*}: the table, exit 0 and '${term#*:}'"
+done
 
 # --- a non-UTF-8 locale and --no-color: ASCII plot, still readable ---
 tmux -L "$sock" kill-session -t "$session" >/dev/null 2>&1

@@ -7,7 +7,8 @@ tests_test_tui_state_LDADD = libgrtui.a $(TEST_LDADD) $(NCURSES_LIBS)
 TESTS += tests/test_tui_state
 # The view driven end to end in tmux (skips with 77 without tmux).
 TESTS += tests/test_tui_tmux.sh
-EXTRA_DIST += tests/test_tui_tmux.sh tests/data/tui/mission.cfg
+EXTRA_DIST += tests/test_tui_tmux.sh tests/data/tui/mission.cfg \
+	tests/data/tui/bad-formation.cfg tests/data/tui/bad-range.cfg
 # The headless benchmark of the input path (built by make check, run by
 # hand or by the lead's --bench: tests/bench_tui [N]).
 check_PROGRAMS += tests/bench_tui

@@ -16,6 +16,11 @@ typedef struct {
   int no_color;                  /* --no-color                         */
 } tui_config;
 
+/* 0 when the terminal (TERM, terminfo) can show the view; otherwise -1
+ * and why not in why ("TERM is not set", "terminal 'dumb' cannot move
+ * the cursor").  Starts nothing: the caller decides what to do instead. */
+int tui_terminal_check(char *why, size_t len);
+
 /* Runs the view on the terminal until the user quits.  Returns the exit
  * status: 0, 1 on a failure, 128 + signal after SIGINT or SIGTERM. */
 int tui_run(const tui_config *cfg);

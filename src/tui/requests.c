@@ -35,6 +35,21 @@ static void show_listed(tui_app *a, const mission *m) {
   for (int i = 0; i < n; i++) a->st->hidden[i] = !listed(m, a->forms[i].def.id);
 }
 
+/* The loader checks formation ids for form only; which exist is the
+ * caller's to resolve, as the command line does (issue 9: F3 took
+ * formations = ("XX") without a word).  An id is known when the view
+ * has it or it is a built-in.  Returns the first unknown one, or NULL. */
+static const char *unknown_listed(const tui_app *a, const mission *m) {
+  for (int k = 0; k < m->nformations; k++) {
+    const char *id = m->formations[k];
+    int known = formation_builtin_find(id) != NULL;
+    for (int i = 0; i < a->nforms && !known; i++)
+      known = strcmp(id, a->forms[i].def.id) == 0;
+    if (!known) return id;
+  }
+  return NULL;
+}
+
 static void load(tui_app *a) {
   tui_state *st = a->st;
   char err[512];
@@ -42,6 +57,12 @@ static void load(tui_app *a) {
   mission_defaults(&m);
   if (mission_load(st->req_path, &m, err, sizeof err) != 0) {
     tui_state_message(st, 1, "%s (mission kept)", err);
+    return;
+  }
+  const char *unknown = unknown_listed(a, &m);
+  if (unknown) {
+    tui_state_message(st, 1, "%.200s: formations: unknown formation '%s' (mission kept)",
+                      st->req_path, unknown);
     return;
   }
   tui_state_loaded(st, &m.p, st->req_path, st->req_path);
