@@ -12,7 +12,6 @@ bin=$(cd "$top_builddir" && pwd)/src/georeport
 mission=$(cd "$srcdir" && pwd)/tests/data/tui/mission.cfg
 work=$(mktemp -d "${TMPDIR:-/tmp}/tui-test.XXXXXX") || exit 99
 sock="georeport-test-$$"
-session=tui
 LC_ALL=C.UTF-8
 export LC_ALL
 unset LC_NUMERIC
@@ -48,6 +47,17 @@ wait_for() {
 
 keys() { tmux -L "$sock" send-keys -t "$session" "$@"; }
 
+# start W H COMMAND: a new session of its own name, the current one from
+# then on.  Sessions are never killed: killing the last one stops the
+# server, and a new-session racing its exit fails ("server exited
+# unexpectedly").  The old ones end with their sleep or at cleanup.
+nsessions=0
+start() {
+  nsessions=$((nsessions + 1))
+  session=tui$nsessions
+  tmux -L "$sock" -f /dev/null new-session -d -s "$session" -x "$1" -y "$2" "$3" || exit 99
+}
+
 # The number of a JSON key in the block of formation $2 (or top level).
 json_mdm() { awk -v id="\"$2\": {" 'index($0, id) {f = 1} f && /"mdm_kg"/ {gsub(/[",]/, ""); print $2; exit}' "$1"; }
 json_top() { awk -v k="\"$2\":" '$1 == k {gsub(/[",]/, ""); print $2; exit}' "$1"; }
@@ -73,8 +83,7 @@ gain1=$(printf '%.3g' "$(json_top "$work/a0.json" tdi_gain)")
 
 # --- start in tmux, 120x40 ---
 cp "$mission" "$work/m.cfg"
-tmux -L "$sock" -f /dev/null new-session -d -s "$session" -x 120 -y 40 \
-  "cd '$work' && '$bin' -c m.cfg; echo \$? > status; sleep 60" || exit 99
+start 120 40 "cd '$work' && '$bin' -c m.cfg; echo \$? > status; sleep 60"
 wait_for 'TDI gain' || die "the view did not start"
 [ "$(screen_mdm)" = "$mdm0" ] || die "O2 MDM shown '$(screen_mdm)', --print gives $mdm0"
 ok "O2 MDM on screen = --print ($mdm0)"
@@ -170,10 +179,8 @@ wait_status() {
 }
 for term in "-u TERM:TERM is not set" "TERM=dumb:terminal 'dumb' cannot move the cursor" \
   "TERM=nonexistent:terminal 'nonexistent' is not in the terminfo database"; do
-  tmux -L "$sock" kill-session -t "$session" >/dev/null 2>&1
   rm -f "$work/status" "$work/hint"
-  tmux -L "$sock" -f /dev/null new-session -d -s "$session" -x 120 -y 40 \
-    "cd '$work' && env ${term%%:*} '$bin' -c m.cfg 2>hint; echo \$? > status; sleep 60" || exit 99
+  start 120 40 "cd '$work' && env ${term%%:*} '$bin' -c m.cfg 2>hint; echo \$? > status; sleep 60"
   wait_status || die "env ${term%%:*}: the view did not fall back to the table"
   [ "$(cat "$work/status")" = 0 ] || die "env ${term%%:*}: exit status $(cat "$work/status")"
   wait_for "^O2 " || die "env ${term%%:*}: no table on the terminal"
@@ -183,13 +190,24 @@ for term in "-u TERM:TERM is not set" "TERM=dumb:terminal 'dumb' cannot move the
 done
 
 # --- a non-UTF-8 locale and --no-color: ASCII plot, still readable ---
-tmux -L "$sock" kill-session -t "$session" >/dev/null 2>&1
 rm -f "$work/status"
-tmux -L "$sock" -f /dev/null new-session -d -s "$session" -x 100 -y 30 \
-  "cd '$work' && LC_ALL=C '$bin' -c m.cfg --no-color; echo \$? > status; sleep 60" || exit 99
+start 100 30 "cd '$work' && LC_ALL=C '$bin' -c m.cfg --no-color; echo \$? > status; sleep 60"
 wait_for 'S=signal' || die "no ASCII legend in the C locale"
 screen | grep -q "^>O2 *$mdm0" || die "no O2 row in the monochrome layout"
 ok "C locale and --no-color give the ASCII plot"
+# The C locale cannot decode the µ: the editor must refuse the unit, never
+# store "5 m" (before the fix it did; get_wch alone swallowed the keys).
+keys /
+keys -l wavelength
+keys Enter Enter
+keys -l "5 ${micro}m"
+keys Enter
+wait_for "unit '.*m' does not fit" || die "C locale: '5 µm' was not refused"
+screen | grep -q '^>wavelength .*\[5 .*m_\]' || die "C locale: the editor closed on '5 µm'"
+keys Escape
+wait_for 'edit cancelled' || die "C locale: Esc did not cancel the edit"
+screen | grep -q '^>wavelength  *1.064 ' || die "C locale: wavelength changed"
+ok "C locale: '5 µm' is refused as a unit, wavelength unchanged"
 keys F10
 i=0
 while [ ! -s "$work/status" ] && [ $i -lt 100 ]; do sleep 0.1; i=$((i + 1)); done

@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include <wchar.h>
 
 #include "app.h"
 #include "colors.h"
@@ -133,9 +134,19 @@ static void wait_events(tui_app *a) {
 
 /* One key as the state machine takes it (state.h): get_wch, not getch,
  * so that a multibyte character such as the µ of "5 µm" arrives whole
- * rather than as bytes the line editor cannot take. */
+ * rather than as bytes the line editor cannot take.  Only in a multibyte
+ * locale: in the C locale get_wch swallows a UTF-8 sequence and the key
+ * after it, so there a byte is a character of the locale's charset, and
+ * one it does not know types U+FFFD (the editor then names a bad unit
+ * instead of silently storing "5 m"). */
 static int next_key(void) {
   wint_t wc;
+  if (MB_CUR_MAX == 1) {
+    int c = getch();
+    if (c == ERR || c < 0x80 || c > 0xFF) return c;
+    wc = btowc(c);
+    return TUI_KEY_CHAR(wc == WEOF ? 0xFFFD : wc);
+  }
   int r = get_wch(&wc);
   if (r == ERR) return ERR;
   if (r == KEY_CODE_YES || wc < 0x80) return (int)wc;
