@@ -12,7 +12,6 @@ bin=$(cd "$top_builddir" && pwd)/src/georeport
 mission=$(cd "$srcdir" && pwd)/tests/data/tui/mission.cfg
 work=$(mktemp -d "${TMPDIR:-/tmp}/tui-test.XXXXXX") || exit 99
 sock="georeport-test-$$"
-session=tui
 LC_ALL=C.UTF-8
 export LC_ALL
 unset LC_NUMERIC
@@ -34,10 +33,11 @@ ok() { echo "ok: $*"; }
 
 screen() { tmux -L "$sock" capture-pane -p -t "$session" 2>/dev/null; }
 
-# Waits up to 10 s for the screen to match a grep pattern.
+# Waits up to 30 s (a loaded 2-core machine) for the screen to match a
+# grep pattern, polling every 0.1 s.
 wait_for() {
   i=0
-  while [ $i -lt 100 ]; do
+  while [ $i -lt 300 ]; do
     screen | grep -q -- "$1" && return 0
     sleep 0.1
     i=$((i + 1))
@@ -46,6 +46,17 @@ wait_for() {
 }
 
 keys() { tmux -L "$sock" send-keys -t "$session" "$@"; }
+
+# start W H COMMAND: a new session of its own name, the current one from
+# then on.  Sessions are never killed: killing the last one stops the
+# server, and a new-session racing its exit fails ("server exited
+# unexpectedly").  The old ones end with their sleep or at cleanup.
+nsessions=0
+start() {
+  nsessions=$((nsessions + 1))
+  session=tui$nsessions
+  tmux -L "$sock" -f /dev/null new-session -d -s "$session" -x "$1" -y "$2" "$3" || exit 99
+}
 
 # The number of a JSON key in the block of formation $2 (or top level).
 json_mdm() { awk -v id="\"$2\": {" 'index($0, id) {f = 1} f && /"mdm_kg"/ {gsub(/[",]/, ""); print $2; exit}' "$1"; }
@@ -72,8 +83,7 @@ gain1=$(printf '%.3g' "$(json_top "$work/a0.json" tdi_gain)")
 
 # --- start in tmux, 120x40 ---
 cp "$mission" "$work/m.cfg"
-tmux -L "$sock" -f /dev/null new-session -d -s "$session" -x 120 -y 40 \
-  "cd '$work' && '$bin' -c m.cfg; echo \$? > status; sleep 60" || exit 99
+start 120 40 "cd '$work' && '$bin' -c m.cfg; echo \$? > status; sleep 60"
 wait_for 'TDI gain' || die "the view did not start"
 [ "$(screen_mdm)" = "$mdm0" ] || die "O2 MDM shown '$(screen_mdm)', --print gives $mdm0"
 ok "O2 MDM on screen = --print ($mdm0)"
@@ -97,18 +107,59 @@ screen | grep -q 'needs at least' && die "the size message stayed"
 ok "back at 120x40 the layout is restored"
 
 # --- F2 saves a mission that loads back to the same values ---
-keys F2
-wait_for 'Save mission' || die "F2 opened no save dialog"
-keys C-u
-keys -l "$work/saved.cfg"
-keys Enter
-wait_for "saved $work/saved.cfg" || die "no 'saved' message"
-"$bin" --print --json -c "$work/saved.cfg" >"$work/saved.json" || die "the saved file does not load"
-cmp -s "$work/saved.json" "$work/a0.json" || {
-  diff "$work/saved.json" "$work/a0.json" | head
-  die "the saved mission differs from the one on screen"
+# save_as FILE JSON: F2 to $work/FILE, which must print as JSON does.
+save_as() {
+  keys F2
+  wait_for 'Save mission' || die "F2 opened no save dialog"
+  keys C-u
+  keys -l "$work/$1"
+  keys Enter
+  wait_for "saved $work/$1" || die "no 'saved $1' message"
+  "$bin" --print --json -c "$work/$1" >"$work/$1.json" || die "$1 does not load"
+  cmp -s "$work/$1.json" "$2" || {
+    diff "$work/$1.json" "$2" | head
+    die "the mission saved to $1 differs from $2"
+  }
 }
+save_as saved.cfg "$work/a0.json"
 ok "F2 wrote a mission that loads back to the same values"
+
+# --- issue 9: the value editor takes every spelling of micro ---
+# The µ of "5 µm" used to be dropped (bytes read by getch): 5 m stored.
+# Each spelling sets a different value, so none can pass as "unchanged".
+keys /
+keys -l wavelength
+keys Enter
+micro=$(printf '\302\265')    # U+00B5 MICRO SIGN, as the program prints it
+greek_mu=$(printf '\316\274') # U+03BC GREEK SMALL LETTER MU
+for typed in "5 ${micro}m" "6 ${greek_mu}m" "7 um" "8um"; do
+  n=${typed%%[!0-9]*}
+  keys Enter
+  keys -l "$typed"
+  keys Enter
+  wait_for "wavelength = $n ${micro}m" || die "'$typed' did not set wavelength = $n µm"
+  ok "typed '$typed': wavelength = $n µm"
+done
+"$bin" --print --json -c "$mission" --set a0=1e-13 --set wavelength=8e-6 >"$work/micro.json" || exit 99
+save_as micro.cfg "$work/micro.json"
+ok "F2 saved wavelength = 8 µm as --set wavelength=8e-6 gives"
+
+# --- F3: a file the loader refuses shows its error; the mission stays ---
+load_bad() {
+  cp "$srcdir/tests/data/tui/$1" "$work/$1"
+  keys F3
+  wait_for 'Load mission' || die "F3 opened no load dialog"
+  keys -l "$1"
+  keys Enter
+  wait_for "$2" || die "F3 of $1: no error '$2' in the status line"
+  ok "F3 of $1 shows '$2'"
+}
+load_bad bad-range.cfg 'bad-range.cfg:7: .*h.*(mission kept)'
+# formations = ("XX"): refused by the view today; once the mission loader
+# checks ids it names the line too ("bad-formation.cfg:8:").
+load_bad bad-formation.cfg "bad-formation.cfg[:0-9]*: .*'XX'.*(mission kept)"
+save_as kept.cfg "$work/micro.json"
+ok "after both refused loads the mission is the one before them"
 
 # --- q quits with status 0 ---
 keys q
@@ -118,14 +169,45 @@ while [ ! -s "$work/status" ] && [ $i -lt 100 ]; do sleep 0.1; i=$((i + 1)); don
 [ "$(cat "$work/status")" = 0 ] || die "exit status $(cat "$work/status")"
 ok "q exits with status 0"
 
+# --- issue 9: a terminal the view cannot drive gets the table and a hint ---
+# stdout stays the pane (a tty); only the hint goes to a file.  ncurses
+# used to exit 1 with its own message (no TERM) or draw garbage (dumb).
+wait_status() {
+  i=0
+  while [ ! -s "$work/status" ] && [ $i -lt 300 ]; do sleep 0.1; i=$((i + 1)); done
+  [ -s "$work/status" ]
+}
+for term in "-u TERM:TERM is not set" "TERM=dumb:terminal 'dumb' cannot move the cursor" \
+  "TERM=nonexistent:terminal 'nonexistent' is not in the terminfo database"; do
+  rm -f "$work/status" "$work/hint"
+  start 120 40 "cd '$work' && env ${term%%:*} '$bin' -c m.cfg 2>hint; echo \$? > status; sleep 60"
+  wait_status || die "env ${term%%:*}: the view did not fall back to the table"
+  [ "$(cat "$work/status")" = 0 ] || die "env ${term%%:*}: exit status $(cat "$work/status")"
+  wait_for "^O2 " || die "env ${term%%:*}: no table on the terminal"
+  [ "$(wc -l <"$work/hint")" -eq 1 ] && grep -q "${term#*:}, so no interactive view" "$work/hint" ||
+    die "env ${term%%:*}: hint '$(cat "$work/hint")'"
+  ok "env ${term%%:*}: the table, exit 0 and '${term#*:}'"
+done
+
 # --- a non-UTF-8 locale and --no-color: ASCII plot, still readable ---
-tmux -L "$sock" kill-session -t "$session" >/dev/null 2>&1
 rm -f "$work/status"
-tmux -L "$sock" -f /dev/null new-session -d -s "$session" -x 100 -y 30 \
-  "cd '$work' && LC_ALL=C '$bin' -c m.cfg --no-color; echo \$? > status; sleep 60" || exit 99
+start 100 30 "cd '$work' && LC_ALL=C '$bin' -c m.cfg --no-color; echo \$? > status; sleep 60"
 wait_for 'S=signal' || die "no ASCII legend in the C locale"
 screen | grep -q "^>O2 *$mdm0" || die "no O2 row in the monochrome layout"
 ok "C locale and --no-color give the ASCII plot"
+# The C locale cannot decode the µ: the editor must refuse the unit, never
+# store "5 m" (before the fix it did; get_wch alone swallowed the keys).
+keys /
+keys -l wavelength
+keys Enter Enter
+keys -l "5 ${micro}m"
+keys Enter
+wait_for "unit '.*m' does not fit" || die "C locale: '5 µm' was not refused"
+screen | grep -q '^>wavelength .*\[5 .*m_\]' || die "C locale: the editor closed on '5 µm'"
+keys Escape
+wait_for 'edit cancelled' || die "C locale: Esc did not cancel the edit"
+screen | grep -q '^>wavelength  *1.064 ' || die "C locale: wavelength changed"
+ok "C locale: '5 µm' is refused as a unit, wavelength unchanged"
 keys F10
 i=0
 while [ ! -s "$work/status" ] && [ $i -lt 100 ]; do sleep 0.1; i=$((i + 1)); done

@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include <wchar.h>
 
 #include "app.h"
 #include "colors.h"
@@ -70,8 +71,12 @@ static void install_signals(void) {
   atexit(restore);
 }
 
-static void start_curses(tui_app *a, const tui_config *cfg) {
-  initscr();
+/* newterm, not initscr: on a terminal it cannot drive, initscr prints
+ * its own message and exits the program; newterm returns NULL. */
+static SCREEN *start_curses(tui_app *a, const tui_config *cfg) {
+  SCREEN *scr = newterm(NULL, stdout, stdin);
+  if (!scr) return NULL;
+  set_term(scr);
   curses_on = 1;
   cbreak(); /* not raw: Ctrl-C stays SIGINT */
   noecho();
@@ -90,6 +95,7 @@ static void start_curses(tui_app *a, const tui_config *cfg) {
   a->mono = cfg->no_color || !has_colors();
   tui_theme_list_scan(&a->themes, cfg->theme);
   tui_app_colors(a, cfg->theme);
+  return scr;
 }
 
 static void frame(tui_app *a) {
@@ -126,11 +132,32 @@ static void wait_events(tui_app *a) {
   if (n > 0 && (fds[2].revents & (POLLIN | POLLHUP))) tui_batch_poll(&a->batch);
 }
 
+/* One key as the state machine takes it (state.h): get_wch, not getch,
+ * so that a multibyte character such as the µ of "5 µm" arrives whole
+ * rather than as bytes the line editor cannot take.  Only in a multibyte
+ * locale: in the C locale get_wch swallows a UTF-8 sequence and the key
+ * after it, so there a byte is a character of the locale's charset, and
+ * one it does not know types U+FFFD (the editor then names a bad unit
+ * instead of silently storing "5 m"). */
+static int next_key(void) {
+  wint_t wc;
+  if (MB_CUR_MAX == 1) {
+    int c = getch();
+    if (c == ERR || c < 0x80 || c > 0xFF) return c;
+    wc = btowc(c);
+    return TUI_KEY_CHAR(wc == WEOF ? 0xFFFD : wc);
+  }
+  int r = get_wch(&wc);
+  if (r == ERR) return ERR;
+  if (r == KEY_CODE_YES || wc < 0x80) return (int)wc;
+  return TUI_KEY_CHAR(wc);
+}
+
 /* Every key waiting is handled before the next frame: a burst of
  * keystrokes costs one redraw. */
 static int handle_keys(tui_app *a) {
   int key, quit = 0;
-  while (!quit && (key = getch()) != ERR) {
+  while (!quit && (key = next_key()) != ERR) {
     tui_view v;
     int rows, cols;
     getmaxyx(stdscr, rows, cols);
@@ -153,7 +180,13 @@ int tui_run(const tui_config *cfg) {
   }
   app.utf8 = strcmp(nl_langinfo(CODESET), "UTF-8") == 0;
   install_signals();
-  start_curses(&app, cfg);
+  SCREEN *scr = start_curses(&app, cfg);
+  if (!scr) {
+    fprintf(stderr, "georeport: cannot start the interactive view on terminal '%s'\n",
+            getenv("TERM") ? getenv("TERM") : "");
+    tui_app_free(&app);
+    return 1;
+  }
   int quit = 0;
   while (!quit && !got_signal) {
     frame(&app);
@@ -161,6 +194,7 @@ int tui_run(const tui_config *cfg) {
     quit = handle_keys(&app);
   }
   restore();
+  delscreen(scr);
   tui_app_free(&app);
   return got_signal ? 128 + got_signal : 0;
 }
