@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "georeport/gravity_file.h"
@@ -118,12 +119,125 @@ START_TEST(bad_files) {
 }
 END_TEST
 
+/* Writes len bytes of text to a fresh temporary file; its path in tmp. */
+static void write_tmp(char *tmp, const char *text, size_t len) {
+  int fd = mkstemps(tmp, 4);
+  ck_assert_int_ge(fd, 0);
+  ck_assert_int_eq(write(fd, text, len), (ssize_t)len);
+  close(fd);
+}
+
+/* expect: status 2 and an error starting with "PATH:LINE: " (line > 0)
+ * or "PATH: " (line 0) that contains what. */
+static void expect_bad(const char *path, int line, const char *what) {
+  sim3d_field f;
+  char err[8192] = "", want[4200];
+  ck_assert_int_eq(gravity_file_load(path, 60, &f, err, sizeof err), GRAVITY_FILE_EBADINPUT);
+  if (line > 0)
+    snprintf(want, sizeof want, "%s:%d: ", path, line);
+  else
+    snprintf(want, sizeof want, "%s: ", path);
+  ck_assert_msg(strncmp(err, want, strlen(want)) == 0, "%s: '%s'", path, err);
+  ck_assert_msg(strstr(err, what), "%s: '%s' lacks '%s'", path, err, what);
+}
+
+#define GFC_HEAD(gm, r)                                                         \
+  "earth_gravity_constant " gm "\nradius " r "\nmax_degree 2\n"                \
+  "norm fully_normalized\nend_of_head\n"
+
+/* Numbers that parse but fly no orbit are refused with the field named
+ * (issue 9: GM 1e-300 printed nan, 1e300 a bare GSL message). */
+START_TEST(physical_ranges) {
+  static const struct {
+    const char *text;
+    int line;
+    const char *what;
+  } cases[] = {
+      {GFC_HEAD("1e-300", "6378136.3") "gfc 0 0 1 0\n", 1, "earth_gravity_constant 1e-300"},
+      {GFC_HEAD("1e300", "6378136.3") "gfc 0 0 1 0\n", 1, "earth_gravity_constant 1e+300"},
+      {GFC_HEAD("3.986004415e14", "1e-300") "gfc 0 0 1 0\n", 2, "radius 1e-300"},
+      {GFC_HEAD("3.986004415e14", "1e300") "gfc 0 0 1 0\n", 2, "radius 1e+300"},
+      {GFC_HEAD("3.986004415e14", "6378136.3") "gfc 0 0 1 0\ngfc 2 0 1e300 0\n", 7,
+       "C = 1e+300 (n = 2, m = 0)"},
+      {GFC_HEAD("3.986004415e14", "6378136.3") "gfc 0 0 1 0\ngfc 2 1 0 -1.5\n", 7,
+       "S = -1.5 (n = 2, m = 1)"},
+  };
+  for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
+    char tmp[] = "/tmp/georeport-gfc-XXXXXX.gfc";
+    write_tmp(tmp, cases[i].text, strlen(cases[i].text));
+    expect_bad(tmp, cases[i].line, cases[i].what);
+    unlink(tmp);
+  }
+  static const char *const csv[] = {
+      "1e300, 3.986004415e14, 7.2921150E-5, 2, 2, 1, 0, 0\n0, 0, 1, 0, 0, 0\n",
+      "6378136.3, 1e-300, 7.2921150E-5, 2, 2, 1, 0, 0\n0, 0, 1, 0, 0, 0\n",
+      "6378136.3, 3.986004415e14, 1, 2, 2, 1, 0, 0\n0, 0, 1, 0, 0, 0\n"};
+  static const char *const csv_what[] = {"R 1e+300 m", "GM 1e-300", "omega 1 rad/s"};
+  for (size_t i = 0; i < 3; i++) {
+    char tmp[] = "/tmp/georeport-gfc-XXXXXX.csv";
+    write_tmp(tmp, csv[i], strlen(csv[i]));
+    expect_bad(tmp, 1, csv_what[i]);
+    unlink(tmp);
+  }
+  /* The limits themselves are accepted. */
+  static const char edge[] = GFC_HEAD("1e6", "1e8") "gfc 0 0 1 0\ngfc 2 0 -1 0\n";
+  char tmp[] = "/tmp/georeport-gfc-XXXXXX.gfc";
+  write_tmp(tmp, edge, sizeof edge - 1);
+  sim3d_field f;
+  char err[4200];
+  ck_assert_msg(gravity_file_load(tmp, 60, &f, err, sizeof err) == 0, "%s", err);
+  unlink(tmp);
+  ck_assert(f.gm == 1e6 && f.radius == 1e8 && f.c[sim3d_index(2, 0)] == -1.0);
+  sim3d_field_free(&f);
+}
+END_TEST
+
+/* What is not a text file says so (issue 9: a NUL byte reported a long
+ * line, a directory "no end_of_head", /dev/zero looped forever). */
+START_TEST(not_text_files) {
+  static const char nul[] = GFC_HEAD("3.986004415e14", "6378136.3") "gfc 0 0 1\0 0\n";
+  char tmp[] = "/tmp/georeport-gfc-XXXXXX.gfc";
+  write_tmp(tmp, nul, sizeof nul - 1);
+  expect_bad(tmp, 6, "NUL byte at column 10");
+  unlink(tmp);
+  char dir[] = "/tmp/georeport-gfc-XXXXXX";
+  ck_assert_ptr_nonnull(mkdtemp(dir));
+  expect_bad(dir, 0, "not a regular file (a directory)");
+  char fifo[4200];
+  snprintf(fifo, sizeof fifo, "%s/fifo.gfc", dir);
+  ck_assert_int_eq(mkfifo(fifo, 0600), 0);
+  expect_bad(fifo, 0, "not a regular file (a FIFO)"); /* does not block */
+  unlink(fifo);
+  rmdir(dir);
+  expect_bad("/dev/zero", 0, "not a regular file (a character device)");
+  /* A line of 4094 characters is read, one of 4095 is not. */
+  static char longl[2 * 4096 + 200];
+  for (int len = 4094; len <= 4095; len++) {
+    int n = snprintf(longl, sizeof longl, GFC_HEAD("3.986004415e14", "6378136.3")
+                     "gfc 0 0 1 0%*s\n", len - 11, "");
+    char t2[] = "/tmp/georeport-gfc-XXXXXX.gfc";
+    write_tmp(t2, longl, (size_t)n);
+    if (len == 4095) {
+      expect_bad(t2, 6, "line longer than 4094 characters");
+    } else {
+      sim3d_field f;
+      char err[4200];
+      ck_assert_msg(gravity_file_load(t2, 60, &f, err, sizeof err) == 0, "%s", err);
+      sim3d_field_free(&f);
+    }
+    unlink(t2);
+  }
+}
+END_TEST
+
 int main(void) {
   Suite *s = suite_create("sim3d_gravity_file");
   TCase *tc = tcase_create("gravity_file");
   tcase_add_test(tc, small_files_agree);
   tcase_add_test(tc, ggm03s_against_gfc);
   tcase_add_test(tc, bad_files);
+  tcase_add_test(tc, physical_ranges);
+  tcase_add_test(tc, not_text_files);
   suite_add_tcase(s, tc);
   return testutil_run(s);
 }

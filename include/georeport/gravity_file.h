@@ -7,13 +7,24 @@
  * Only fully normalised coefficients are accepted.  Coefficients above
  * nmax_wanted are checked and skipped; the field's degree is the smaller
  * of nmax_wanted and the file's highest degree.  Missing coefficients are
- * zero.  Errors: "FILE:LINE: problem" in err and status 2. */
+ * zero.  Only regular files are read (not directories, devices or
+ * FIFOs).  Physical ranges, checked at load (a body from a km-sized
+ * asteroid to Jupiter): GM, radius, omega and every |C|, |S| within the
+ * limits below.  Errors: "FILE:LINE: problem" (naming the field) in err
+ * and status 2. */
 #ifndef GEOREPORT_GRAVITY_FILE_H
 #define GEOREPORT_GRAVITY_FILE_H
 #include <stddef.h>
 #include "georeport/sim3d.h"
 
 #define GRAVITY_FILE_EBADINPUT 2
+
+#define GRAVITY_FILE_GM_MIN 1e6      /* m^3 s^-2 (Earth 3.986e14) */
+#define GRAVITY_FILE_GM_MAX 1e18
+#define GRAVITY_FILE_RADIUS_MIN 1e3  /* m (Earth 6.378e6)         */
+#define GRAVITY_FILE_RADIUS_MAX 1e8
+#define GRAVITY_FILE_OMEGA_MAX 1e-2  /* rad/s, from 0 (Earth 7.29e-5) */
+#define GRAVITY_FILE_COEF_MAX 1.0    /* fully normalised: C00 = 1 */
 
 /* By extension: ".csv" is CSV, anything else ICGEM. */
 int gravity_file_load(const char *path, int nmax_wanted, sim3d_field *f,

@@ -8,12 +8,15 @@
 #include "georeport/gravity_file.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #define LINE_MAX_LEN 4096
 
@@ -37,16 +40,63 @@ static int fail(reader *r, const char *fmt, ...) {
   return GRAVITY_FILE_EBADINPUT;
 }
 
-/* Next line into r->buf (0), end of file (1), or an error. */
+/* Next line into r->buf (0), end of file (1), or an error (-1, *status
+ * set).  Read by bytes, so that a NUL byte is seen as what it is (a
+ * binary file) and no line can grow without bound. */
 static int next_line(reader *r, int *status) {
-  if (!fgets(r->buf, sizeof r->buf, r->fp)) return 1;
+  size_t n = 0;
+  int c = EOF;
+  while (n < LINE_MAX_LEN - 1 && (c = getc(r->fp)) != EOF) {
+    if (c == '\0') {
+      r->line++;
+      *status = fail(r, "NUL byte at column %zu: not a text file", n + 1);
+      return -1;
+    }
+    r->buf[n++] = (char)c;
+    if (c == '\n') break;
+  }
+  if (n == 0 && c == EOF) return 1;
   r->line++;
-  size_t n = strlen(r->buf);
-  if (n && r->buf[n - 1] != '\n' && !feof(r->fp)) {
-    *status = fail(r, "line longer than %d characters", LINE_MAX_LEN - 1);
+  r->buf[n] = '\0';
+  if (n == LINE_MAX_LEN - 1 && r->buf[n - 1] != '\n') {
+    *status = fail(r, "line longer than %d characters", LINE_MAX_LEN - 2);
     return -1;
   }
   return 0;
+}
+
+/* Opens path for reading if it is a regular file: a directory, a device
+ * (/dev/zero never ends) or a FIFO (which would block until a writer
+ * comes) is refused before a byte is read. */
+static FILE *open_regular(const char *path, char *err, size_t errlen) {
+  int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    snprintf(err, errlen, "%s: %s", path, strerror(errno));
+    return NULL;
+  }
+  struct stat st;
+  if (fstat(fd, &st) != 0) {
+    snprintf(err, errlen, "%s: %s", path, strerror(errno));
+    close(fd);
+    return NULL;
+  }
+  if (!S_ISREG(st.st_mode)) {
+    snprintf(err, errlen, "%s: not a regular file (%s)", path,
+             S_ISDIR(st.st_mode)    ? "a directory"
+             : S_ISFIFO(st.st_mode) ? "a FIFO"
+             : S_ISCHR(st.st_mode)  ? "a character device"
+             : S_ISBLK(st.st_mode)  ? "a block device"
+             : S_ISSOCK(st.st_mode) ? "a socket"
+                                    : "of another kind");
+    close(fd);
+    return NULL;
+  }
+  FILE *fp = fdopen(fd, "r");
+  if (!fp) {
+    snprintf(err, errlen, "%s: %s", path, strerror(errno));
+    close(fd);
+  }
+  return fp;
 }
 
 /* Fortran 'D' exponents appear in older .gfc files. */
@@ -66,6 +116,16 @@ static int parse_int(const char *tok, long *v) {
   errno = 0;
   *v = strtol(tok, &end, 10);
   return end != tok && !*end && !errno;
+}
+
+/* A header value inside the physical range the simulation accepts
+ * (gravity_file.h): a GM of 1e-300 or a radius of 1e300 parses as a
+ * number but flies no orbit. */
+static int check_range(reader *r, const char *field, const char *unit, double v,
+                       double lo, double hi) {
+  if (v >= lo && v <= hi) return 0;
+  return fail(r, "%s %g %s is outside the accepted range %g to %g %s", field, v, unit,
+              lo, hi, unit);
 }
 
 typedef struct {
@@ -88,6 +148,11 @@ static int store(reader *r, const header *h, char **tok, sim3d_field *f,
                 n, m, h->nmax, h->mmax);
   if (!parse_real(tok[2], &c) || !parse_real(tok[3], &s))
     return fail(r, "C and S must be finite numbers");
+  if (fabs(c) > GRAVITY_FILE_COEF_MAX || fabs(s) > GRAVITY_FILE_COEF_MAX)
+    return fail(r, "%s = %g (n = %ld, m = %ld): a fully normalised coefficient "
+                "lies within +-%g",
+                fabs(c) > GRAVITY_FILE_COEF_MAX ? "C" : "S",
+                fabs(c) > GRAVITY_FILE_COEF_MAX ? c : s, n, m, GRAVITY_FILE_COEF_MAX);
   size_t i = sim3d_index((int)n, (int)m);
   if (seen[i]) return fail(r, "duplicate coefficient n = %ld, m = %ld", n, m);
   seen[i] = 1;
@@ -119,12 +184,18 @@ static int read_gfc_header(reader *r, header *h) {
     if (split(r->buf, tok, 3) == 0) continue;
     if (strcmp(tok[0], "end_of_head") == 0) break;
     if (strcmp(tok[0], "earth_gravity_constant") == 0) {
-      if (!parse_real(tok[1], &h->gm) || !(h->gm > 0))
-        return fail(r, "earth_gravity_constant: expected a positive number");
+      if (!parse_real(tok[1], &h->gm))
+        return fail(r, "earth_gravity_constant: expected a number");
+      int st = check_range(r, "earth_gravity_constant", "m^3 s^-2", h->gm,
+                           GRAVITY_FILE_GM_MIN, GRAVITY_FILE_GM_MAX);
+      if (st) return st;
       have_gm = 1;
     } else if (strcmp(tok[0], "radius") == 0) {
-      if (!parse_real(tok[1], &h->radius) || !(h->radius > 0))
-        return fail(r, "radius: expected a positive number");
+      if (!parse_real(tok[1], &h->radius))
+        return fail(r, "radius: expected a number");
+      int st = check_range(r, "radius", "m", h->radius, GRAVITY_FILE_RADIUS_MIN,
+                           GRAVITY_FILE_RADIUS_MAX);
+      if (st) return st;
       have_r = 1;
     } else if (strcmp(tok[0], "max_degree") == 0) {
       if (!parse_int(tok[1], &h->nmax) || h->nmax < 0 || h->nmax > SIM3D_MAX_DEGREE)
@@ -152,10 +223,15 @@ static int read_csv_header(reader *r, header *h) {
   long flag;
   if (split(r->buf, tok, 8) < 6)
     return fail(r, "truncated header: expected R, GM, omega, nmax, mmax, normalised flag");
-  if (!parse_real(tok[0], &h->radius) || !(h->radius > 0) ||
-      !parse_real(tok[1], &h->gm) || !(h->gm > 0) ||
-      !parse_real(tok[2], &h->omega) || !(h->omega >= 0))
-    return fail(r, "header: R, GM and omega must be positive numbers");
+  if (!parse_real(tok[0], &h->radius) || !parse_real(tok[1], &h->gm) ||
+      !parse_real(tok[2], &h->omega))
+    return fail(r, "header: R, GM and omega must be numbers");
+  int st = check_range(r, "R", "m", h->radius, GRAVITY_FILE_RADIUS_MIN,
+                       GRAVITY_FILE_RADIUS_MAX);
+  if (!st) st = check_range(r, "GM", "m^3 s^-2", h->gm, GRAVITY_FILE_GM_MIN,
+                            GRAVITY_FILE_GM_MAX);
+  if (!st) st = check_range(r, "omega", "rad/s", h->omega, 0.0, GRAVITY_FILE_OMEGA_MAX);
+  if (st) return st;
   if (!parse_int(tok[3], &h->nmax) || !parse_int(tok[4], &h->mmax) ||
       h->nmax < 0 || h->nmax > SIM3D_MAX_DEGREE || h->mmax < 0 || h->mmax > h->nmax)
     return fail(r, "header: nmax and mmax must be integers, mmax <= nmax <= %d",
@@ -220,11 +296,8 @@ static int load(const char *path, int gfc, int nmax_wanted, sim3d_field *f,
   reader r = {.path = path, .err = err, .errlen = errlen};
   memset(f, 0, sizeof *f);
   if (nmax_wanted < 0) nmax_wanted = SIM3D_MAX_DEGREE;
-  r.fp = fopen(path, "r");
-  if (!r.fp) {
-    snprintf(err, errlen, "%s: %s", path, strerror(errno));
-    return GRAVITY_FILE_EBADINPUT;
-  }
+  r.fp = open_regular(path, err, errlen);
+  if (!r.fp) return GRAVITY_FILE_EBADINPUT;
   header h;
   int status = gfc ? read_gfc_header(&r, &h) : read_csv_header(&r, &h);
   if (!status) status = read_coefficients(&r, &h, gfc, nmax_wanted, f);
