@@ -28,8 +28,8 @@ tests_test_sim3d_noise_CFLAGS = $(TEST_CFLAGS)
 tests_test_sim3d_noise_LDADD = $(TEST_LDADD)
 
 # Run through $(SHELL) by the .sh driver of tests/cli.mk.
-TESTS += tests/test_sim3d_cli.sh
-EXTRA_DIST += tests/test_sim3d_cli.sh tests/sim3d_fixture.h doc/sim3d.md \
+TESTS += tests/test_sim3d_cli.sh tests/test_sim3d_input.sh
+EXTRA_DIST += tests/test_sim3d_cli.sh tests/test_sim3d_input.sh tests/sim3d_fixture.h doc/sim3d.md \
 	tests/data/gravity/small.gfc tests/data/gravity/small.csv \
 	tests/data/gravity/bad_truncated.gfc tests/data/gravity/bad_degree.gfc \
 	tests/data/gravity/bad_duplicate.gfc tests/data/gravity/bad_norm.gfc \

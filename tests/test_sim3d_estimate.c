@@ -296,6 +296,29 @@ START_TEST(bad_cases) {
   short_case(&c);
   prior.c[sim3d_index(5, 5)] = 0.0; /* E undefined */
   ck_assert_int_eq(sim3d_run(&params, &prior, &c, &r), GSL_EDOM);
+  ck_assert_str_eq(r.failure, "the coefficient's prior value is 0");
+  prior.c[sim3d_index(5, 5)] = 1e-7;
+  /* A chord longer than the orbit's diameter (issue 9: a bare GSL
+   * "singularity" message): refused, and the step is named. */
+  params.L12 = 2.0 * (prior.radius + params.h) * (1.0 + 1e-15);
+  ck_assert_int_eq(sim3d_geometry_check(&params, &prior, &c), GSL_EDOM);
+  ck_assert_int_eq(sim3d_run(&params, &prior, &c, &r), GSL_EDOM);
+  ck_assert_ptr_nonnull(strstr(r.failure, "exceeds the orbit's diameter"));
+  params.L12 = sim3d_max_chord(&prior, params.h);
+  ck_assert_int_eq(sim3d_geometry_check(&params, &prior, &c), GSL_SUCCESS);
+  params.L12 = 100e3;
+  params.L23 = 1e9; /* not flown by two satellites */
+  ck_assert_int_eq(sim3d_geometry_check(&params, &prior, &c), GSL_SUCCESS);
+  c.nsat = 3;
+  c.obs = SIM3D_OBS_TDI;
+  ck_assert_int_eq(sim3d_geometry_check(&params, &prior, &c), GSL_EDOM);
+  /* Fewer samples than parameters: the failing step is named. */
+  short_case(&c);
+  params.L23 = 100e3;
+  c.states = 1;
+  c.arc = 5.0 * c.step; /* 6 samples, 13 parameters */
+  ck_assert_int_ne(sim3d_run(&params, &prior, &c, &r), 0);
+  ck_assert_str_eq(r.failure, "the least-squares factorisation of the partials");
 }
 END_TEST
 

@@ -167,6 +167,34 @@ START_TEST(tdi_cancels_laser) {
 }
 END_TEST
 
+/* A satellite count the weights do not know is refused, not read past
+ * the three weights (issue 9: g[nsat] unchecked). */
+START_TEST(colored_refuses_nsat) {
+  sim3d_config c;
+  short_case(&c, 2);
+  c.accel_noise = 1;
+  sim3d_solution s;
+  ck_assert_int_eq(sim3d_solve(&params, &prior, &c, &s), 0);
+  ck_assert(sim3d_colored_psd(&s, &params, &c, 1e-3, 0) > 0);
+  sim3d_colored *w = sim3d_colored_alloc(s.n);
+  double *buf = calloc(3 * s.n, sizeof *buf);
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_taus2);
+  ck_assert_int_eq(sim3d_colored_add(&s, &params, &c, w, rng, buf, buf + s.n, buf + 2 * s.n), 0);
+  for (int nsat = -1; nsat <= 40; nsat += 41) {
+    c.nsat = nsat;
+    ck_assert(isnan(sim3d_colored_psd(&s, &params, &c, 1e-3, 0)));
+    ck_assert_int_eq(sim3d_colored_add(&s, &params, &c, w, rng, buf, buf + s.n, buf + 2 * s.n),
+                     GSL_EINVAL);
+  }
+  c.nsat = 3; /* three satellites only with TDI */
+  ck_assert(isnan(sim3d_colored_psd(&s, &params, &c, 1e-3, 0)));
+  gsl_rng_free(rng);
+  free(buf);
+  sim3d_colored_free(w);
+  sim3d_solution_free(&s);
+}
+END_TEST
+
 /* One seed, one result; another seed, another. */
 START_TEST(deterministic) {
   params.lpn_model = LPN_REQUIREMENT;
@@ -296,6 +324,7 @@ int main(void) {
   tcase_add_test(tc, precision_scales_with_a0);
   tcase_add_test(tc, tdi_cancels_laser);
   tcase_add_test(tc, deterministic);
+  tcase_add_test(tc, colored_refuses_nsat);
   tcase_add_test(tc, gls_formal_matches_scatter);
   tcase_add_test(tc, gls_white_is_ols);
   tcase_add_test(tc, spectral_derivative_exact);

@@ -117,6 +117,9 @@ static inline const double *sim3d_track_state(const sim3d_track *t, size_t k,
  * chords sep[0] (0-1) and sep[1] (1-2). */
 void sim3d_initial_states(const sim3d_field *f, double height, double incl,
                           int nsat, const double sep[2], double *y0);
+/* A chord of a circular orbit of radius a = R + height is at most its
+ * diameter 2a: the largest separation the formation can fly. */
+double sim3d_max_chord(const sim3d_field *f, double height);
 /* Integrates with rk8pd (gsl_odeiv2_driver), samples every step for arc
  * seconds (n = floor(arc/step) + 1 samples, t = 0 included). */
 int sim3d_propagate(const sim3d_field *f, int nsat, const double *y0,
@@ -240,6 +243,10 @@ typedef struct {
                               noise-free floor is not computed: NaN) */
 } sim3d_config;
 void sim3d_config_default(sim3d_config *c);
+/* GSL_SUCCESS if every separation that c flies (L12, and L23 with three
+ * satellites) is positive and at most sim3d_max_chord; else GSL_EDOM. */
+int sim3d_geometry_check(const georeport_params *p, const sim3d_field *f,
+                         const sim3d_config *c);
 
 typedef struct {
   double truth, prior, estimate;  /* estimate: realisation 0 (noise-free
@@ -261,6 +268,8 @@ typedef struct {
   int degree, iterations, realisations;
   int parameters;                 /* fitted: 1, + 6 per satellite with
                                      states, + 1 offset with TDI       */
+  const char *failure;            /* on a failed status: the step that
+                                     failed, in words (static)       */
 } sim3d_result;
 
 /* The geometry part of a case (propagations, partials, noise-free fit):
@@ -278,6 +287,7 @@ typedef struct {
   double truth, prior, estimate;  /* estimate NaN when linearised     */
   int iterations, degree;
   double sep12, sep23;
+  const char *failure;     /* on a failed status: the step, in words   */
 } sim3d_solution;
 void sim3d_solution_free(sim3d_solution *s);
 /* Adds the coloured noises enabled in c to the fitted series noise[]

@@ -131,6 +131,42 @@ static int build_field(const cli_options *o, int degree, sim3d_field *f) {
   return 0;
 }
 
+/* A chord longer than the orbit's diameter has no satellites to fly it:
+ * refused as input, naming the setting, before anything is integrated.
+ * A sweep flies its own separations (one for both arms). */
+static int check_geometry(const georeport_params *p, const sim3d_field *f,
+                          const sim3d_config *c, const char *sweep,
+                          const double *seps, size_t nsep) {
+  double top = sim3d_max_chord(f, p->h);
+  const char *names[2] = {"L12 (or L)", "L23 (or L)"};
+  double v[2] = {p->L12, p->L23};
+  for (size_t i = 0; i < nsep; i++)
+    if (!(seps[i] <= top)) {
+      cli_error("--sweep %s: separation %g km exceeds the orbit's diameter "
+                "2 (R + h) = %g km (h = %g km): no circular orbit has that chord",
+                sweep, seps[i] / 1e3, top / 1e3, p->h / 1e3);
+      return CLI_EXIT_USAGE;
+    }
+  for (int i = 0; !sweep && i < (c->nsat == 3 ? 2 : 1); i++)
+    if (!(v[i] <= top)) {
+      cli_error("%s: %g km exceeds the orbit's diameter 2 (R + h) = %g km "
+                "(h = %g km): no circular orbit has that chord",
+                names[i], v[i] / 1e3, top / 1e3, p->h / 1e3);
+      return CLI_EXIT_USAGE;
+    }
+  return 0;
+}
+
+/* "sim3d failed (L12 = 100 km, h = 500 km, C55): STEP: GSL reason". */
+static void report_failure(const georeport_params *p, const sim3d_config *c,
+                           double sep, const char *failure, int status) {
+  char coef[32];
+  sim3d_coef_format(&c->coef, coef, sizeof coef);
+  cli_error("sim3d failed (L12 = %g km%s, h = %g km, %s, arc %g s, step %g s): %s: %s",
+            sep / 1e3, c->nsat == 3 ? " = L23" : "", p->h / 1e3, coef, c->arc,
+            c->step, failure ? failure : "the computation", gsl_strerror(status));
+}
+
 static void progress(size_t done, size_t total, void *ctx) {
   (void)ctx;
   fprintf(stderr, "\rgeoreport: sim3d sweep %zu/%zu separations%s", done, total,
@@ -174,11 +210,20 @@ static int run_sweep(const cli_options *o, const georeport_params *p,
     cli_error("out of memory");
     return CLI_EXIT_FAILURE;
   }
+  st = check_geometry(p, f, c, o->sim3d_sweep, spec.separations, spec.nsep);
+  if (st) {
+    free(pts);
+    return st;
+  }
   int tty = isatty(STDERR_FILENO);
   int status = sim3d_sweep(p, f, c, &spec, first, count, 0, tty ? progress : NULL,
                            NULL, pts);
   if (status) {
-    cli_error("sim3d sweep failed: %s", gsl_strerror(status));
+    for (size_t i = 0; i < count; i++)
+      if (pts[i].status) {
+        report_failure(p, c, pts[i].separation, pts[i].r.failure, pts[i].status);
+        break;
+      }
     free(pts);
     return CLI_EXIT_FAILURE;
   }
@@ -306,6 +351,10 @@ int cli_cmd_sim3d(const cli_options *o) {
     sim3d_field_free(&f);
     return CLI_EXIT_USAGE;
   }
+  if (!o->sim3d_sweep && (st = check_geometry(&m.p, &f, &c, NULL, NULL, 0))) {
+    sim3d_field_free(&f);
+    return st;
+  }
   if (o->sim3d_sweep) {
     st = run_sweep(o, &m.p, &f, &c);
     sim3d_field_free(&f);
@@ -319,7 +368,7 @@ int cli_cmd_sim3d(const cli_options *o) {
     return CLI_EXIT_USAGE;
   }
   if (status) {
-    cli_error("sim3d failed: %s", gsl_strerror(status));
+    report_failure(&m.p, &c, m.p.L12, r.failure, status);
     return CLI_EXIT_FAILURE;
   }
   cli_output out;

@@ -155,7 +155,8 @@ static void tdi_laser(double f, const double d[2], double step, double *hr,
 /* Weights of the satellites' accelerometer noises U0, U1, U2 in the
  * fitted series: n10 = U0 - U1 (range) or (d12 n10 - d10 n12) / step with
  * n12 = U1 - U2 (TDI); d the round-trip delays of links 1-0 and 1-2. */
-static void accel_weights(const sim3d_config *c, const double d[2], double g[3]) {
+static void accel_weights(const sim3d_config *c, const double d[2],
+                          double g[SIM3D_MAX_SAT]) {
   g[0] = 1.0;
   g[1] = -1.0;
   g[2] = 0.0;
@@ -164,6 +165,12 @@ static void accel_weights(const sim3d_config *c, const double d[2], double g[3])
     g[1] = -(d[1] + d[0]) / c->step;
     g[2] = d[0] / c->step;
   }
+}
+
+/* The formations the weights know: two satellites on one link, or three
+ * with TDI (g[] has SIM3D_MAX_SAT entries). */
+static int flies(const sim3d_config *c) {
+  return c->nsat == 2 || (c->nsat == 3 && c->obs == SIM3D_OBS_TDI);
 }
 
 static void link_delays(const sim3d_solution *s, double d[2]) {
@@ -175,9 +182,10 @@ int sim3d_colored_add(const sim3d_solution *s, const georeport_params *p,
                       const sim3d_config *c, sim3d_colored *w, gsl_rng *rng,
                       double *hc, double *acc, double *noise) {
   if (!c->accel_noise && !c->laser_noise) return GSL_SUCCESS;
+  if (!flies(c)) return GSL_EINVAL;
   if (w->n != s->n) return GSL_EBADLEN;
   size_t n = s->n;
-  double d[2], g[3];
+  double d[2], g[SIM3D_MAX_SAT];
   link_delays(s, d);
   memset(acc, 0, n * sizeof *acc);
   if (c->accel_noise) {
@@ -200,7 +208,8 @@ int sim3d_colored_add(const sim3d_solution *s, const georeport_params *p,
 
 double sim3d_colored_psd(const sim3d_solution *s, const georeport_params *p,
                          const sim3d_config *c, double f, int nyquist) {
-  double d[2], g[3], psd = 0.0;
+  double d[2], g[SIM3D_MAX_SAT], psd = 0.0;
+  if (!flies(c)) return NAN;
   link_delays(s, d);
   if (c->accel_noise) {
     double a = sim3d_accel_range_asd(f, p), sum = 0.0;

@@ -99,7 +99,10 @@ static int partials(case_ctx *x, sim3d_solution *s) {
   int status = sim3d_propagate_sensitivity(&x->f, &c->coef, c->nsat, x->y0,
                                            c->states, c->arc, c->step, &c->tol,
                                            &ref, &sens);
-  if (status) return status;
+  if (status) {
+    s->failure = "propagating the prior orbit and its partials";
+    return status;
+  }
   size_t n = s->n, np = (size_t)s->npar;
   double *col = malloc(n * sizeof *col);
   status = col ? GSL_SUCCESS : GSL_ENOMEM;
@@ -109,6 +112,7 @@ static int partials(case_ctx *x, sim3d_solution *s) {
     double f = j == 0 ? s->truth : 1.0;
     for (size_t k = 0; !status && k < n; k++) s->jac[k * np + (size_t)j] = f * col[k];
   }
+  if (status) s->failure = "forming the partials";
   /* TDI: the running sum's unknown constant. */
   if (np > (size_t)sens.npar)
     for (size_t k = 0; k < n; k++) s->jac[k * np + np - 1] = 1.0;
@@ -127,12 +131,16 @@ static int iterate(case_ctx *x, sim3d_solution *s) {
   double dy0[6 * SIM3D_MAX_SAT] = {0}, offset = 0.0;
   int status = truth && cur && r && dx ? GSL_SUCCESS : GSL_ENOMEM;
   if (!status) status = observe_at(x, s->truth, NULL, truth);
+  if (status) s->failure = "propagating the truth orbit";
   /* The model at the prior is the prior orbit itself: cur = 0. */
   double est = s->prior, last = HUGE_VAL;
   for (s->iterations = 0; !status && s->iterations < FIT_MAX_ITER;) {
     for (size_t k = 0; k < n; k++) r[k] = truth[k] - cur[k] - offset;
     status = sim3d_lsq_solve(&x->lsq, r, dx);
-    if (status) break;
+    if (status) {
+      s->failure = "a Gauss-Newton least-squares step";
+      break;
+    }
     est += dx[0] * s->truth;
     for (int j = 0; j < ns; j++) dy0[j] += dx[1 + j];
     if (np > (size_t)(1 + ns)) offset += dx[np - 1];
@@ -143,6 +151,7 @@ static int iterate(case_ctx *x, sim3d_solution *s) {
     if (fabs(dx[0]) < FIT_TOL || fabs(dx[0]) > 0.5 * last) break;
     last = fabs(dx[0]);
     status = observe_at(x, est, ns ? dy0 : NULL, cur);
+    if (status) s->failure = "re-propagating the model orbit in a Gauss-Newton iteration";
   }
   s->estimate = est;
   free(truth);
@@ -154,9 +163,16 @@ static int iterate(case_ctx *x, sim3d_solution *s) {
 
 static int solve_case(case_ctx *x, sim3d_solution *s) {
   int status = partials(x, s);
-  if (!status) status = sim3d_lsq_factor(&x->lsq, s->jac, s->n, (size_t)s->npar);
   if (status) return status;
-  status = sim3d_lsq_gain(&x->lsq, s->gain);
+  status = sim3d_lsq_factor(&x->lsq, s->jac, s->n, (size_t)s->npar);
+  if (!status) status = sim3d_lsq_gain(&x->lsq, s->gain);
+  if (status) {
+    /* the partials are not independent (e.g. a coefficient the arc
+     * cannot tell from the initial states) */
+    s->failure = "the least-squares factorisation of the partials";
+    sim3d_lsq_free(&x->lsq);
+    return status;
+  }
   if (!status && x->c->linearised) s->estimate = NAN;
   else if (!status) status = iterate(x, s);
   sim3d_lsq_free(&x->lsq);
@@ -169,8 +185,10 @@ int sim3d_solve(const georeport_params *p, const sim3d_field *prior,
   int degree = c->degree < prior->nmax ? c->degree : prior->nmax;
   if (c->coef.n > degree || (c->nsat != 2 && c->nsat != 3) ||
       (c->obs == SIM3D_OBS_TDI) != (c->nsat == 3) || !(c->step > 0) ||
-      !(c->arc >= 2.0 * c->step))
+      !(c->arc >= 2.0 * c->step)) {
+    s->failure = "checking the simulation settings";
     return GSL_EINVAL;
+  }
   case_ctx x = {.c = c};
   int status = sim3d_field_copy(&x.f, prior, degree);
   if (status) return status;
@@ -181,6 +199,12 @@ int sim3d_solve(const georeport_params *p, const sim3d_field *prior,
   s->sep23 = p->L23;
   if (s->truth == 0.0 || !isfinite(s->truth)) {
     /* E = |C - C^| / C needs C != 0. */
+    s->failure = "the coefficient's prior value is 0";
+    sim3d_field_free(&x.f);
+    return GSL_EDOM;
+  }
+  if (sim3d_geometry_check(p, &x.f, c)) {
+    s->failure = "placing the satellites: a separation exceeds the orbit's diameter";
     sim3d_field_free(&x.f);
     return GSL_EDOM;
   }

@@ -149,7 +149,10 @@ int sim3d_solution_noise(const sim3d_solution *s, const georeport_params *p,
                          const sim3d_config *c, sim3d_result *r) {
   int rate = c->obs == SIM3D_OBS_RANGE_RATE;
   /* The range rate's noise is never white: no OLS formal error for it. */
-  if (rate && c->ols) return GSL_EINVAL;
+  if (rate && c->ols) {
+    r->failure = "the range rate is fitted by GLS only";
+    return GSL_EINVAL;
+  }
   double amp[2];
   describe(s, p, c, r, amp);
   /* the series, two scratch series for the coloured noise, the GLS gain */
@@ -171,6 +174,7 @@ int sim3d_solution_noise(const sim3d_solution *s, const georeport_params *p,
   }
   free(buf);
   sim3d_colored_free(w);
+  if (status) r->failure = "drawing the noise realisations and fitting them";
   return status;
 }
 
@@ -178,7 +182,10 @@ int sim3d_run(const georeport_params *p, const sim3d_field *prior,
               const sim3d_config *c, sim3d_result *r) {
   sim3d_solution s;
   int status = sim3d_solve(p, prior, c, &s);
-  if (status) return status;
+  if (status) {
+    r->failure = s.failure;
+    return status;
+  }
   status = sim3d_solution_noise(&s, p, c, r);
   sim3d_solution_free(&s);
   return status;

@@ -46,6 +46,18 @@ void sim3d_initial_states(const sim3d_field *f, double height, double incl,
   }
 }
 
+double sim3d_max_chord(const sim3d_field *f, double height) {
+  return 2.0 * (f->radius + height);
+}
+
+int sim3d_geometry_check(const georeport_params *p, const sim3d_field *f,
+                         const sim3d_config *c) {
+  double top = sim3d_max_chord(f, p->h);
+  int ok = p->L12 > 0 && p->L12 <= top;
+  if (c->nsat == 3) ok = ok && p->L23 > 0 && p->L23 <= top;
+  return ok && f->radius + p->h > 0 ? GSL_SUCCESS : GSL_EDOM;
+}
+
 typedef struct {
   const sim3d_field *f;
   sim3d_workspace *w;

@@ -72,6 +72,7 @@ static void run_separation(size_t task, void *vctx) {
     pt->aperture = p.aperture = x->s->apertures[iap];
     pt->squeezed = c.squeezed = x->s->squeezed[isq];
     pt->status = status ? status : sim3d_solution_noise(&sol, &p, &c, &pt->r);
+    if (status) pt->r.failure = sol.failure;
   }
   if (!status) sim3d_solution_free(&sol);
 }
