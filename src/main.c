@@ -59,6 +59,7 @@ enum {
   OPT_LINEARISED,
   OPT_OLS,
   OPT_OBSERVABLE,
+  OPT_QN_CONVENTION,
   OPT_SWEEP,
   OPT_SHARD,
   OPT_MERGE
@@ -103,6 +104,7 @@ static const struct option long_options[] = {
     {"linearised", no_argument, NULL, OPT_LINEARISED},
     {"ols", no_argument, NULL, OPT_OLS},
     {"observable", required_argument, NULL, OPT_OBSERVABLE},
+    {"qn-convention", required_argument, NULL, OPT_QN_CONVENTION},
     {"sweep", required_argument, NULL, OPT_SWEEP},
     {"shard", required_argument, NULL, OPT_SHARD},
     {"merge", no_argument, NULL, OPT_MERGE},
@@ -173,23 +175,13 @@ static void print_help(void) {
       "      --formation-file FILE  report a formation defined in FILE (with --batch:\n"
       "                          one the report may name)\n"
       "\n"
-      "SIM3D options (with --sim3d; see doc/sim3d.md):\n"
-      "      --coefficient C     changed coefficient: C55 (default), S31, C:12:3\n"
-      "      --degree N          field degree (10)\n"
+      "SIM3D options (with --sim3d; see doc/sim3d.md):\n",
+      stdout);
+  sim3d_settings_write_help(stdout);
+  fputs(
       "      --gravity-file FILE prior field from an ICGEM .gfc or CSV file\n"
       "                          (default: built-in Earth J2 + Kaula field)\n"
-      "      --arc S             arc length [s] (86400)\n"
-      "      --step S            sampling interval [s] (5)\n"
-      "      --realisations K    noise realisations (10)\n"
-      "      --noise-free        no noise: the estimator's numerical floor\n"
-      "      --seed N            noise seed (1)\n"
       "      --tdi               three satellites, TDI combination\n"
-      "      --accelerometer-noise  add accelerometer noise (a0, fk)\n"
-      "      --laser-noise       add laser phase noise (lpn_model, xT, xc)\n"
-      "      --estimate-states   estimate the initial states with the coefficient\n"
-      "      --linearised        noise part only: no truth orbit, no iterations\n"
-      "      --ols               with coloured noise: ordinary least squares (not GLS)\n"
-      "      --observable OBS    range (default) or range-rate (derived from the range)\n"
       "      --sweep NAME        aperture (fig_3Dapersq) or tdi (Fig:TDI_SNlim)\n"
       "      --shard K/N         with --sweep: part K (1..N) of N only\n"
       "\n"
@@ -317,52 +309,46 @@ static int handle_view_option(parsed *ps, int c, const char *arg) {
   }
 }
 
-/* The options of --sim3d (issue 5); values are checked by sim3d_cmd.c. */
+/* The options of --sim3d (issue 5); values are checked by sim3d_cmd.c.
+ * The settings are stored by their row of the sim3d_settings.h table. */
 static int handle_sim3d_option(parsed *ps, int c, const char *arg) {
   static const struct {
     int c;
     const char *name;
-    size_t offset;
-  } text[] = {
-      {OPT_COEFFICIENT, "--coefficient", offsetof(cli_options, sim3d_coefficient)},
-      {OPT_DEGREE, "--degree", offsetof(cli_options, sim3d_degree)},
-      {OPT_GRAVITY_FILE, "--gravity-file", offsetof(cli_options, sim3d_gravity_file)},
-      {OPT_ARC, "--arc", offsetof(cli_options, sim3d_arc)},
-      {OPT_STEP, "--step", offsetof(cli_options, sim3d_step)},
-      {OPT_REALISATIONS, "--realisations", offsetof(cli_options, sim3d_realisations)},
-      {OPT_SEED, "--seed", offsetof(cli_options, sim3d_seed)},
-      {OPT_SWEEP, "--sweep", offsetof(cli_options, sim3d_sweep)},
-      {OPT_SHARD, "--shard", offsetof(cli_options, sim3d_shard)},
-      {OPT_OBSERVABLE, "--observable", offsetof(cli_options, sim3d_observable)},
-  }, flag[] = {
-      {OPT_NOISE_FREE, "--noise-free", offsetof(cli_options, sim3d_noise_free)},
-      {OPT_TDI, "--tdi", offsetof(cli_options, sim3d_tdi)},
-      {OPT_ACCEL_NOISE, "--accelerometer-noise", offsetof(cli_options, sim3d_accel_noise)},
-      {OPT_LASER_NOISE, "--laser-noise", offsetof(cli_options, sim3d_laser_noise)},
-      {OPT_STATES, "--estimate-states", offsetof(cli_options, sim3d_states)},
-      {OPT_LINEARISED, "--linearised", offsetof(cli_options, sim3d_linearised)},
-      {OPT_OLS, "--ols", offsetof(cli_options, sim3d_ols)},
+  } names[] = {
+      {OPT_COEFFICIENT, "--coefficient"}, {OPT_DEGREE, "--degree"},
+      {OPT_ARC, "--arc"}, {OPT_STEP, "--step"},
+      {OPT_REALISATIONS, "--realisations"}, {OPT_SEED, "--seed"},
+      {OPT_OBSERVABLE, "--observable"}, {OPT_QN_CONVENTION, "--qn-convention"},
+      {OPT_NOISE_FREE, "--noise-free"}, {OPT_ACCEL_NOISE, "--accelerometer-noise"},
+      {OPT_LASER_NOISE, "--laser-noise"}, {OPT_STATES, "--estimate-states"},
+      {OPT_LINEARISED, "--linearised"}, {OPT_OLS, "--ols"},
+      {OPT_GRAVITY_FILE, "--gravity-file"}, {OPT_SWEEP, "--sweep"},
+      {OPT_SHARD, "--shard"}, {OPT_TDI, "--tdi"},
   };
   if (c == OPT_SIM3D) return set_mode(ps, CLI_MODE_SIM3D, "--sim3d");
   if (c == OPT_MERGE) {
     ps->o.sim3d_merge = 1;
     return set_mode(ps, CLI_MODE_SIM3D, "--merge");
   }
-  for (size_t i = 0; i < sizeof text / sizeof *text; i++)
-    if (text[i].c == c) {
-      if (!ps->sim3d_name) ps->sim3d_name = text[i].name;
-      ps->o.sim3d_option = 1;
-      return set_once((const char **)((char *)&ps->o + text[i].offset), arg,
-                      text[i].name);
-    }
-  for (size_t i = 0; i < sizeof flag / sizeof *flag; i++)
-    if (flag[i].c == c) {
-      if (!ps->sim3d_name) ps->sim3d_name = flag[i].name;
-      ps->o.sim3d_option = 1;
-      *(int *)((char *)&ps->o + flag[i].offset) = 1;
-      return 0;
-    }
-  return -1;
+  const char *name = NULL;
+  for (size_t i = 0; i < sizeof names / sizeof *names; i++)
+    if (names[i].c == c) name = names[i].name;
+  if (!name) return -1;
+  if (!ps->sim3d_name) ps->sim3d_name = name;
+  ps->o.sim3d_option = 1;
+  const sim3d_setting *s = sim3d_setting_by_option(name);
+  if (s) {
+    const char **slot = &ps->o.sim3d_value[s - sim3d_setting_at(0)];
+    if (!arg) return (*slot = "1"), 0;
+    return set_once(slot, arg, name);
+  }
+  switch (c) {
+  case OPT_GRAVITY_FILE: return set_once(&ps->o.sim3d_gravity_file, arg, name);
+  case OPT_SWEEP: return set_once(&ps->o.sim3d_sweep, arg, name);
+  case OPT_SHARD: return set_once(&ps->o.sim3d_shard, arg, name);
+  default: ps->o.sim3d_tdi = 1; return 0; /* OPT_TDI */
+  }
 }
 
 static int handle_option(parsed *ps, int c, const char *arg) {

@@ -2,10 +2,10 @@
 # files, and the command line.
 check_PROGRAMS += tests/test_sim3d_field tests/test_sim3d_orbit \
 	tests/test_sim3d_estimate tests/test_sim3d_gravity_file \
-	tests/test_sim3d_noise
+	tests/test_sim3d_noise tests/test_sim3d_settings
 TESTS += tests/test_sim3d_field tests/test_sim3d_orbit \
 	tests/test_sim3d_estimate tests/test_sim3d_gravity_file \
-	tests/test_sim3d_noise
+	tests/test_sim3d_noise tests/test_sim3d_settings
 
 tests_test_sim3d_field_SOURCES = tests/test_sim3d_field.c
 tests_test_sim3d_field_CFLAGS = $(TEST_CFLAGS)
@@ -26,6 +26,10 @@ tests_test_sim3d_gravity_file_LDADD = $(TEST_LDADD)
 tests_test_sim3d_noise_SOURCES = tests/test_sim3d_noise.c
 tests_test_sim3d_noise_CFLAGS = $(TEST_CFLAGS)
 tests_test_sim3d_noise_LDADD = $(TEST_LDADD)
+
+tests_test_sim3d_settings_SOURCES = tests/test_sim3d_settings.c
+tests_test_sim3d_settings_CFLAGS = $(TEST_CFLAGS) $(CAIRO_CFLAGS)
+tests_test_sim3d_settings_LDADD = libgrreport.a libgrplot.a $(TEST_LDADD) $(CAIRO_LIBS)
 
 # Run through $(SHELL) by the .sh driver of tests/cli.mk.
 TESTS += tests/test_sim3d_cli.sh tests/test_sim3d_input.sh

@@ -119,7 +119,7 @@ START_TEST(test_paper_loads) {
   ck_assert_int_eq(f3->panels[0].type, REPORT_SIM3D);
   ck_assert_int_eq(report_find_figure(&r, "TDI_SNlim")->panels[0].type, REPORT_SIM3D);
   ck_assert_int_eq(report_find_figure(&r, "fig4new")->panels[0].type, REPORT_SWEEP);
-  ck_assert(f3->panels[0].sim.estimate_states && f3->panels[0].sim.linearised);
+  ck_assert(f3->panels[0].sim.c.states && f3->panels[0].sim.c.linearised);
   ck_assert_int_eq(report_find_figure(&r, "fig5new")->npanels, 2);
   ck_assert_int_eq(report_find_figure(&r, "noise_spec")->npanels, 3);
   ck_assert_int_eq(report_find_figure(&r, "MDM_sat_height")->npanels, 4);
@@ -145,9 +145,9 @@ START_TEST(test_paper_loads) {
   ck_assert_str_eq(r.fig[0].id, "fig_3Dapersq_known_states");
   ck_assert_str_eq(r.fig[1].id, "TDI_SNlim_known_states");
   ck_assert_str_eq(r.fig[2].id, "TDI_laser_noise");
-  ck_assert(r.fig[2].panels[0].sim.laser_noise && !r.fig[2].panels[0].sim.accel_noise);
+  ck_assert(r.fig[2].panels[0].sim.c.laser_noise && !r.fig[2].panels[0].sim.c.accel_noise);
   ck_assert_int_eq(r.fig[0].npanels, 2);
-  ck_assert(!r.fig[0].panels[0].sim.estimate_states && !r.fig[0].panels[0].sim.linearised);
+  ck_assert(!r.fig[0].panels[0].sim.c.states && !r.fig[0].panels[0].sim.c.linearised);
   report_free(&r);
 }
 END_TEST

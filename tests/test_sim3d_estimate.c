@@ -9,6 +9,7 @@
 
 #include "georeport/registry.h"
 #include "georeport/sim3d.h"
+#include "georeport/spectra.h"
 #include "sim3d_fixture.h"
 #include "testutil.h"
 
@@ -242,7 +243,45 @@ START_TEST(scatter_matches_formal) {
   ck_assert_rel(r.rms_relative_error, r.formal_relative_error, 0.14);
   ck_assert_rel(r.relative_error, sqrt(2 / M_PI) * r.formal_relative_error, 0.14);
   ck_assert_rel(r.precision, 1.0 / r.relative_error, 1e-15);
-  ck_assert_rel(r.range_noise[0], r.delta_qn[0] * sqrt(0.5 / c.step), 1e-15);
+  /* the default convention: the 1D model's, delta_QN / sqrt2 on the range */
+  ck_assert_rel(r.range_noise[0], r.delta_qn[0] * M_SQRT1_2 * sqrt(0.5 / c.step), 1e-15);
+}
+END_TEST
+
+/* Issue 9: the quantum-noise convention.  dual (default) is the 1D
+ * model's: twice its range ASD, as acceleration, is sn_aspec's link noise
+ * spectra_qn (the 1D link measures 2 r).  single puts delta_QN on the
+ * range: every formal error and noise part is exactly sqrt2 larger, for
+ * one link and for TDI (same seed, the same draws scaled). */
+START_TEST(qn_conventions) {
+  for (double f = 1e-4; f < 1.0; f *= 10) {
+    double w2 = 4.0 * M_PI * M_PI * f * f, dq = 8.866e-14;
+    ck_assert_rel(2.0 * sim3d_range_asd(dq, SIM3D_QN_DUAL) * w2, spectra_qn(f, dq), 1e-15);
+    ck_assert(sim3d_range_asd(dq, SIM3D_QN_SINGLE) == dq);
+  }
+  for (int nsat = 2; nsat <= 3; nsat++) {
+    sim3d_config c;
+    short_case(&c);
+    c.linearised = 1;
+    c.realisations = 5;
+    if (nsat == 3) {
+      c.nsat = 3;
+      c.obs = SIM3D_OBS_TDI;
+    }
+    sim3d_solution s;
+    ck_assert_int_eq(sim3d_solve(&params, &prior, &c, &s), 0);
+    sim3d_result dual, single;
+    ck_assert_int_eq(c.qn_convention, SIM3D_QN_DUAL);
+    ck_assert_int_eq(sim3d_solution_noise(&s, &params, &c, &dual), 0);
+    c.qn_convention = SIM3D_QN_SINGLE;
+    ck_assert_int_eq(sim3d_solution_noise(&s, &params, &c, &single), 0);
+    sim3d_solution_free(&s);
+    ck_assert(dual.delta_qn[0] == single.delta_qn[0]);
+    ck_assert_rel(single.range_noise[0], M_SQRT2 * dual.range_noise[0], 1e-15);
+    ck_assert_rel(single.formal_relative_error, M_SQRT2 * dual.formal_relative_error, 1e-14);
+    ck_assert_rel(single.noise_relative_error, M_SQRT2 * dual.noise_relative_error, 1e-13);
+    ck_assert_rel(single.obs_noise, M_SQRT2 * dual.obs_noise, 1e-14);
+  }
 }
 END_TEST
 
@@ -363,6 +402,7 @@ int main(void) {
   tcase_add_checked_fixture(tc, setup, teardown);
   tcase_set_timeout(tc, 60);
   tcase_add_test(tc, encke_matches_plain);
+  tcase_add_test(tc, qn_conventions);
   tcase_add_test(tc, partial_matches_finite_difference);
   tcase_add_test(tc, state_partials_match_finite_difference);
   tcase_add_test(tc, fixed_step_60s);

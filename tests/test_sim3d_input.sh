@@ -67,4 +67,29 @@ gfc small_r 'earth_gravity_constant 1e13\nradius 3000000\nmax_degree 5\nnorm ful
   'gfc 0 0 1 0\ngfc 5 5 1e-7 0\n'
 bad "sweep beyond the diameter" "^georeport: --sweep tdi: separation 10000 km exceeds the orbit's diameter 2 \(R \+ h\) = 8000 km \(h = 1000 km\)" \
   --sim3d --sweep tdi --arc 200 --step 20 --set "h=1000 km" --gravity-file "$tmp/small_r.gfc"
+
+# One table of settings (issue 9): the limits and messages are its own.
+bad "--realisations 1000001" "^georeport: --realisations: expected an integer from 1 to 1000000, got '1000001'$" \
+  --sim3d --realisations 1000001
+bad "--step 700" "^georeport: --step: expected a number above 0 and at most 600 s, got '700'$" \
+  --sim3d --step 700
+bad "too few samples for the states" "^georeport: --arc: 11 samples cannot fit 13 parameters" \
+  --sim3d --estimate-states --arc 50 --step 5
+bad "--qn-convention double" "^georeport: --qn-convention: expected one of dual, single, got 'double'$" \
+  --sim3d --qn-convention double
+"$prog" --help >"$out" 2>"$err"
+grep -q -- "--qn-convention NAME" "$out" && grep -q "noise realisations, 1 to 1000000 (10)" "$out" &&
+  pass "--help lists the table's settings" || fail "--help lacks the table's settings"
+
+# The quantum-noise convention: single is exactly sqrt2 the default dual.
+formal() {
+  "$prog" --sim3d --json --linearised --arc 2000 --step 20 --realisations 2 "$@" |
+    sed -n 's/^ *"formal_relative_error": *\([^,]*\),*$/\1/p'
+}
+d=$(formal) s=$(formal --qn-convention single) d2=$(formal --qn-convention dual)
+if [ -n "$d" ] && [ "$d" = "$d2" ] && awk -v d="$d" -v s="$s" 'BEGIN { r = s / d / sqrt(2); exit !(r > 1 - 1e-12 && r < 1 + 1e-12) }'; then
+  pass "--qn-convention single / dual = sqrt2 ($s / $d)"
+else
+  fail "--qn-convention: single $s, dual $d, default $d"
+fi
 finish

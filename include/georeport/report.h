@@ -14,6 +14,7 @@
 #include "georeport/formation.h"
 #include "georeport/mission.h"
 #include "georeport/registry.h"
+#include "georeport/sim3d.h"
 
 #define REPORT_OK 0
 #define REPORT_EFAIL 1
@@ -98,16 +99,11 @@ typedef struct {
   int line;
 } report_vline;
 
-/* Settings of a sim3d panel's simulation (sim3d_config). */
+/* Settings of a sim3d panel's simulation: the table's report rows
+ * (sim3d_settings.h) over sim3d_config_default; the formation sets the
+ * satellites and squeezing per curve (report_sim3d_config). */
 typedef struct {
-  char coefficient[16];       /* "C55", "C:12:3"                       */
-  int degree;
-  double arc, step;           /* [s]                                   */
-  int realisations;
-  double seed;                /* integer 0 .. 2^32-1                   */
-  int estimate_states;        /* fit the initial states too            */
-  int linearised;             /* noise part only (sim3d_config)        */
-  int accel_noise, laser_noise; /* coloured noise, fitted by GLS       */
+  sim3d_config c;
   int line;
 } report_sim3d;
 

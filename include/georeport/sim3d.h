@@ -182,9 +182,19 @@ int sim3d_observe_change(const sim3d_track *ref, const sim3d_track *dev,
  * d (a track of derivatives, e.g. a sensitivity column): its partial. */
 int sim3d_observe_linear(const sim3d_track *ref, const sim3d_track *d,
                          sim3d_obs obs, double *out);
-/* Range noise of white phase noise delta [m/sqrt(Hz), one-sided] sampled
- * at fs = 1/step: sigma = delta sqrt(fs / 2). */
-double sim3d_range_sigma(double delta_qn, double step);
+/* The quantum noise on the range, ASD [m/sqrt(Hz), one-sided], of a link
+ * of quantum noise level delta_qn (optics_delta_qn, eq:SNspec):
+ * SIM3D_QN_DUAL, the 1D model's (sn_aspec): the link is two one-way
+ * measurements, one per satellite, each of noise delta_qn, whose sum is
+ * the round trip 2 r: sqrt2 delta_qn on 2 r, delta_qn / sqrt2 on r;
+ * SIM3D_QN_SINGLE: delta_qn on r (one measurement of the range; the 3D
+ * simulation's convention before issue 9), sqrt2 times more. */
+#define SIM3D_QN_DUAL 0
+#define SIM3D_QN_SINGLE 1
+double sim3d_range_asd(double delta_qn, int qn_convention);
+/* Range noise of white noise of ASD asd [m/sqrt(Hz), one-sided] sampled
+ * at fs = 1/step: sigma = asd sqrt(fs / 2). */
+double sim3d_range_sigma(double asd, double step);
 
 /* ---- coloured noise (sim3d_colored.c) ----------------------------- */
 /* A stationary Gaussian series of n samples is drawn in the frequency
@@ -237,6 +247,8 @@ typedef struct {
   int ols;                 /* with coloured noise: ordinary least
                               squares instead of the default GLS
                               (not for the range rate)             */
+  int qn_convention;       /* SIM3D_QN_DUAL (default) or SIM3D_QN_SINGLE:
+                              see sim3d_range_asd                  */
   int linearised;          /* no truth orbit and no iterations: the
                               estimate is the truth plus the linear
                               estimator's response to the noise (the

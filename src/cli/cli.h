@@ -10,6 +10,7 @@
 #include "georeport/mission.h"
 #include "georeport/results.h"
 #include "georeport/sim3d.h"
+#include "georeport/sim3d_settings.h"
 
 /* Exit statuses (DEVELOPERS): bad input is 2, a failed computation or
  * write is 1. */
@@ -66,14 +67,12 @@ typedef struct {
   /* --batch and the interactive view */
   const char *theme;          /* --theme NAME or FILE             */
   int no_color;               /* --no-color (interactive view)    */
-  /* --sim3d (issue 5): option text as given, parsed by sim3d_cmd.c */
-  const char *sim3d_coefficient, *sim3d_degree, *sim3d_gravity_file;
-  const char *sim3d_arc, *sim3d_step, *sim3d_realisations, *sim3d_seed;
-  const char *sim3d_sweep, *sim3d_shard, *sim3d_observable;
-  int sim3d_noise_free, sim3d_tdi;
-  int sim3d_accel_noise, sim3d_laser_noise; /* --accelerometer-noise, --laser-noise */
-  int sim3d_states, sim3d_linearised; /* --estimate-states, --linearised */
-  int sim3d_ols;              /* --ols                              */
+  /* --sim3d (issue 5): option text as given, parsed by sim3d_cmd.c;
+   * sim3d_value[i] is setting i of the sim3d_settings.h table ("1" for a
+   * flag), NULL when not given */
+  const char *sim3d_value[SIM3D_SETTINGS_MAX];
+  const char *sim3d_gravity_file, *sim3d_sweep, *sim3d_shard;
+  int sim3d_tdi;
   int sim3d_option;           /* an option only --sim3d takes was given */
   int sim3d_merge;            /* --merge: the operands are shard files */
   char **operands;            /* non-option arguments (--merge only) */

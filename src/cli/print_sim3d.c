@@ -59,6 +59,7 @@ static void print_json(FILE *out, const sim3d_config *c, const sim3d_result *r) 
   json_bool(&w, "squeezed", c->squeezed);
   json_number(&w, "delta_qn", r->delta_qn[0]);
   json_number(&w, "range_noise", r->range_noise[0]);
+  json_string(&w, "qn_convention", c->qn_convention == SIM3D_QN_SINGLE ? "single" : "dual");
   if (c->nsat == 3) {
     json_number(&w, "delta_qn_23", r->delta_qn[1]);
     json_number(&w, "range_noise_23", r->range_noise[1]);
@@ -82,7 +83,9 @@ int cli_print_sim3d(FILE *out, const sim3d_config *c, const sim3d_result *r,
     fprintf(out, "  separation              %.6g m\n", r->sep12);
     fprintf(out, "  delta_QN                %.4e m Hz^-1/2%s\n", r->delta_qn[0],
             c->squeezed ? " (squeezed)" : "");
-    fprintf(out, "  range noise             %.4e m per sample\n", r->range_noise[0]);
+    fprintf(out, "  range noise             %.4e m per sample (%s)\n", r->range_noise[0],
+            c->qn_convention == SIM3D_QN_SINGLE ? "single: delta_QN on the range"
+                                                : "dual: delta_QN/sqrt2 on the range");
     fprintf(out, "  prior / truth           %.12e / %.12e\n", r->prior, r->truth);
     fprintf(out, "  estimate                %.12e\n", r->estimate);
     fprintf(out, "  relative error E        %.4e (%s)\n", r->relative_error,

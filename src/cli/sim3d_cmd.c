@@ -19,97 +19,33 @@
 /* The built-in field's seed: fixed, so the default prior never changes
  * (--seed is the noise's). */
 #define SIM3D_FIELD_SEED 1UL
-#define MAX_SAMPLES 10000000.0
-#define MAX_REALISATIONS 1000000L
 
-static int parse_real(const char *opt, const char *text, double lo, double *out) {
-  char *end;
-  errno = 0;
-  double v = strtod(text, &end);
-  if (errno || end == text || *end || !isfinite(v) || !(v > lo)) {
-    cli_error("%s: expected a number above %g, got '%.40s'", opt, lo, text);
-    return CLI_EXIT_USAGE;
-  }
-  *out = v;
-  return 0;
-}
-
-static int parse_long(const char *opt, const char *text, long lo, long hi, long *out) {
-  char *end;
-  errno = 0;
-  long v = strtol(text, &end, 10);
-  if (errno || end == text || *end || v < lo || v > hi) {
-    cli_error("%s: expected an integer from %ld to %ld, got '%.40s'", opt, lo, hi, text);
-    return CLI_EXIT_USAGE;
-  }
-  *out = v;
-  return 0;
-}
-
-/* The simulation settings of the command line over the defaults. */
+/* The simulation settings of the command line over the defaults, each
+ * checked by its row of the settings table, then the constraints between
+ * them (sim3d_settings_check). */
 static int build_config(const cli_options *o, sim3d_config *c) {
-  long v;
-  int st = 0;
+  char err[512];
   sim3d_config_default(c);
-  if (o->sim3d_coefficient && sim3d_coef_parse(o->sim3d_coefficient, &c->coef)) {
-    cli_error("--coefficient: expected Cnm or Snm (n >= 2, m <= n, S needs m >= 1; "
-              "C:n:m for n >= 10), got '%.40s'",
-              o->sim3d_coefficient);
-    return CLI_EXIT_USAGE;
-  }
-  if (o->sim3d_degree) {
-    if ((st = parse_long("--degree", o->sim3d_degree, 2, SIM3D_MAX_DEGREE, &v))) return st;
-    c->degree = (int)v;
-  }
-  if (o->sim3d_arc && (st = parse_real("--arc", o->sim3d_arc, 0, &c->arc))) return st;
-  if (o->sim3d_step && (st = parse_real("--step", o->sim3d_step, 0, &c->step))) return st;
-  if (c->arc < 2 * c->step || c->arc / c->step > MAX_SAMPLES) {
-    cli_error("--arc/--step: need at least 2 and at most %g samples", MAX_SAMPLES);
-    return CLI_EXIT_USAGE;
-  }
-  if (o->sim3d_realisations) {
-    if ((st = parse_long("--realisations", o->sim3d_realisations, 1, MAX_REALISATIONS, &v)))
-      return st;
-    c->realisations = (int)v;
-  }
-  if (o->sim3d_seed) {
-    if ((st = parse_long("--seed", o->sim3d_seed, 0, 4294967295L, &v))) return st;
-    c->seed = (unsigned long)v;
-  }
-  c->noise_free = o->sim3d_noise_free;
-  c->accel_noise = o->sim3d_accel_noise;
-  c->laser_noise = o->sim3d_laser_noise;
-  c->states = o->sim3d_states;
-  c->linearised = o->sim3d_linearised;
-  c->ols = o->sim3d_ols;
-  if (c->linearised && c->noise_free) {
-    cli_error("--linearised and --noise-free: the linearised fit has no "
-              "noise-free estimate");
-    return CLI_EXIT_USAGE;
-  }
-  int tdi = o->sim3d_tdi || (o->sim3d_sweep && strcmp(o->sim3d_sweep, "tdi") == 0);
-  if (o->sim3d_observable) {
-    if (strcmp(o->sim3d_observable, "range-rate") == 0 && !tdi) {
-      c->obs = SIM3D_OBS_RANGE_RATE;
-    } else if (strcmp(o->sim3d_observable, "range") != 0 || tdi) {
-      cli_error("--observable: expected range or range-rate%s, got '%.40s'",
-                tdi ? " (and none with TDI, which fits its combination)" : "",
-                o->sim3d_observable);
+  for (size_t i = 0; i < sim3d_setting_count(); i++) {
+    const sim3d_setting *s = sim3d_setting_at(i);
+    if (o->sim3d_value[i] && sim3d_setting_parse(s, o->sim3d_value[i], c, err, sizeof err)) {
+      cli_error("%s: %s", s->option, err);
       return CLI_EXIT_USAGE;
     }
   }
-  if (c->obs == SIM3D_OBS_RANGE_RATE && c->ols) {
-    cli_error("--ols: the range rate's noise is not white; it is fitted by "
-              "generalised least squares only");
+  int tdi = o->sim3d_tdi || (o->sim3d_sweep && strcmp(o->sim3d_sweep, "tdi") == 0);
+  const sim3d_setting *obs = sim3d_setting_find("observable");
+  if (tdi && o->sim3d_value[obs - sim3d_setting_at(0)]) {
+    cli_error("--observable: none with TDI, which fits its combination");
     return CLI_EXIT_USAGE;
   }
   if (tdi) {
     c->nsat = 3;
     c->obs = SIM3D_OBS_TDI;
   }
-  if (c->coef.n > c->degree) {
-    cli_error("--coefficient: degree %d is above the field degree %d (--degree)",
-              c->coef.n, c->degree);
+  const sim3d_setting *which;
+  if (sim3d_settings_check(c, &which, err, sizeof err)) {
+    cli_error("%s: %s", which->option, err);
     return CLI_EXIT_USAGE;
   }
   return 0;

@@ -39,8 +39,16 @@ int sim3d_observe(const sim3d_track *t, sim3d_obs obs, double *out) {
 
 /* White noise of one-sided PSD delta^2 sampled at fs carries its power
  * from 0 to the Nyquist frequency fs/2: variance delta^2 fs / 2. */
-double sim3d_range_sigma(double delta_qn, double step) {
-  return delta_qn * sqrt(0.5 / step);
+double sim3d_range_sigma(double asd, double step) { return asd * sqrt(0.5 / step); }
+
+/* eq:maintxtlpn: a link measures 2 r (the round trip, "GRACE-FO measures
+ * twice the phase") as the sum of the two satellites' one-way
+ * measurements; sn_aspec gives that sum the noise sqrt2 delta_QN ("two
+ * measurements are made").  The 1D model compares it with the doubled
+ * signal 2 (a_lead - a_trail) (doc/model.md, erratum 1), i.e. with
+ * delta_QN / sqrt2 per metre of range: the same here by default. */
+double sim3d_range_asd(double delta_qn, int qn_convention) {
+  return qn_convention == SIM3D_QN_SINGLE ? delta_qn : delta_qn * M_SQRT1_2;
 }
 
 /* Range and range rate of link a -> b and their changes when the states

@@ -1,7 +1,9 @@
 /* Quantum noise on the fitted series, the noise realisations and the
  * formal (Cramer-Rao) error of a solved case.
  *
- * Range: white range noise of sigma = delta_QN sqrt(fs/2) per sample.
+ * Range: white range noise of sigma = asd sqrt(fs/2) per sample, asd the
+ * link's quantum noise on the range (sim3d_range_asd: delta_QN / sqrt2 by
+ * the 1D model's convention, delta_QN with SIM3D_QN_SINGLE).
  * TDI: each link's phase noise n_k is white; the delayed copy in TDIcomb,
  * n(t_k - 2 tau), is taken by linear interpolation between samples, so the
  * combination carries (2 tau / dt)(n_k - n_k-1) per link and its running
@@ -88,7 +90,8 @@ static void describe(const sim3d_solution *s, const georeport_params *p,
   double seps[2] = {s->sep12, s->sep23};
   for (int i = 0; i < nlink; i++) {
     r->delta_qn[i] = optics_delta_qn(seps[i], c->squeezed, p);
-    r->range_noise[i] = sim3d_range_sigma(r->delta_qn[i], c->step);
+    r->range_noise[i] =
+        sim3d_range_sigma(sim3d_range_asd(r->delta_qn[i], c->qn_convention), c->step);
   }
   amp[0] = r->range_noise[0];
   amp[1] = 0.0;

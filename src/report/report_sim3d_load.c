@@ -1,6 +1,6 @@
-/* Settings of sim3d panels: the simulation (coefficient, degree, arc,
- * step, realisations, seed), the swept separation and curves that the 3D
- * simulation can fly.  Checked here, like every other setting, so that a
+/* Settings of sim3d panels: the simulation (the report rows of the
+ * settings table, sim3d_settings.h), the swept separation and curves
+ * that the 3D simulation can fly.  Checked here, like every other setting, so that a
  * bad value is reported with file, line and setting before any orbit is
  * integrated. */
 #include <math.h>
@@ -8,12 +8,8 @@
 #include <string.h>
 
 #include "report_internal.h"
+#include "georeport/sim3d_settings.h"
 
-static const char *const sim_keys[] = {
-    "coefficient",     "degree",     "arc",
-    "step",            "realisations", "seed",
-    "estimate_states", "linearised", "accelerometer_noise",
-    "laser_noise",     NULL};
 static const char *const s3_names[REPORT_S3_COUNT] = {
     "precision", "noise_precision", "formal_precision", "mse_reduction"};
 
@@ -21,54 +17,51 @@ const char *report_sim3d_quantity_name(int q) {
   return q >= 0 && q < REPORT_S3_COUNT ? s3_names[q] : NULL;
 }
 
-/* Defaults: the one-day arc of `--sim3d` is ~1 s per separation and
- * satellite pair; a report chooses its own (see reports/paper.cfg). */
-static void sim_defaults(report_sim3d *s) {
-  snprintf(s->coefficient, sizeof s->coefficient, "C55");
-  s->degree = 10;
-  s->arc = 86400.0;
-  s->step = 5.0;
-  s->realisations = 10;
-  s->seed = 1.0;
+/* One setting of the group by its row of the settings table: the
+ * libconfig type its kind takes, then the table's check. */
+static int read_setting(rl_ctx *c, const config_setting_t *g, const sim3d_setting *t,
+                        sim3d_config *out) {
+  const config_setting_t *m = config_setting_get_member(g, t->key);
+  if (!m) return 0;
+  char why[512], text[64];
+  double v;
+  int rc;
+  if (t->kind == SIM3D_SET_BOOL) {
+    int b = 0;
+    rc = rl_bool(c, g, t->key, &b);
+    v = b;
+  } else if (t->kind == SIM3D_SET_COEF || t->kind == SIM3D_SET_CHOICE) {
+    rc = rl_string(c, g, t->key, text, sizeof text);
+    if (!rc && sim3d_setting_parse(t, text, out, why, sizeof why))
+      return cfg_fail(c->d, m, t->key, c->err, c->errlen, "%s", why);
+    return rc;
+  } else if (t->kind == SIM3D_SET_REAL) {
+    rc = rl_value(c, g, t->key, t->unit, &v);
+  } else {
+    rc = cfg_get_number(c->d, m, t->key, &v, c->err, c->errlen);
+  }
+  if (!rc && sim3d_setting_set(t, v, out, why, sizeof why))
+    return cfg_fail(c->d, m, t->key, c->err, c->errlen, "%s", why);
+  return rc;
 }
 
+/* The settings a report offers (the table's SIM3D_SET_REPORT rows), then
+ * their constraints, blamed on the setting's line. */
 static int read_sim(rl_ctx *c, const config_setting_t *g, report_sim3d *s) {
-  sim3d_coef k;
-  int rc = cfg_check_members(c->d, g, "simulation", sim_keys, c->err,
-                             c->errlen);
-  if (!rc) rc = rl_string(c, g, "coefficient", s->coefficient,
-                          sizeof s->coefficient);
-  if (!rc && sim3d_coef_parse(s->coefficient, &k))
-    return cfg_fail(c->d, config_setting_get_member(g, "coefficient"),
-                    "coefficient", c->err, c->errlen,
-                    "'%s': expected Cnm or Snm (one digit each, n >= 2) or "
-                    "C:n:m",
-                    s->coefficient);
-  if (!rc) rc = rl_int(c, g, "degree", 2, SIM3D_MAX_DEGREE, &s->degree);
-  if (!rc && k.n > s->degree)
-    return cfg_fail(c->d, g, "degree", c->err, c->errlen,
-                    "the coefficient's degree %d is above the field degree %d",
-                    k.n, s->degree);
-  if (!rc) rc = rl_value(c, g, "arc", "s", &s->arc);
-  if (!rc) rc = rl_value(c, g, "step", "s", &s->step);
-  if (!rc && !(s->step > 0 && s->step <= 600))
-    return cfg_fail(c->d, config_setting_get_member(g, "step"), "step",
-                    c->err, c->errlen, "expected 0 < step <= 600 s");
-  if (!rc && !(s->arc >= 10 * s->step && s->arc <= 30 * 86400.0))
-    return cfg_fail(c->d, config_setting_get_member(g, "arc"), "arc", c->err,
-                    c->errlen, "expected 10 steps <= arc <= 30 days");
-  if (!rc) rc = rl_int(c, g, "realisations", 1, 100000, &s->realisations);
-  if (!rc) rc = rl_bool(c, g, "estimate_states", &s->estimate_states);
-  if (!rc) rc = rl_bool(c, g, "linearised", &s->linearised);
-  if (!rc) rc = rl_bool(c, g, "accelerometer_noise", &s->accel_noise);
-  if (!rc) rc = rl_bool(c, g, "laser_noise", &s->laser_noise);
-  const config_setting_t *seed = config_setting_get_member(g, "seed");
-  if (!rc && seed) {
-    rc = cfg_get_number(c->d, seed, "seed", &s->seed, c->err, c->errlen);
-    if (!rc && !(s->seed >= 0 && s->seed <= 4294967295.0 &&
-                 s->seed == floor(s->seed)))
-      return cfg_fail(c->d, seed, "seed", c->err, c->errlen,
-                      "expected an integer from 0 to 4294967295");
+  const char *keys[SIM3D_SETTINGS_MAX + 1];
+  size_t n = 0;
+  for (size_t i = 0; i < sim3d_setting_count(); i++)
+    if (sim3d_setting_at(i)->where & SIM3D_SET_REPORT) keys[n++] = sim3d_setting_at(i)->key;
+  keys[n] = NULL;
+  int rc = cfg_check_members(c->d, g, "simulation", keys, c->err, c->errlen);
+  for (size_t i = 0; !rc && i < sim3d_setting_count(); i++)
+    if (sim3d_setting_at(i)->where & SIM3D_SET_REPORT)
+      rc = read_setting(c, g, sim3d_setting_at(i), &s->c);
+  const sim3d_setting *which;
+  char why[512];
+  if (!rc && sim3d_settings_check(&s->c, &which, why, sizeof why)) {
+    const config_setting_t *m = config_setting_get_member(g, which->key);
+    return cfg_fail(c->d, m ? m : g, which->key, c->err, c->errlen, "%s", why);
   }
   return rc;
 }
@@ -80,7 +73,7 @@ int rl_sim3d(rl_ctx *c, const config_setting_t *g, report_panel *pn) {
     return cfg_fail(c->d, s, "simulation", c->err, c->errlen,
                     "only sweep (sim3d) panels run the simulation");
   }
-  sim_defaults(&pn->sim);
+  sim3d_config_default(&pn->sim.c);
   pn->sim.line = pn->line;
   if (!s) return 0;
   pn->sim.line = config_setting_source_line(s);
@@ -124,7 +117,7 @@ int rl_sim3d_curves(rl_ctx *c, const config_setting_t *g, report_panel *pn) {
       return cfg_fail(c->d, g, "curves", c->err, c->errlen,
                       "curve %d has no %s", i,
                       id[0] ? "quantity" : "formation");
-    if (pn->sim.linearised &&
+    if (pn->sim.c.linearised &&
         report_curve_quantity(pn, cv) == REPORT_S3_PRECISION)
       return cfg_fail(c->d, g, "curves", c->err, c->errlen,
                       "curve %d: precision (1/E with the numerical floor) "
@@ -136,6 +129,14 @@ int rl_sim3d_curves(rl_ctx *c, const config_setting_t *g, report_panel *pn) {
                       "curve %d: the 3D simulation flies 2 satellites on one "
                       "link (O2, S2) or 3 with TDI (T3), not %s",
                       i, id);
+    /* the curve's satellites count in the fitted parameters */
+    sim3d_config k;
+    const sim3d_setting *which;
+    char why[512];
+    if (report_sim3d_config(c->r, pn, cv, 0, &k) == 0 &&
+        sim3d_settings_check(&k, &which, why, sizeof why))
+      return cfg_fail(c->d, g, "curves", c->err, c->errlen, "curve %d (%s): %s: %s", i,
+                      id, which->key, why);
   }
   return 0;
 }
@@ -144,20 +145,11 @@ int report_sim3d_config(const report *r, const report_panel *pn,
                         const report_curve *cv, double sim_scale,
                         sim3d_config *out) {
   const formation_def *d = report_formation_find(r, report_curve_formation(pn, cv));
-  sim3d_config_default(out);
-  if (!d || sim3d_coef_parse(pn->sim.coefficient, &out->coef)) return -1;
-  out->degree = pn->sim.degree;
-  out->step = pn->sim.step;
-  out->arc = pn->sim.arc;
+  if (!d) return -1;
+  *out = pn->sim.c;
   /* a shorter arc for quick tests, never below 10 samples */
   if (sim_scale > 0 && sim_scale < 1)
-    out->arc = fmax(floor(pn->sim.arc * sim_scale), 10.0 * pn->sim.step);
-  out->realisations = pn->sim.realisations;
-  out->seed = (unsigned long)pn->sim.seed;
-  out->states = pn->sim.estimate_states;
-  out->linearised = pn->sim.linearised;
-  out->accel_noise = pn->sim.accel_noise;
-  out->laser_noise = pn->sim.laser_noise;
+    out->arc = fmax(floor(pn->sim.c.arc * sim_scale), 10.0 * pn->sim.c.step);
   out->squeezed = d->squeezed;
   if (d->tdi) {
     out->nsat = 3;
