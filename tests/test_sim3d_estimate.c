@@ -345,6 +345,18 @@ START_TEST(bad_cases) {
   ck_assert_ptr_nonnull(strstr(r.failure, "exceeds the orbit's diameter"));
   params.L12 = sim3d_max_chord(&prior, params.h);
   ck_assert_int_eq(sim3d_geometry_check(&params, &prior, &c), GSL_SUCCESS);
+  /* an orbit of fewer than SIM3D_STEPS_PER_ORBIT integration steps */
+  ck_assert_rel(sim3d_orbit_period(&prior, 500e3), 5676.98, 1e-5);
+  ck_assert(sim3d_integration_step(&c) == c.step);
+  c.step = 120.0;
+  ck_assert(sim3d_integration_step(&c) == 60.0);
+  double gm = prior.gm;
+  prior.gm = gm * pow(5676.98 / (SIM3D_STEPS_PER_ORBIT * 60.0), 2) * 1.001;
+  ck_assert_int_eq(sim3d_geometry_check(&params, &prior, &c), GSL_EDOM);
+  prior.gm = gm * pow(5676.98 / (SIM3D_STEPS_PER_ORBIT * 60.0), 2) * 0.999;
+  ck_assert_int_eq(sim3d_geometry_check(&params, &prior, &c), GSL_SUCCESS);
+  prior.gm = gm;
+  c.step = 10.0;
   params.L12 = 100e3;
   params.L23 = 1e9; /* not flown by two satellites */
   ck_assert_int_eq(sim3d_geometry_check(&params, &prior, &c), GSL_SUCCESS);

@@ -67,6 +67,10 @@ gfc small_r 'earth_gravity_constant 1e13\nradius 3000000\nmax_degree 5\nnorm ful
   'gfc 0 0 1 0\ngfc 5 5 1e-7 0\n'
 bad "sweep beyond the diameter" "^georeport: --sweep tdi: separation 10000 km exceeds the orbit's diameter 2 \(R \+ h\) = 8000 km \(h = 1000 km\)" \
   --sim3d --sweep tdi --arc 200 --step 20 --set "h=1000 km" --gravity-file "$tmp/small_r.gfc"
+gfc dense 'earth_gravity_constant 1e18\nradius 1000\nmax_degree 5\nnorm fully_normalized\nend_of_head\n' \
+  'gfc 0 0 1 0\ngfc 5 5 1e-7 0\n'
+bad "orbit shorter than 50 integration steps" "^georeport: --step: the orbit's period 2.23 s \(GM 1e\+18 m\^3 s\^-2, R \+ h = 501 km\) spans fewer than 50 integration steps of 5 s" \
+  --sim3d --linearised --arc 3600 --gravity-file "$tmp/dense.gfc"
 
 # One table of settings (issue 9): the limits and messages are its own.
 bad "--realisations 1000001" "^georeport: --realisations: expected an integer from 1 to 1000000, got '1000001'$" \

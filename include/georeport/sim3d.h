@@ -120,6 +120,8 @@ void sim3d_initial_states(const sim3d_field *f, double height, double incl,
 /* A chord of a circular orbit of radius a = R + height is at most its
  * diameter 2a: the largest separation the formation can fly. */
 double sim3d_max_chord(const sim3d_field *f, double height);
+/* The period of that circular orbit, 2 pi sqrt(a^3 / GM) [s]. */
+double sim3d_orbit_period(const sim3d_field *f, double height);
 /* Integrates with rk8pd (gsl_odeiv2_driver), samples every step for arc
  * seconds (n = floor(arc/step) + 1 samples, t = 0 included). */
 int sim3d_propagate(const sim3d_field *f, int nsat, const double *y0,
@@ -255,8 +257,15 @@ typedef struct {
                               noise-free floor is not computed: NaN) */
 } sim3d_config;
 void sim3d_config_default(sim3d_config *c);
+/* The fixed integration step of c's propagations [s] (<= SIM3D_FIXED_STEP
+ * and <= the sampling step); the step of a period shorter than
+ * SIM3D_STEPS_PER_ORBIT of them is not resolved (a Jupiter-mass point of
+ * 1 km radius: 2 s), which sim3d_geometry_check refuses. */
+#define SIM3D_STEPS_PER_ORBIT 50
+double sim3d_integration_step(const sim3d_config *c);
 /* GSL_SUCCESS if every separation that c flies (L12, and L23 with three
- * satellites) is positive and at most sim3d_max_chord; else GSL_EDOM. */
+ * satellites) is positive and at most sim3d_max_chord and the orbit's
+ * period spans SIM3D_STEPS_PER_ORBIT integration steps; else GSL_EDOM. */
 int sim3d_geometry_check(const georeport_params *p, const sim3d_field *f,
                          const sim3d_config *c);
 

@@ -83,6 +83,14 @@ static int check_geometry(const georeport_params *p, const sim3d_field *f,
                 sweep, seps[i] / 1e3, top / 1e3, p->h / 1e3);
       return CLI_EXIT_USAGE;
     }
+  double period = sim3d_orbit_period(f, p->h), h = sim3d_integration_step(c);
+  if (!(period >= SIM3D_STEPS_PER_ORBIT * h)) {
+    cli_error("--step: the orbit's period %.3g s (GM %g m^3 s^-2, R + h = %g km) spans "
+              "fewer than %d integration steps of %g s: use a step below %.3g s",
+              period, f->gm, (f->radius + p->h) / 1e3, SIM3D_STEPS_PER_ORBIT, h,
+              period / SIM3D_STEPS_PER_ORBIT);
+    return CLI_EXIT_USAGE;
+  }
   for (int i = 0; !sweep && i < (c->nsat == 3 ? 2 : 1); i++)
     if (!(v[i] <= top)) {
       cli_error("%s: %g km exceeds the orbit's diameter 2 (R + h) = %g km "

@@ -204,7 +204,8 @@ int sim3d_solve(const georeport_params *p, const sim3d_field *prior,
     return GSL_EDOM;
   }
   if (sim3d_geometry_check(p, &x.f, c)) {
-    s->failure = "placing the satellites: a separation exceeds the orbit's diameter";
+    s->failure = "placing the satellites: a separation exceeds the orbit's diameter, "
+                 "or the orbit is too short for the integration step";
     sim3d_field_free(&x.f);
     return GSL_EDOM;
   }

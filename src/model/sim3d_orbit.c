@@ -50,12 +50,24 @@ double sim3d_max_chord(const sim3d_field *f, double height) {
   return 2.0 * (f->radius + height);
 }
 
+double sim3d_orbit_period(const sim3d_field *f, double height) {
+  double a = f->radius + height;
+  return 2.0 * M_PI * sqrt(a * a * a / f->gm);
+}
+
+double sim3d_integration_step(const sim3d_config *c) {
+  int sub = sim3d_fixed_substeps(&c->tol, c->step);
+  return sub > 0 ? c->step / sub : fmin(c->step, SIM3D_FIXED_STEP);
+}
+
 int sim3d_geometry_check(const georeport_params *p, const sim3d_field *f,
                          const sim3d_config *c) {
   double top = sim3d_max_chord(f, p->h);
   int ok = p->L12 > 0 && p->L12 <= top;
   if (c->nsat == 3) ok = ok && p->L23 > 0 && p->L23 <= top;
-  return ok && f->radius + p->h > 0 ? GSL_SUCCESS : GSL_EDOM;
+  ok = ok && f->radius + p->h > 0 &&
+       sim3d_orbit_period(f, p->h) >= SIM3D_STEPS_PER_ORBIT * sim3d_integration_step(c);
+  return ok ? GSL_SUCCESS : GSL_EDOM;
 }
 
 typedef struct {
