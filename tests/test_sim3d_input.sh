@@ -81,6 +81,20 @@ bad "too few samples for the states" "^georeport: --arc: 11 samples cannot fit 1
   --sim3d --estimate-states --arc 50 --step 5
 bad "--qn-convention double" "^georeport: --qn-convention: expected one of dual, single, got 'double'$" \
   --sim3d --qn-convention double
+# Every command-line row of the table (doc/sim3d.md's copy) is an option
+# georeport takes, with its default value.
+sed -n '/<!-- sim3d-settings:begin -->/,/<!-- sim3d-settings:end -->/p' "$srcdir/doc/sim3d.md" |
+  sed -n 's/^| `\(--[a-z-]*\)[^`]*` | [^|]* | \([^ |]*\)[^|]* | \([^|]*\) |.*/\1 \2 \3/p' >"$tmp/rows"
+[ "$(wc -l <"$tmp/rows")" -ge 14 ] || fail "doc/sim3d.md: settings table not found"
+while read -r opt def valid; do
+  case $opt in --arc | --step | --realisations) continue ;; esac
+  case $valid in a\ flag*) set -- "$opt" ;; *) set -- "$opt" "$def" ;; esac
+  if "$prog" --sim3d --arc 400 --step 20 --realisations 1 "$@" >"$out" 2>"$err"; then
+    pass "table row $*"
+  else
+    fail "table row $*: exit $?"
+  fi
+done <"$tmp/rows"
 "$prog" --help >"$out" 2>"$err"
 grep -q -- "--qn-convention NAME" "$out" && grep -q "noise realisations, 1 to 1000000 (10)" "$out" &&
   pass "--help lists the table's settings" || fail "--help lacks the table's settings"
