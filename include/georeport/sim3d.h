@@ -117,6 +117,11 @@ static inline const double *sim3d_track_state(const sim3d_track *t, size_t k,
  * chords sep[0] (0-1) and sep[1] (1-2). */
 void sim3d_initial_states(const sim3d_field *f, double height, double incl,
                           int nsat, const double sep[2], double *y0);
+/* A chord of a circular orbit of radius a = R + height is at most its
+ * diameter 2a: the largest separation the formation can fly. */
+double sim3d_max_chord(const sim3d_field *f, double height);
+/* The period of that circular orbit, 2 pi sqrt(a^3 / GM) [s]. */
+double sim3d_orbit_period(const sim3d_field *f, double height);
 /* Integrates with rk8pd (gsl_odeiv2_driver), samples every step for arc
  * seconds (n = floor(arc/step) + 1 samples, t = 0 included). */
 int sim3d_propagate(const sim3d_field *f, int nsat, const double *y0,
@@ -179,9 +184,19 @@ int sim3d_observe_change(const sim3d_track *ref, const sim3d_track *dev,
  * d (a track of derivatives, e.g. a sensitivity column): its partial. */
 int sim3d_observe_linear(const sim3d_track *ref, const sim3d_track *d,
                          sim3d_obs obs, double *out);
-/* Range noise of white phase noise delta [m/sqrt(Hz), one-sided] sampled
- * at fs = 1/step: sigma = delta sqrt(fs / 2). */
-double sim3d_range_sigma(double delta_qn, double step);
+/* The quantum noise on the range, ASD [m/sqrt(Hz), one-sided], of a link
+ * of quantum noise level delta_qn (optics_delta_qn, eq:SNspec):
+ * SIM3D_QN_DUAL, the 1D model's (sn_aspec): the link is two one-way
+ * measurements, one per satellite, each of noise delta_qn, whose sum is
+ * the round trip 2 r: sqrt2 delta_qn on 2 r, delta_qn / sqrt2 on r;
+ * SIM3D_QN_SINGLE: delta_qn on r (one measurement of the range; the 3D
+ * simulation's convention before issue 9), sqrt2 times more. */
+#define SIM3D_QN_DUAL 0
+#define SIM3D_QN_SINGLE 1
+double sim3d_range_asd(double delta_qn, int qn_convention);
+/* Range noise of white noise of ASD asd [m/sqrt(Hz), one-sided] sampled
+ * at fs = 1/step: sigma = asd sqrt(fs / 2). */
+double sim3d_range_sigma(double asd, double step);
 
 /* ---- coloured noise (sim3d_colored.c) ----------------------------- */
 /* A stationary Gaussian series of n samples is drawn in the frequency
@@ -234,12 +249,25 @@ typedef struct {
   int ols;                 /* with coloured noise: ordinary least
                               squares instead of the default GLS
                               (not for the range rate)             */
+  int qn_convention;       /* SIM3D_QN_DUAL (default) or SIM3D_QN_SINGLE:
+                              see sim3d_range_asd                  */
   int linearised;          /* no truth orbit and no iterations: the
                               estimate is the truth plus the linear
                               estimator's response to the noise (the
                               noise-free floor is not computed: NaN) */
 } sim3d_config;
 void sim3d_config_default(sim3d_config *c);
+/* The fixed integration step of c's propagations [s] (<= SIM3D_FIXED_STEP
+ * and <= the sampling step); the step of a period shorter than
+ * SIM3D_STEPS_PER_ORBIT of them is not resolved (a Jupiter-mass point of
+ * 1 km radius: 2 s), which sim3d_geometry_check refuses. */
+#define SIM3D_STEPS_PER_ORBIT 50
+double sim3d_integration_step(const sim3d_config *c);
+/* GSL_SUCCESS if every separation that c flies (L12, and L23 with three
+ * satellites) is positive and at most sim3d_max_chord and the orbit's
+ * period spans SIM3D_STEPS_PER_ORBIT integration steps; else GSL_EDOM. */
+int sim3d_geometry_check(const georeport_params *p, const sim3d_field *f,
+                         const sim3d_config *c);
 
 typedef struct {
   double truth, prior, estimate;  /* estimate: realisation 0 (noise-free
@@ -261,6 +289,8 @@ typedef struct {
   int degree, iterations, realisations;
   int parameters;                 /* fitted: 1, + 6 per satellite with
                                      states, + 1 offset with TDI       */
+  const char *failure;            /* on a failed status: the step that
+                                     failed, in words (static)       */
 } sim3d_result;
 
 /* The geometry part of a case (propagations, partials, noise-free fit):
@@ -278,6 +308,7 @@ typedef struct {
   double truth, prior, estimate;  /* estimate NaN when linearised     */
   int iterations, degree;
   double sep12, sep23;
+  const char *failure;     /* on a failed status: the step, in words   */
 } sim3d_solution;
 void sim3d_solution_free(sim3d_solution *s);
 /* Adds the coloured noises enabled in c to the fitted series noise[]

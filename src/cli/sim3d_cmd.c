@@ -19,97 +19,33 @@
 /* The built-in field's seed: fixed, so the default prior never changes
  * (--seed is the noise's). */
 #define SIM3D_FIELD_SEED 1UL
-#define MAX_SAMPLES 10000000.0
-#define MAX_REALISATIONS 1000000L
 
-static int parse_real(const char *opt, const char *text, double lo, double *out) {
-  char *end;
-  errno = 0;
-  double v = strtod(text, &end);
-  if (errno || end == text || *end || !isfinite(v) || !(v > lo)) {
-    cli_error("%s: expected a number above %g, got '%.40s'", opt, lo, text);
-    return CLI_EXIT_USAGE;
-  }
-  *out = v;
-  return 0;
-}
-
-static int parse_long(const char *opt, const char *text, long lo, long hi, long *out) {
-  char *end;
-  errno = 0;
-  long v = strtol(text, &end, 10);
-  if (errno || end == text || *end || v < lo || v > hi) {
-    cli_error("%s: expected an integer from %ld to %ld, got '%.40s'", opt, lo, hi, text);
-    return CLI_EXIT_USAGE;
-  }
-  *out = v;
-  return 0;
-}
-
-/* The simulation settings of the command line over the defaults. */
+/* The simulation settings of the command line over the defaults, each
+ * checked by its row of the settings table, then the constraints between
+ * them (sim3d_settings_check). */
 static int build_config(const cli_options *o, sim3d_config *c) {
-  long v;
-  int st = 0;
+  char err[512];
   sim3d_config_default(c);
-  if (o->sim3d_coefficient && sim3d_coef_parse(o->sim3d_coefficient, &c->coef)) {
-    cli_error("--coefficient: expected Cnm or Snm (n >= 2, m <= n, S needs m >= 1; "
-              "C:n:m for n >= 10), got '%.40s'",
-              o->sim3d_coefficient);
-    return CLI_EXIT_USAGE;
-  }
-  if (o->sim3d_degree) {
-    if ((st = parse_long("--degree", o->sim3d_degree, 2, SIM3D_MAX_DEGREE, &v))) return st;
-    c->degree = (int)v;
-  }
-  if (o->sim3d_arc && (st = parse_real("--arc", o->sim3d_arc, 0, &c->arc))) return st;
-  if (o->sim3d_step && (st = parse_real("--step", o->sim3d_step, 0, &c->step))) return st;
-  if (c->arc < 2 * c->step || c->arc / c->step > MAX_SAMPLES) {
-    cli_error("--arc/--step: need at least 2 and at most %g samples", MAX_SAMPLES);
-    return CLI_EXIT_USAGE;
-  }
-  if (o->sim3d_realisations) {
-    if ((st = parse_long("--realisations", o->sim3d_realisations, 1, MAX_REALISATIONS, &v)))
-      return st;
-    c->realisations = (int)v;
-  }
-  if (o->sim3d_seed) {
-    if ((st = parse_long("--seed", o->sim3d_seed, 0, 4294967295L, &v))) return st;
-    c->seed = (unsigned long)v;
-  }
-  c->noise_free = o->sim3d_noise_free;
-  c->accel_noise = o->sim3d_accel_noise;
-  c->laser_noise = o->sim3d_laser_noise;
-  c->states = o->sim3d_states;
-  c->linearised = o->sim3d_linearised;
-  c->ols = o->sim3d_ols;
-  if (c->linearised && c->noise_free) {
-    cli_error("--linearised and --noise-free: the linearised fit has no "
-              "noise-free estimate");
-    return CLI_EXIT_USAGE;
-  }
-  int tdi = o->sim3d_tdi || (o->sim3d_sweep && strcmp(o->sim3d_sweep, "tdi") == 0);
-  if (o->sim3d_observable) {
-    if (strcmp(o->sim3d_observable, "range-rate") == 0 && !tdi) {
-      c->obs = SIM3D_OBS_RANGE_RATE;
-    } else if (strcmp(o->sim3d_observable, "range") != 0 || tdi) {
-      cli_error("--observable: expected range or range-rate%s, got '%.40s'",
-                tdi ? " (and none with TDI, which fits its combination)" : "",
-                o->sim3d_observable);
+  for (size_t i = 0; i < sim3d_setting_count(); i++) {
+    const sim3d_setting *s = sim3d_setting_at(i);
+    if (o->sim3d_value[i] && sim3d_setting_parse(s, o->sim3d_value[i], c, err, sizeof err)) {
+      cli_error("%s: %s", s->option, err);
       return CLI_EXIT_USAGE;
     }
   }
-  if (c->obs == SIM3D_OBS_RANGE_RATE && c->ols) {
-    cli_error("--ols: the range rate's noise is not white; it is fitted by "
-              "generalised least squares only");
+  int tdi = o->sim3d_tdi || (o->sim3d_sweep && strcmp(o->sim3d_sweep, "tdi") == 0);
+  const sim3d_setting *obs = sim3d_setting_find("observable");
+  if (tdi && o->sim3d_value[obs - sim3d_setting_at(0)]) {
+    cli_error("--observable: none with TDI, which fits its combination");
     return CLI_EXIT_USAGE;
   }
   if (tdi) {
     c->nsat = 3;
     c->obs = SIM3D_OBS_TDI;
   }
-  if (c->coef.n > c->degree) {
-    cli_error("--coefficient: degree %d is above the field degree %d (--degree)",
-              c->coef.n, c->degree);
+  const sim3d_setting *which;
+  if (sim3d_settings_check(c, &which, err, sizeof err)) {
+    cli_error("%s: %s", which->option, err);
     return CLI_EXIT_USAGE;
   }
   return 0;
@@ -129,6 +65,50 @@ static int build_field(const cli_options *o, int degree, sim3d_field *f) {
     return CLI_EXIT_FAILURE;
   }
   return 0;
+}
+
+/* A chord longer than the orbit's diameter has no satellites to fly it:
+ * refused as input, naming the setting, before anything is integrated.
+ * A sweep flies its own separations (one for both arms). */
+static int check_geometry(const georeport_params *p, const sim3d_field *f,
+                          const sim3d_config *c, const char *sweep,
+                          const double *seps, size_t nsep) {
+  double top = sim3d_max_chord(f, p->h);
+  const char *names[2] = {"L12 (or L)", "L23 (or L)"};
+  double v[2] = {p->L12, p->L23};
+  for (size_t i = 0; i < nsep; i++)
+    if (!(seps[i] <= top)) {
+      cli_error("--sweep %s: separation %g km exceeds the orbit's diameter "
+                "2 (R + h) = %g km (h = %g km): no circular orbit has that chord",
+                sweep, seps[i] / 1e3, top / 1e3, p->h / 1e3);
+      return CLI_EXIT_USAGE;
+    }
+  double period = sim3d_orbit_period(f, p->h), h = sim3d_integration_step(c);
+  if (!(period >= SIM3D_STEPS_PER_ORBIT * h)) {
+    cli_error("--step: the orbit's period %.3g s (GM %g m^3 s^-2, R + h = %g km) spans "
+              "fewer than %d integration steps of %g s: use a step below %.3g s",
+              period, f->gm, (f->radius + p->h) / 1e3, SIM3D_STEPS_PER_ORBIT, h,
+              period / SIM3D_STEPS_PER_ORBIT);
+    return CLI_EXIT_USAGE;
+  }
+  for (int i = 0; !sweep && i < (c->nsat == 3 ? 2 : 1); i++)
+    if (!(v[i] <= top)) {
+      cli_error("%s: %g km exceeds the orbit's diameter 2 (R + h) = %g km "
+                "(h = %g km): no circular orbit has that chord",
+                names[i], v[i] / 1e3, top / 1e3, p->h / 1e3);
+      return CLI_EXIT_USAGE;
+    }
+  return 0;
+}
+
+/* "sim3d failed (L12 = 100 km, h = 500 km, C55): STEP: GSL reason". */
+static void report_failure(const georeport_params *p, const sim3d_config *c,
+                           double sep, const char *failure, int status) {
+  char coef[32];
+  sim3d_coef_format(&c->coef, coef, sizeof coef);
+  cli_error("sim3d failed (L12 = %g km%s, h = %g km, %s, arc %g s, step %g s): %s: %s",
+            sep / 1e3, c->nsat == 3 ? " = L23" : "", p->h / 1e3, coef, c->arc,
+            c->step, failure ? failure : "the computation", gsl_strerror(status));
 }
 
 static void progress(size_t done, size_t total, void *ctx) {
@@ -174,11 +154,20 @@ static int run_sweep(const cli_options *o, const georeport_params *p,
     cli_error("out of memory");
     return CLI_EXIT_FAILURE;
   }
+  st = check_geometry(p, f, c, o->sim3d_sweep, spec.separations, spec.nsep);
+  if (st) {
+    free(pts);
+    return st;
+  }
   int tty = isatty(STDERR_FILENO);
   int status = sim3d_sweep(p, f, c, &spec, first, count, 0, tty ? progress : NULL,
                            NULL, pts);
   if (status) {
-    cli_error("sim3d sweep failed: %s", gsl_strerror(status));
+    for (size_t i = 0; i < count; i++)
+      if (pts[i].status) {
+        report_failure(p, c, pts[i].separation, pts[i].r.failure, pts[i].status);
+        break;
+      }
     free(pts);
     return CLI_EXIT_FAILURE;
   }
@@ -306,6 +295,10 @@ int cli_cmd_sim3d(const cli_options *o) {
     sim3d_field_free(&f);
     return CLI_EXIT_USAGE;
   }
+  if (!o->sim3d_sweep && (st = check_geometry(&m.p, &f, &c, NULL, NULL, 0))) {
+    sim3d_field_free(&f);
+    return st;
+  }
   if (o->sim3d_sweep) {
     st = run_sweep(o, &m.p, &f, &c);
     sim3d_field_free(&f);
@@ -319,7 +312,7 @@ int cli_cmd_sim3d(const cli_options *o) {
     return CLI_EXIT_USAGE;
   }
   if (status) {
-    cli_error("sim3d failed: %s", gsl_strerror(status));
+    report_failure(&m.p, &c, m.p.L12, r.failure, status);
     return CLI_EXIT_FAILURE;
   }
   cli_output out;

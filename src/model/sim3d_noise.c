@@ -1,7 +1,9 @@
 /* Quantum noise on the fitted series, the noise realisations and the
  * formal (Cramer-Rao) error of a solved case.
  *
- * Range: white range noise of sigma = delta_QN sqrt(fs/2) per sample.
+ * Range: white range noise of sigma = asd sqrt(fs/2) per sample, asd the
+ * link's quantum noise on the range (sim3d_range_asd: delta_QN / sqrt2 by
+ * the 1D model's convention, delta_QN with SIM3D_QN_SINGLE).
  * TDI: each link's phase noise n_k is white; the delayed copy in TDIcomb,
  * n(t_k - 2 tau), is taken by linear interpolation between samples, so the
  * combination carries (2 tau / dt)(n_k - n_k-1) per link and its running
@@ -88,7 +90,8 @@ static void describe(const sim3d_solution *s, const georeport_params *p,
   double seps[2] = {s->sep12, s->sep23};
   for (int i = 0; i < nlink; i++) {
     r->delta_qn[i] = optics_delta_qn(seps[i], c->squeezed, p);
-    r->range_noise[i] = sim3d_range_sigma(r->delta_qn[i], c->step);
+    r->range_noise[i] =
+        sim3d_range_sigma(sim3d_range_asd(r->delta_qn[i], c->qn_convention), c->step);
   }
   amp[0] = r->range_noise[0];
   amp[1] = 0.0;
@@ -149,7 +152,10 @@ int sim3d_solution_noise(const sim3d_solution *s, const georeport_params *p,
                          const sim3d_config *c, sim3d_result *r) {
   int rate = c->obs == SIM3D_OBS_RANGE_RATE;
   /* The range rate's noise is never white: no OLS formal error for it. */
-  if (rate && c->ols) return GSL_EINVAL;
+  if (rate && c->ols) {
+    r->failure = "the range rate is fitted by GLS only";
+    return GSL_EINVAL;
+  }
   double amp[2];
   describe(s, p, c, r, amp);
   /* the series, two scratch series for the coloured noise, the GLS gain */
@@ -171,6 +177,7 @@ int sim3d_solution_noise(const sim3d_solution *s, const georeport_params *p,
   }
   free(buf);
   sim3d_colored_free(w);
+  if (status) r->failure = "drawing the noise realisations and fitting them";
   return status;
 }
 
@@ -178,7 +185,10 @@ int sim3d_run(const georeport_params *p, const sim3d_field *prior,
               const sim3d_config *c, sim3d_result *r) {
   sim3d_solution s;
   int status = sim3d_solve(p, prior, c, &s);
-  if (status) return status;
+  if (status) {
+    r->failure = s.failure;
+    return status;
+  }
   status = sim3d_solution_noise(&s, p, c, r);
   sim3d_solution_free(&s);
   return status;
