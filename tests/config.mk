@@ -25,6 +25,10 @@ EXTRA_DIST += \
 	tests/data/missions/bad_formations.cfg \
 	tests/data/missions/bad_version.cfg \
 	tests/data/missions/bool_number.cfg \
+	tests/data/missions/nul_byte.cfg \
+	tests/data/missions/unterminated_comment.cfg \
+	tests/data/missions/unterminated_string.cfg \
+	tests/data/missions/version_overflow.cfg \
 	tests/data/missions/choice_type.cfg \
 	tests/data/missions/int_overflow.cfg \
 	tests/data/missions/negative_length.cfg \

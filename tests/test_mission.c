@@ -6,6 +6,7 @@
 #include <string.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "georeport/mission.h"
@@ -133,6 +134,11 @@ static const struct {
     {"unknown_top.cfg", "misson", "did you mean 'mission'", 2},
     {"bad_formations.cfg", "formations[2]", "expected a string", 5},
     {"bool_number.cfg", "drift1", "got a boolean", 3},
+    /* what libconfig 1.5 would have loaded as if the text ended early */
+    {"unterminated_string.cfg", NULL, "string not terminated", 4},
+    {"unterminated_comment.cfg", NULL, "comment not terminated", 3},
+    {"nul_byte.cfg", NULL, "NUL byte", 3},
+    {"version_overflow.cfg", "version", "too large for an integer", 2},
 };
 
 START_TEST(test_bad_file) {
@@ -161,6 +167,60 @@ START_TEST(test_missing_file) {
   ck_assert_int_eq(
       mission_load("/nonexistent/mission.cfg", &m, err, sizeof err), 2);
   ck_assert_ptr_nonnull(strstr(err, "/nonexistent/mission.cfg: cannot open"));
+}
+END_TEST
+
+/* Not files: refused before reading, never "too large". */
+START_TEST(test_not_a_file) {
+  mission m;
+  mission_defaults(&m);
+  ck_assert_int_eq(mission_load("/dev/zero", &m, err, sizeof err), 2);
+  ck_assert_str_eq(err, "/dev/zero: is a device, not a regular file");
+  ck_assert_int_eq(mission_load("/", &m, err, sizeof err), 2);
+  ck_assert_str_eq(err, "/: is a directory, not a file");
+}
+END_TEST
+
+static double now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* "mission = {" then groups of per settings each, n in all. */
+static char *many_settings(int n, int per) {
+  char *text = malloc((size_t)n * 24 + 64), *p = text;
+  p += sprintf(p, "mission = {\n");
+  for (int i = 0; i < n; i++) {
+    if (i % per == 0) p += sprintf(p, "%sg%d = {\n", i ? "};\n" : "", i);
+    p += sprintf(p, " x%d = 1;\n", i);
+  }
+  sprintf(p, "};\n};\n");
+  return text;
+}
+
+/* libconfig takes O(n^2) in the settings of one group (100 000: 204 s):
+ * the caps refuse before it parses, and parsing at the caps is fast. */
+START_TEST(test_setting_caps) {
+  mission m;
+  mission_defaults(&m);
+  char *text = many_settings(100000, 100000);
+  double t0 = now();
+  ck_assert_int_eq(mission_load_string(text, "big", &m, err, sizeof err), 2);
+  ck_assert_str_eq(err, "big:503: too many settings in one group (at most "
+                        "500)");
+  free(text);
+  text = many_settings(10001, 499); /* 10 001 '=' plus the groups' own */
+  ck_assert_int_eq(mission_load_string(text, "many", &m, err, sizeof err), 2);
+  ck_assert_msg(strstr(err, "too many settings (at most 10000 in one file)"),
+                "%s", err);
+  free(text);
+  text = many_settings(9400, 499); /* under both caps: libconfig parses */
+  ck_assert_int_eq(mission_load_string(text, "cap", &m, err, sizeof err), 2);
+  ck_assert_ptr_nonnull(strstr(err, "cap:2: g0: unknown parameter"));
+  free(text);
+  double elapsed = now() - t0;
+  ck_assert_msg(elapsed < 2.0, "took %.2f s", elapsed); /* ~0.1 s here */
 }
 END_TEST
 
@@ -454,6 +514,8 @@ static Suite *mission_suite(void) {
   tcase_add_loop_test(load, test_bad_file, 0,
                       (int)(sizeof bad_files / sizeof bad_files[0]));
   tcase_add_test(load, test_missing_file);
+  tcase_add_test(load, test_not_a_file);
+  tcase_add_test(load, test_setting_caps);
   suite_add_tcase(s, load);
   TCase *presets = tcase_create("presets");
   tcase_add_test(presets, test_preset_table);

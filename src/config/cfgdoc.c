@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "config_internal.h"
 
@@ -30,8 +31,11 @@ static void doc_init(cfg_doc *d, const char *label) {
   d->label = label;
 }
 
-/* Parses text, keeping a copy of it for int_literal_ok. */
-static int doc_parse(cfg_doc *d, const char *text, char *err, size_t errlen) {
+/* Parses the n bytes of text, keeping a copy for int_literal_ok. */
+static int doc_parse(cfg_doc *d, const char *text, size_t n, char *err,
+                     size_t errlen) {
+  int rc = cfg_scan_text(text, n, d->label, err, errlen);
+  if (rc) return rc;
   d->text = strdup(text);
   if (!d->text) return doc_fail(d->label, 0, err, errlen, "out of memory");
   if (config_read_string(&d->cfg, d->text) == CONFIG_TRUE) return 0;
@@ -44,11 +48,13 @@ static int doc_parse(cfg_doc *d, const char *text, char *err, size_t errlen) {
 int cfg_doc_open_string(cfg_doc *d, const char *text, const char *label,
                         char *err, size_t errlen) {
   doc_init(d, label);
-  return doc_parse(d, text, err, errlen);
+  return doc_parse(d, text, strlen(text), err, errlen);
 }
 
-/* Reads the whole file: the text is kept to re-read integer literals. */
-static char *slurp(FILE *f, const char *path, char *err, size_t errlen) {
+/* Reads the whole file (*len bytes, NUL added): the text is kept to
+ * re-read integer literals. */
+static char *slurp(FILE *f, const char *path, size_t *len, char *err,
+                   size_t errlen) {
   size_t cap = 4096, n = 0;
   char *buf = malloc(cap);
   while (buf) {
@@ -56,7 +62,8 @@ static char *slurp(FILE *f, const char *path, char *err, size_t errlen) {
     if (n < cap - 1) break;
     if ((long)cap > MAX_FILE_BYTES) {
       free(buf);
-      doc_fail(path, 0, err, errlen, "file too large for a mission file");
+      doc_fail(path, 0, err, errlen,
+               "file too large (over 4 MiB; georeport's files are a few kB)");
       return NULL;
     }
     char *bigger = realloc(buf, cap * 2);
@@ -74,6 +81,7 @@ static char *slurp(FILE *f, const char *path, char *err, size_t errlen) {
     return NULL;
   }
   buf[n] = '\0';
+  *len = n;
   return buf;
 }
 
@@ -87,6 +95,18 @@ static void set_include_dir(config_t *c, const char *path) {
   free(dir);
 }
 
+/* A directory or a device (/dev/zero) is refused before reading it;
+ * pipes are fine (-c <(...)). */
+static int not_a_file(FILE *f, const char *path, char *err, size_t errlen) {
+  struct stat st;
+  if (fstat(fileno(f), &st) != 0 ||
+      !(S_ISDIR(st.st_mode) || S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)))
+    return 0;
+  return doc_fail(path, 0, err, errlen,
+                  S_ISDIR(st.st_mode) ? "is a directory, not a file"
+                                      : "is a device, not a regular file");
+}
+
 int cfg_doc_open_file(cfg_doc *d, const char *path, char *err,
                       size_t errlen) {
   doc_init(d, path);
@@ -96,11 +116,13 @@ int cfg_doc_open_file(cfg_doc *d, const char *path, char *err,
     snprintf(msg, sizeof msg, "cannot open: %s", strerror(errno));
     return doc_fail(path, 0, err, errlen, msg);
   }
-  char *text = slurp(f, path, err, errlen);
+  size_t n = 0;
+  char *text = not_a_file(f, path, err, errlen) ? NULL
+                                                : slurp(f, path, &n, err, errlen);
   fclose(f);
   if (!text) return 2;
   set_include_dir(&d->cfg, path);
-  int rc = doc_parse(d, text, err, errlen);
+  int rc = doc_parse(d, text, n, err, errlen);
   free(text);
   return rc;
 }
@@ -294,14 +316,22 @@ int cfg_check_top(const cfg_doc *d, const char *const *known, int version,
   if (rc) return rc;
   const config_setting_t *v = config_setting_get_member(root, "version");
   if (!v) return 0;
-  if (config_setting_type(v) != CONFIG_TYPE_INT)
+  int type = config_setting_type(v);
+  if (type != CONFIG_TYPE_INT && type != CONFIG_TYPE_INT64)
     return cfg_fail(d, v, "version", err, errlen,
                     "wrong type: expected the integer %d, got %s", version,
-                    cfg_type_name(config_setting_type(v)));
-  if (config_setting_get_int(v) != version)
+                    cfg_type_name(type));
+  long long got = type == CONFIG_TYPE_INT64 ? config_setting_get_int64(v)
+                                            : config_setting_get_int(v);
+  if (type == CONFIG_TYPE_INT && !int_literal_ok(d, v))
     return cfg_fail(d, v, "version", err, errlen,
-                    "unsupported format version %d (this georeport reads "
+                    "unsupported format version (a number too large for an "
+                    "integer; this georeport reads version %d)",
+                    version);
+  if (got != version)
+    return cfg_fail(d, v, "version", err, errlen,
+                    "unsupported format version %lld (this georeport reads "
                     "version %d)",
-                    config_setting_get_int(v), version);
+                    got, version);
   return 0;
 }

@@ -8,6 +8,7 @@ libgeoreport_a_SOURCES += \
 	src/config/registry.c \
 	src/config/units.c \
 	src/config/cfgdoc.c \
+	src/config/cfgscan.c \
 	src/config/mission.c \
 	src/config/mission_save.c \
 	src/config/datadir.c \
