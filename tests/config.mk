@@ -38,8 +38,14 @@ EXTRA_DIST += \
 	tests/data/missions/unknown_name.cfg \
 	tests/data/missions/unknown_top.cfg \
 	tests/data/missions/wrong_type.cfg \
+	tests/data/formations/bad_div_zero.cfg \
+	tests/data/formations/bad_huge_number.cfg \
 	tests/data/formations/bad_key.cfg \
 	tests/data/formations/bad_kind.cfg \
 	tests/data/formations/bad_link.cfg \
+	tests/data/formations/bad_nan.cfg \
+	tests/data/formations/bad_overflow.cfg \
+	tests/data/formations/bad_symbol.cfg \
 	tests/data/formations/bad_term.cfg \
-	tests/data/formations/missing_id.cfg
+	tests/data/formations/missing_id.cfg \
+	tests/data/formations/symbol_inf.cfg

@@ -1,5 +1,6 @@
 /* User formations from libconfig files: the shipped example and the
  * errors of broken files (file:line: setting: problem). */
+#include <gsl/gsl_errno.h>
 #include <string.h>
 
 #include "georeport/engine.h"
@@ -9,12 +10,16 @@
 
 static char err[1024];
 
-START_TEST(test_example_t3) {
+/* Loads srcdir/rel, which must load. */
+static void load_ok(const char *rel, formation_def *f) {
   char path[1024];
-  snprintf(path, sizeof path, "%s/formations/example-t3.cfg",
-           testutil_srcdir());
+  snprintf(path, sizeof path, "%s/%s", testutil_srcdir(), rel);
+  ck_assert_msg(formation_load(path, f, err, sizeof err) == 0, "%s", err);
+}
+
+START_TEST(test_example_t3) {
   formation_def f;
-  ck_assert_msg(formation_load(path, &f, err, sizeof err) == 0, "%s", err);
+  load_ok("formations/example-t3.cfg", &f);
   ck_assert_str_eq(f.id, "T3-file");
   ck_assert_str_eq(f.symbol, "alpha^T_3");
   ck_assert_int_eq(f.tdi, 1);
@@ -40,11 +45,8 @@ END_TEST
 
 /* The file's T3 is the built-in T3: same spectra, arms equal or not. */
 START_TEST(test_example_matches_builtin) {
-  char path[1024];
-  snprintf(path, sizeof path, "%s/formations/example-t3.cfg",
-           testutil_srcdir());
   formation_def f;
-  ck_assert_msg(formation_load(path, &f, err, sizeof err) == 0, "%s", err);
+  load_ok("formations/example-t3.cfg", &f);
   const formation_def *ref = formation_builtin_find("T3");
   ck_assert_ptr_nonnull(ref);
   engine_formation ef, er;
@@ -77,6 +79,16 @@ static const struct {
     {"bad_term.cfg", ":6: measurements[2].terms[2].meas: ",
      "only earlier measurements"},
     {"missing_id.cfg", ": id: ", "missing"},
+    /* expressions: checked at load, with the line of their setting */
+    {"bad_div_zero.cfg", ":6: combination[1].coef: ",
+     "division by zero at column 2 of \"1/0\""},
+    {"bad_nan.cfg", ":4: satellites[2].position: ", "division by zero"},
+    {"bad_overflow.cfg", ":6: combination[1].coef: ",
+     "the result is not a finite number"},
+    {"bad_huge_number.cfg", ":6: combination[1].coef: ",
+     "not a finite number (too large for a double)"},
+    {"bad_symbol.cfg", ":6: combination[1].delay: ",
+     "unknown symbol 'T23x' at column 3 of \"2*T23x\""},
 };
 
 START_TEST(test_bad_formation) {
@@ -96,6 +108,24 @@ START_TEST(test_bad_formation) {
 }
 END_TEST
 
+/* Constants that are finite can still make a value that is not: the
+ * engine refuses to bind rather than compute with it. */
+START_TEST(test_not_finite_at_bind) {
+  formation_def f;
+  load_ok("tests/data/formations/symbol_inf.cfg", &f);
+  engine_formation ef;
+  ck_assert_msg(engine_compile(&f, &ef, err, sizeof err) == 0, "%s", err);
+  georeport_params p;
+  registry_defaults(&p);
+  engine_bound b;
+  ck_assert_int_eq(engine_bind(&ef, &p, &b), GSL_EDOM); /* drift1 = 0 */
+  p.drift1 = 2.0;
+  ck_assert_int_eq(engine_bind(&ef, &p, &b), 0);
+  engine_bound_free(&b);
+  engine_formation_free(&ef);
+}
+END_TEST
+
 START_TEST(test_missing_formation_file) {
   formation_def f;
   ck_assert_int_eq(formation_load("/nonexistent/f.cfg", &f, err, sizeof err),
@@ -111,6 +141,7 @@ static Suite *formation_file_suite(void) {
   tcase_add_test(tc, test_example_matches_builtin);
   tcase_add_loop_test(tc, test_bad_formation, 0,
                       (int)(sizeof bad / sizeof bad[0]));
+  tcase_add_test(tc, test_not_finite_at_bind);
   tcase_add_test(tc, test_missing_formation_file);
   suite_add_tcase(s, tc);
   return s;

@@ -59,6 +59,10 @@ typedef struct {
 int engine_compile(const formation_def *def, engine_formation *out,
                    char *err, size_t errlen);
 void engine_formation_free(engine_formation *f);
+/* Checks one expression of a formation as engine_compile will read it
+ * (its symbols, a finite constant part), for loaders that name where the
+ * text came from.  Returns 0 or GSL_EINVAL with the problem in err. */
+int engine_expr_check(const char *text, char *err, size_t errlen);
 
 /* A transfer function H(w) = sum_k c_k e^{-i w (B_k + l_k)}, each delay
  * split into a large part B (satellite transit times) and a small one l

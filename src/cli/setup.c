@@ -63,7 +63,6 @@ static int unknown_formation(const char *where, const char *id, char *err,
 
 static int compile_one(cli_setup *s, const formation_def *def, char *err,
                        size_t errlen) {
-  char msg[256];
   if (s->nforms >= RESULTS_MAX_FORMATIONS) {
     snprintf(err, errlen, "more than %d formations requested",
              RESULTS_MAX_FORMATIONS);
@@ -75,10 +74,9 @@ static int compile_one(cli_setup *s, const formation_def *def, char *err,
       snprintf(err, errlen, "formation %s is requested twice", def->id);
       return CLI_EXIT_USAGE;
     }
-  if (engine_compile(def, &s->forms[s->nforms], msg, sizeof msg) != 0) {
-    snprintf(err, errlen, "formation %s: %s", def->id, msg);
+  /* The engine's message names the formation already. */
+  if (engine_compile(def, &s->forms[s->nforms], err, errlen) != 0)
     return CLI_EXIT_USAGE;
-  }
   s->nforms++;
   return 0;
 }

@@ -1,11 +1,13 @@
 /* User formations from libconfig files (format: formations/README.md).
- * Checks structure and references (ids, kinds, counts); expressions are
- * compiled later by the engine, which knows the symbols. */
+ * Checks structure, references (ids, kinds, counts) and each expression,
+ * so that every error names its file and line. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "config_internal.h"
+#include "georeport/engine.h"
 #include "georeport/formation.h"
 #include "georeport/mission.h"
 
@@ -51,21 +53,36 @@ static int get_text(const loader *L, const config_setting_t *g,
   return rc;
 }
 
-/* An expression member: text, or a number kept exactly as text. */
+/* A number member kept exactly as text; 1e999 (inf to libconfig) is
+ * refused here, not read back as the symbol "inf". */
+static int number_text(const loader *L, const config_setting_t *s,
+                       const char *label, char *dst, size_t len) {
+  double v;
+  int rc = cfg_get_number(L->d, s, label, &v, L->err, L->errlen);
+  if (!rc && !isfinite(v))
+    return cfg_fail(L->d, s, label, L->err, L->errlen,
+                    "not a finite number (too large for a double)");
+  if (!rc) cfg_format_exact(v, dst, len);
+  return rc;
+}
+
+/* An expression member: text, or a number kept exactly as text.  It is
+ * checked here, where its line is known, as the engine will compile it
+ * (symbols, a finite constant part). */
 static int get_expr(const loader *L, const config_setting_t *g,
                     const char *what, const char *key, char *dst,
                     size_t len) {
   const config_setting_t *s = config_setting_get_member(g, key);
   int type = s ? config_setting_type(s) : CONFIG_TYPE_STRING;
-  if (type != CONFIG_TYPE_INT && type != CONFIG_TYPE_INT64 &&
-      type != CONFIG_TYPE_FLOAT)
-    return get_text(L, g, what, key, 0, dst, len);
   char label[96];
   join(label, sizeof label, what, key);
-  double v;
-  int rc = cfg_get_number(L->d, s, label, &v, L->err, L->errlen);
-  if (!rc) cfg_format_exact(v, dst, len);
-  return rc;
+  int rc = type == CONFIG_TYPE_INT || type == CONFIG_TYPE_INT64 ||
+                   type == CONFIG_TYPE_FLOAT
+               ? number_text(L, s, label, dst, len)
+               : get_text(L, g, what, key, 0, dst, len);
+  char why[256];
+  if (rc || engine_expr_check(dst, why, sizeof why) == 0) return rc;
+  return cfg_fail(L->d, s, label, L->err, L->errlen, "%s", why);
 }
 
 static int get_flag(const loader *L, const config_setting_t *g,

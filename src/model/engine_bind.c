@@ -36,7 +36,7 @@ typedef struct {
   term_list signal;
   term_list *slot;         /* see slot_* below                       */
   int nslots;
-  int failed;
+  int failed;              /* a GSL status once something failed    */
 } binder;
 
 /* Slot layout: lasers, then per measurement QN, AN and NG residual, then
@@ -58,6 +58,12 @@ static int slot_ng_stat(const binder *bd) {
 
 static void push(binder *bd, term_list *t, double coef, double big,
                  double small) {
+  /* An expression such as "1/drift1" with drift1 = 0: no result. */
+  if (!isfinite(coef) || !isfinite(big) || !isfinite(small) ||
+      !isfinite(t->level)) {
+    bd->failed = GSL_EDOM;
+    return;
+  }
   if (t->n == t->cap) {
     int cap = t->cap ? 2 * t->cap : 16;
     double *c = realloc(t->coef, (size_t)cap * sizeof *c);
@@ -66,7 +72,7 @@ static void push(binder *bd, term_list *t, double coef, double big,
     if (B) t->big = B;
     double *l = B ? realloc(t->small, (size_t)cap * sizeof *l) : NULL;
     if (!l) {
-      bd->failed = 1;
+      bd->failed = GSL_ENOMEM;
       return;
     }
     t->small = l;
@@ -407,7 +413,10 @@ int engine_bind(const engine_formation *f, const georeport_params *p,
     bd.sym_small_noise = sym + 3 * nsym;
     eval_geometry(&bd);
     flatten(&bd);
-    if (!bd.failed && merge_all(&bd) == GSL_SUCCESS) status = pack(&bd);
+    if (bd.failed)
+      status = bd.failed;
+    else if (merge_all(&bd) == GSL_SUCCESS)
+      status = pack(&bd);
   }
   free_list(&bd.signal);
   for (int i = 0; i < NSLOTS; i++) free_list(&slots[i]);

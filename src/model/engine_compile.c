@@ -44,6 +44,12 @@ static int compile(compiler *c, const char *text, double empty,
   return f->nprog++;
 }
 
+int engine_expr_check(const char *text, char *err, size_t errlen) {
+  expr_program prog;
+  return expr_compile(text, 0.0, engine_symbol_index, NULL, &prog, err,
+                      errlen);
+}
+
 static int compile_sats(compiler *c) {
   engine_formation *f = c->f;
   const formation_def *d = &f->def;

@@ -29,12 +29,14 @@ typedef struct {
   int failed;
 } parser;
 
-static void fail(parser *ps, const char *what) {
+static void fail_at(parser *ps, size_t pos, const char *what) {
   if (!ps->failed)
     snprintf(ps->err, ps->errlen, "%s at column %zu of \"%s\"", what,
-             ps->pos + 1, ps->s);
+             pos + 1, ps->s);
   ps->failed = 1;
 }
+
+static void fail(parser *ps, const char *what) { fail_at(ps, ps->pos, what); }
 
 static void emit(parser *ps, int op, double value, int symbol) {
   if (ps->out->n >= EXPR_MAX_OPS) {
@@ -65,6 +67,7 @@ static int digits(parser *ps, double *acc, int *count) {
  * Mantissa digits are accumulated exactly as an integer then scaled once,
  * which is exact for the short literals formations use. */
 static void number(parser *ps) {
+  size_t start = ps->pos;
   double mant = 0.0;
   int nint, nfrac = 0, exp10 = 0;
   digits(ps, &mant, &nint);
@@ -86,14 +89,51 @@ static void number(parser *ps) {
       fail(ps, "malformed exponent");
       return;
     }
-    exp10 = sign * (int)e;
+    exp10 = sign * (int)fmin(e, 9999.0); /* beyond any double either way */
   }
   int scale = exp10 - nfrac;
-  emit(ps, OP_CONST, scale >= 0 ? mant * pow(10.0, scale)
-                                : mant / pow(10.0, -scale), 0);
+  double v = scale >= 0 ? mant * pow(10.0, scale) : mant / pow(10.0, -scale);
+  if (!isfinite(v)) {
+    fail_at(ps, start, "number too large for a double");
+    return;
+  }
+  emit(ps, OP_CONST, v, 0);
+}
+
+static double apply(int op, double a, double b) {
+  return op == OP_ADD   ? a + b
+         : op == OP_SUB ? a - b
+         : op == OP_MUL ? a * b
+                        : a / b;
+}
+
+/* Emits op, folding it when its operands are constants: the value is
+ * the one expr_eval would compute, and a constant part that is not
+ * finite ("1/0", "0/0", "1e300*1e300") is refused here rather than
+ * poisoning every result computed from it. */
+static void emit_op(parser *ps, int op, size_t at) {
+  expr_program *p = ps->out;
+  int unary = op == OP_NEG, need = unary ? 1 : 2;
+  int folds = !ps->failed && p->n >= need;
+  for (int k = 1; folds && k <= need; k++) folds = p->ops[p->n - k].op == OP_CONST;
+  if (!folds) {
+    emit(ps, op, 0.0, 0);
+    return;
+  }
+  double b = p->ops[p->n - 1].value;
+  double v = unary ? -b : apply(op, p->ops[p->n - 2].value, b);
+  if (!isfinite(v)) {
+    fail_at(ps, at, op == OP_DIV && b == 0.0
+                        ? "division by zero"
+                        : "the result is not a finite number");
+    return;
+  }
+  p->n -= need;
+  emit(ps, OP_CONST, v, 0);
 }
 
 static void symbol(parser *ps) {
+  size_t start = ps->pos;
   char name[EXPR_MAX_SYMBOL];
   size_t n = 0;
   while (isalnum((unsigned char)ps->s[ps->pos]) || ps->s[ps->pos] == '_') {
@@ -108,7 +148,7 @@ static void symbol(parser *ps) {
   if (idx < 0) {
     char msg[64];
     snprintf(msg, sizeof msg, "unknown symbol '%s'", name);
-    fail(ps, msg);
+    fail_at(ps, start, msg);
     return;
   }
   emit(ps, OP_LOAD, 0.0, idx);
@@ -141,9 +181,9 @@ static void unary(parser *ps) {
   skip_space(ps);
   char c = ps->s[ps->pos];
   if (c == '-' || c == '+') {
-    ps->pos++;
+    size_t at = ps->pos++;
     unary(ps);
-    if (c == '-') emit(ps, OP_NEG, 0.0, 0);
+    if (c == '-') emit_op(ps, OP_NEG, at);
   } else {
     primary(ps);
   }
@@ -155,9 +195,9 @@ static void term(parser *ps) {
     skip_space(ps);
     char c = ps->s[ps->pos];
     if (ps->failed || (c != '*' && c != '/')) return;
-    ps->pos++;
+    size_t at = ps->pos++;
     unary(ps);
-    emit(ps, c == '*' ? OP_MUL : OP_DIV, 0.0, 0);
+    emit_op(ps, c == '*' ? OP_MUL : OP_DIV, at);
   }
 }
 
@@ -167,9 +207,9 @@ static void expr(parser *ps) {
     skip_space(ps);
     char c = ps->s[ps->pos];
     if (ps->failed || (c != '+' && c != '-')) return;
-    ps->pos++;
+    size_t at = ps->pos++;
     term(ps);
-    emit(ps, c == '+' ? OP_ADD : OP_SUB, 0.0, 0);
+    emit_op(ps, c == '+' ? OP_ADD : OP_SUB, at);
   }
 }
 
@@ -200,11 +240,8 @@ double expr_eval(const expr_program *prog, const double *symbols) {
     } else if (op == OP_NEG) {
       stack[top - 1] = -stack[top - 1];
     } else {
-      double b = stack[--top], a = stack[top - 1];
-      stack[top - 1] = op == OP_ADD ? a + b
-                     : op == OP_SUB ? a - b
-                     : op == OP_MUL ? a * b
-                                    : a / b;
+      double b = stack[--top];
+      stack[top - 1] = apply(op, stack[top - 1], b);
     }
   }
   return top == 1 ? stack[0] : GR_NAN;
