@@ -30,6 +30,8 @@ EXTRA_DIST += \
 	tests/data/missions/unterminated_string.cfg \
 	tests/data/missions/version_overflow.cfg \
 	tests/data/missions/choice_type.cfg \
+	tests/data/missions/empty_band.cfg \
+	tests/data/missions/empty_band_auto.cfg \
 	tests/data/missions/int_overflow.cfg \
 	tests/data/missions/negative_length.cfg \
 	tests/data/missions/not_finite.cfg \

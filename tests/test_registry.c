@@ -266,6 +266,57 @@ START_TEST(test_override_errors) {
 }
 END_TEST
 
+/* The band fmin .. fmax (fmax = 0: 45 v0/(2 pi h), 0.1089 Hz by
+ * default) must not be empty; fmin = 1 used to reach the integrator and
+ * come back as "invalid argument supplied by user", no parameter named. */
+START_TEST(test_band_constraint) {
+  georeport_params p;
+  registry_defaults(&p);
+  const char *names[REGISTRY_MAX_INVOLVED + 1];
+  char err[512];
+  ck_assert_int_eq(registry_check(&p, names, err, sizeof err), 0);
+  ck_assert_ptr_null(names[0]);
+  p.fmin = 0.108; /* just below the automatic limit */
+  ck_assert_int_eq(registry_check(&p, names, err, sizeof err), 0);
+  p.fmin = 0.109;
+  ck_assert_int_eq(registry_check(&p, names, err, sizeof err), -1);
+  ck_assert_str_eq(names[0], "fmin");
+  ck_assert_str_eq(names[1], "h");
+  ck_assert_str_eq(names[2], "v0");
+  ck_assert_ptr_null(names[3]);
+  ck_assert_msg(strstr(err, "upper limit 108.862 mHz (fmax = 0"), "%s", err);
+  p.fmax = 0.2; /* an explicit limit lifts it */
+  ck_assert_int_eq(registry_check(&p, names, err, sizeof err), 0);
+  p.fmax = p.fmin;
+  ck_assert_int_eq(registry_check(&p, names, err, sizeof err), -1);
+  ck_assert_str_eq(names[1], "fmax");
+  ck_assert(registry_involves(names, "fmax") && !registry_involves(names, "h"));
+}
+END_TEST
+
+START_TEST(test_overrides_checked) {
+  georeport_params p;
+  registry_defaults(&p);
+  char err[512];
+  const char *one[] = {"fmin=1"};
+  ck_assert_int_eq(registry_apply_overrides(&p, one, 1, err, sizeof err), -1);
+  ck_assert_msg(strncmp(err, "--set fmin=1: fmin: fmin = 1 Hz is not below",
+                        44) == 0, "%s", err);
+  /* all assignments apply before the check: the order does not matter */
+  const char *band[] = {"fmin=1e-2", "fmax=1"};
+  registry_defaults(&p);
+  ck_assert_int_eq(registry_apply_overrides(&p, band, 2, err, sizeof err), 0);
+  /* the last assignment that takes part is named; L12 is in no constraint */
+  const char *high[] = {"fmin=1e-3", "h=1e8", "L12=1e3"};
+  registry_defaults(&p);
+  ck_assert_int_eq(registry_apply_overrides(&p, high, 3, err, sizeof err), -1);
+  ck_assert_msg(strncmp(err, "--set h=1e8: h: ", 16) == 0, "%s", err);
+  const char *bad[] = {"h=-1"};
+  ck_assert_int_eq(registry_apply_overrides(&p, bad, 1, err, sizeof err), -1);
+  ck_assert_msg(strncmp(err, "--set: h: negative length", 25) == 0, "%s", err);
+}
+END_TEST
+
 static Suite *registry_suite(void) {
   Suite *s = suite_create("registry");
   TCase *tc = tcase_create("core");
@@ -280,6 +331,8 @@ static Suite *registry_suite(void) {
   tcase_add_test(tc, test_alias_L);
   tcase_add_test(tc, test_overrides);
   tcase_add_test(tc, test_override_errors);
+  tcase_add_test(tc, test_band_constraint);
+  tcase_add_test(tc, test_overrides_checked);
   suite_add_tcase(s, tc);
   return s;
 }

@@ -55,6 +55,22 @@ int registry_parse(const registry_param *r, const char *text, double *out,
  * "25 mW", "1.0e-12 m s^-2 Hz^-1/2", or the choice name. */
 void registry_format(const registry_param *r, double v, char *buf,
                      size_t len);
+/* Constraints between parameters that are each valid alone (the band
+ * fmin .. fmax of the MDM integral).  Returns 0, or -1 with the problem
+ * in err and the names of the parameters involved in names (NULL after
+ * the last). */
+#define REGISTRY_MAX_INVOLVED 4
+int registry_check(const georeport_params *p,
+                   const char *names[REGISTRY_MAX_INVOLVED + 1], char *err,
+                   size_t errlen);
+/* Whether the parameter name (an alias such as L included) is among
+ * names, as registry_check fills them. */
+int registry_involves(const char *const *names, const char *name);
+/* Applies each "name=value" of sets in order, then registry_check;
+ * "--set NAME=VALUE: NAME: problem" names the last assignment that takes
+ * part in a broken constraint.  0 or -1. */
+int registry_apply_overrides(georeport_params *p, const char *const *sets,
+                             int n, char *err, size_t errlen);
 /* "name=value" override (the --set syntax). */
 int registry_apply_override(georeport_params *p, const char *assignment,
                             char *err, size_t errlen);

@@ -10,18 +10,6 @@
 #include "cli.h"
 #include "georeport/registry.h"
 
-/* The registry words the problem (unknown name with the nearest known
- * one, bad unit, out of range); we only say where it came from. */
-static int apply_set(mission *m, const char *assignment, char *err,
-                     size_t errlen) {
-  char msg[256];
-  if (registry_apply_override(&m->p, assignment, msg, sizeof msg) != 0) {
-    snprintf(err, errlen, "--set: %s", msg);
-    return CLI_EXIT_USAGE;
-  }
-  return 0;
-}
-
 int cli_mission_build(const cli_options *o, mission *m, char *err,
                       size_t errlen) {
   mission_defaults(m);
@@ -29,10 +17,12 @@ int cli_mission_build(const cli_options *o, mission *m, char *err,
     return CLI_EXIT_USAGE;
   if (o->config && mission_load(o->config, m, err, errlen) != 0)
     return CLI_EXIT_USAGE;
-  for (int i = 0; i < o->nsets; i++) {
-    int r = apply_set(m, o->sets[i], err, errlen);
-    if (r) return r;
-  }
+  /* The registry words the problem (unknown name with the nearest known
+   * one, bad unit, out of range, a broken constraint) and names the
+   * --set it comes from. */
+  if (registry_apply_overrides(&m->p, (const char *const *)o->sets, o->nsets,
+                               err, errlen) != 0)
+    return CLI_EXIT_USAGE;
   return 0;
 }
 

@@ -6,6 +6,7 @@ libgeoreport_a_SOURCES += \
 	src/config/cnum.c \
 	src/config/suggest.c \
 	src/config/registry.c \
+	src/config/registry_check.c \
 	src/config/units.c \
 	src/config/cfgdoc.c \
 	src/config/cfgscan.c \

@@ -90,6 +90,35 @@ static int load_params(const cfg_doc *d, georeport_params *p, char *err,
   return 0;
 }
 
+/* Of the settings of group g named in names, the last in the file. */
+static const config_setting_t *last_involved(const config_setting_t *g,
+                                             const char *const *names) {
+  const config_setting_t *best = NULL;
+  int n = g ? config_setting_length(g) : 0;
+  for (int i = 0; i < n; i++) {
+    const config_setting_t *s = config_setting_get_elem(g, (unsigned)i);
+    if (registry_involves(names, config_setting_name(s)) &&
+        (!best ||
+         config_setting_source_line(s) >= config_setting_source_line(best)))
+      best = s;
+  }
+  return best;
+}
+
+/* The file must leave the mission consistent (registry_check) where it
+ * sets a parameter of the constraint; a conflict among values from
+ * before the file is not this file's to report. */
+static int check_params(const cfg_doc *d, const georeport_params *p,
+                        char *err, size_t errlen) {
+  const char *names[REGISTRY_MAX_INVOLVED + 1];
+  char why[256];
+  if (registry_check(p, names, why, sizeof why) == 0) return 0;
+  const config_setting_t *s =
+      last_involved(config_lookup(&d->cfg, "mission"), names);
+  if (!s) return 0;
+  return cfg_fail(d, s, config_setting_name(s), err, errlen, "%s", why);
+}
+
 /* Formation ids are checked for form only: which ids exist (built-in or
  * loaded from a formation file) is for the caller to resolve. */
 static int load_formation_id(const cfg_doc *d, const config_setting_t *s,
@@ -134,6 +163,7 @@ static int load_doc(const cfg_doc *d, mission *m, char *err, size_t errlen) {
   mission next = *m;
   int rc = cfg_check_top(d, top_settings, MISSION_FORMAT_VERSION, err, errlen);
   if (!rc) rc = load_params(d, &next.p, err, errlen);
+  if (!rc) rc = check_params(d, &next.p, err, errlen);
   if (!rc) rc = load_formations(d, &next, err, errlen);
   if (!rc) *m = next;
   return rc;

@@ -112,13 +112,9 @@ static int build_mission(batch *b, char *err, size_t errlen) {
     rc = REPORT_EINVAL;
   if (!rc && b->o->config && mission_load(b->o->config, &b->m, err, errlen))
     rc = REPORT_EINVAL;
-  for (int i = 0; !rc && i < b->o->nsets; i++) {
-    char why[256];
-    if (registry_apply_override(&b->m.p, b->o->sets[i], why, sizeof why)) {
-      snprintf(err, errlen, "--set: %s", why);
-      rc = REPORT_EINVAL;
-    }
-  }
+  if (!rc && registry_apply_overrides(&b->m.p, b->o->sets, b->o->nsets, err,
+                                      errlen))
+    rc = REPORT_EINVAL;
   return rc;
 }
 
