@@ -51,3 +51,6 @@ EXTRA_DIST += \
 	tests/data/formations/bad_term.cfg \
 	tests/data/formations/missing_id.cfg \
 	tests/data/formations/symbol_inf.cfg
+# Issue 9: bad inputs of the loaders, end to end through the CLI.
+TESTS += tests/test_loaders.sh
+EXTRA_DIST += tests/test_loaders.sh

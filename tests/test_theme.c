@@ -122,7 +122,7 @@ START_TEST(bad_files) {
                "missing key");
   expect_error("tests/data/themes/bad_nested.theme", "19: font.tick: ",
                "missing key");
-  expect_error("tests/data/themes/bad_syntax.theme", "17: syntax: ", "error");
+  expect_error("tests/data/themes/bad_syntax.theme", "17: ", "syntax error");
 }
 END_TEST
 

@@ -24,6 +24,16 @@ void mission_defaults(mission *m);
 /* Loads path over the values already in m (so a file may set only a few
  * parameters).  Returns 0, or 2 with "file:line: setting: problem" in err. */
 int mission_load(const char *path, mission *m, char *err, size_t errlen);
+/* Whether formation id exists for the caller: 1 or 0. */
+typedef int (*mission_formation_known)(const char *id, const void *ctx);
+/* known() for a formation_catalog (ctx; NULL: the built-ins alone). */
+int mission_catalog_knows(const char *id, const void *catalog);
+/* mission_load, and each id of the file's `formations` list must be
+ * known(id, ctx): else "file:line: formations[N]: unknown formation 'ID'
+ * (built in: ...)".  mission_load checks ids for form only. */
+int mission_load_known(const char *path, mission *m,
+                       mission_formation_known known, const void *ctx,
+                       char *err, size_t errlen);
 /* Same, from a string (used for presets and tests); name labels errors. */
 int mission_load_string(const char *text, const char *name, mission *m,
                         char *err, size_t errlen);

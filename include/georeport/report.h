@@ -325,8 +325,8 @@ typedef struct {
   const char *const *sets;
   int nsets;
   double points_scale;        /* 1: as the report says                */
-  double sim3d_scale;         /* sim3d arcs x this; 0: from the
-                                 environment (GEOREPORT_SIM3D_SCALE), else 1 */
+  double sim3d_scale;         /* sim3d arcs x this; 0: 1 (the CLI reads
+                                 GEOREPORT_SIM3D_SCALE)               */
   const char *const *formation_files; /* --formation-file FILE...      */
   int nformation_files;
 } report_batch_options;

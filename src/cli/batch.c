@@ -1,6 +1,7 @@
 /* --batch: render a report (src/report) with the command line's mission,
  * formats, theme and figure selection.  GEOREPORT_POINTS_SCALE (0 < s <=
- * 1) thins every swept axis, for quick test runs. */
+ * 1) thins every swept axis and GEOREPORT_SIM3D_SCALE shortens the
+ * simulation arcs, for quick test runs. */
 #include "config.h"
 
 #include <math.h>
@@ -37,20 +38,19 @@ static int parse_formats(const char *list, unsigned *mask) {
   return 0;
 }
 
-static double points_scale(void) {
-  const char *s = getenv("GEOREPORT_POINTS_SCALE");
-  if (!s || !*s) return 1.0;
-  char *end;
-  double v = strtod(s, &end);
-  return (*end == '\0' && v > 0 && v <= 1) ? v : 1.0;
-}
-
 int cli_cmd_batch(const cli_options *o) {
   report_batch_options b;
   char err[1024];
   memset(&b, 0, sizeof b);
   int rc = parse_formats(o->formats, &b.formats);
   if (rc) return rc;
+  if (cli_env_scale("GEOREPORT_POINTS_SCALE", &b.points_scale, err,
+                    sizeof err) ||
+      cli_env_scale("GEOREPORT_SIM3D_SCALE", &b.sim3d_scale, err,
+                    sizeof err)) {
+    cli_error("%s", err);
+    return CLI_EXIT_USAGE;
+  }
   /* --formation-file joins the report's formation files (main.c refuses
    * --formation ID outside --print). */
   const char **files = o->nforms ? calloc((size_t)o->nforms, sizeof *files) : NULL;
@@ -71,7 +71,6 @@ int cli_cmd_batch(const cli_options *o) {
   b.config = o->config;
   b.sets = o->sets;
   b.nsets = o->nsets;
-  b.points_scale = points_scale();
   rc = report_batch(&b, err, sizeof err);
   free(files);
   if (rc) cli_error("%s", err);

@@ -89,6 +89,10 @@ typedef struct {
   int nuser;
 } cli_setup;
 
+/* The number in environment variable name (GEOREPORT_POINTS_SCALE,
+ * GEOREPORT_SIM3D_SCALE): unset or empty is 1, else it must lie in
+ * (0, 1].  Returns 0, or CLI_EXIT_USAGE with the message in err. */
+int cli_env_scale(const char *name, double *out, char *err, size_t errlen);
 /* Defaults, then --preset, then -c FILE, then each --set in order.
  * Returns 0, or CLI_EXIT_USAGE with the message in err. */
 int cli_mission_build(const cli_options *o, mission *m, char *err,

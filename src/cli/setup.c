@@ -8,14 +8,18 @@
 #include <string.h>
 
 #include "cli.h"
+#include "georeport/cfgdoc.h"
 #include "georeport/registry.h"
 
-int cli_mission_build(const cli_options *o, mission *m, char *err,
-                      size_t errlen) {
+/* A mission file's `formations` must name formations of known (the
+ * built-ins and the --formation-file ones), with the file's line. */
+static int build_mission(const cli_options *o, const formation_catalog *known,
+                         mission *m, char *err, size_t errlen) {
   mission_defaults(m);
   if (o->preset && mission_load_preset(o->preset, m, err, errlen) != 0)
     return CLI_EXIT_USAGE;
-  if (o->config && mission_load(o->config, m, err, errlen) != 0)
+  if (o->config && mission_load_known(o->config, m, mission_catalog_knows,
+                                      known, err, errlen) != 0)
     return CLI_EXIT_USAGE;
   /* The registry words the problem (unknown name with the nearest known
    * one, bad unit, out of range, a broken constraint) and names the
@@ -24,6 +28,27 @@ int cli_mission_build(const cli_options *o, mission *m, char *err,
                                err, errlen) != 0)
     return CLI_EXIT_USAGE;
   return 0;
+}
+
+int cli_mission_build(const cli_options *o, mission *m, char *err,
+                      size_t errlen) {
+  return build_mission(o, NULL, m, err, errlen);
+}
+
+int cli_env_scale(const char *name, double *out, char *err, size_t errlen) {
+  const char *s = getenv(name);
+  *out = 1.0;
+  if (!s || !*s) return 0;
+  char *end;
+  double v = cfg_strtod(s, &end);
+  while (*end == ' ' || *end == '\t') end++;
+  if (end != s && *end == '\0' && v > 0.0 && v <= 1.0) {
+    *out = v;
+    return 0;
+  }
+  snprintf(err, errlen, "%s='%.40s': expected a number in (0, 1], e.g. 0.25",
+           name, s);
+  return CLI_EXIT_USAGE;
 }
 
 void cli_known_formations(char *buf, size_t len) {
@@ -128,9 +153,10 @@ static int alloc_setup(const cli_options *o, cli_setup *s, char *err,
 int cli_setup_init(const cli_options *o, cli_setup *s, char *err,
                    size_t errlen) {
   memset(s, 0, sizeof *s);
-  int r = cli_mission_build(o, &s->m, err, errlen);
-  if (!r) r = alloc_setup(o, s, err, errlen);
+  int r = alloc_setup(o, s, err, errlen);
   if (!r) r = load_user_files(o, s, err, errlen);
+  formation_catalog known = {s->user, s->nuser};
+  if (!r) r = build_mission(o, &known, &s->m, err, errlen);
   if (!r && o->nforms)
     r = compile_options_list(o, s, err, errlen);
   else if (!r)

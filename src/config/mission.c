@@ -119,10 +119,40 @@ static int check_params(const cfg_doc *d, const georeport_params *p,
   return cfg_fail(d, s, config_setting_name(s), err, errlen, "%s", why);
 }
 
-/* Formation ids are checked for form only: which ids exist (built-in or
- * loaded from a formation file) is for the caller to resolve. */
+/* Which ids exist (built-in or loaded from a formation file) is for the
+ * caller to say; without known(), ids are checked for form only. */
+typedef struct {
+  mission_formation_known known;
+  const void *ctx;
+} id_check;
+
+int mission_catalog_knows(const char *id, const void *catalog) {
+  return formation_catalog_find(catalog, id) != NULL;
+}
+
+static int unknown_formation(const cfg_doc *d, const config_setting_t *s,
+                             const char *what, const char *id, char *err,
+                             size_t errlen) {
+  cfg_suggestion sg;
+  cfg_suggest_init(&sg);
+  char list[320] = "";
+  for (int i = 0; i < formation_builtin_count(); i++) {
+    const char *b = formation_builtin(i)->id;
+    cfg_suggest_try(&sg, id, b);
+    size_t n = strlen(list);
+    snprintf(list + n, sizeof list - n, "%s%s", i ? ", " : "", b);
+  }
+  const char *best = cfg_suggest_result(&sg, id);
+  if (best)
+    return cfg_fail(d, s, what, err, errlen,
+                    "unknown formation '%s'; did you mean '%s'?", id, best);
+  return cfg_fail(d, s, what, err, errlen,
+                  "unknown formation '%s' (built in: %s)", id, list);
+}
+
 static int load_formation_id(const cfg_doc *d, const config_setting_t *s,
-                             int i, mission *m, char *err, size_t errlen) {
+                             int i, const id_check *ids, mission *m,
+                             char *err, size_t errlen) {
   char what[32];
   snprintf(what, sizeof what, "formations[%d]", i + 1);
   char *id = m->formations[i];
@@ -132,11 +162,13 @@ static int load_formation_id(const cfg_doc *d, const config_setting_t *s,
   for (int j = 0; j < i; j++)
     if (strcmp(m->formations[j], id) == 0)
       return cfg_fail(d, s, what, err, errlen, "'%s' is listed twice", id);
+  if (ids->known && !ids->known(id, ids->ctx))
+    return unknown_formation(d, s, what, id, err, errlen);
   return 0;
 }
 
-static int load_formations(const cfg_doc *d, mission *m, char *err,
-                           size_t errlen) {
+static int load_formations(const cfg_doc *d, const id_check *ids, mission *m,
+                           char *err, size_t errlen) {
   const config_setting_t *l = config_lookup(&d->cfg, "formations");
   if (!l) return 0;
   int type = config_setting_type(l);
@@ -152,37 +184,46 @@ static int load_formations(const cfg_doc *d, mission *m, char *err,
                     MISSION_MAX_FORMATIONS);
   for (int i = 0; i < n; i++) {
     int rc = load_formation_id(d, config_setting_get_elem(l, (unsigned)i), i,
-                               m, err, errlen);
+                               ids, m, err, errlen);
     if (rc) return rc;
   }
   m->nformations = n;
   return 0;
 }
 
-static int load_doc(const cfg_doc *d, mission *m, char *err, size_t errlen) {
+static int load_doc(const cfg_doc *d, const id_check *ids, mission *m,
+                    char *err, size_t errlen) {
   mission next = *m;
   int rc = cfg_check_top(d, top_settings, MISSION_FORMAT_VERSION, err, errlen);
   if (!rc) rc = load_params(d, &next.p, err, errlen);
   if (!rc) rc = check_params(d, &next.p, err, errlen);
-  if (!rc) rc = load_formations(d, &next, err, errlen);
+  if (!rc) rc = load_formations(d, ids, &next, err, errlen);
   if (!rc) *m = next;
   return rc;
 }
 
-int mission_load(const char *path, mission *m, char *err, size_t errlen) {
+int mission_load_known(const char *path, mission *m,
+                       mission_formation_known known, const void *ctx,
+                       char *err, size_t errlen) {
+  id_check ids = {known, ctx};
   cfg_doc d;
   int rc = cfg_doc_open_file(&d, path, err, errlen);
-  if (!rc) rc = load_doc(&d, m, err, errlen);
+  if (!rc) rc = load_doc(&d, &ids, m, err, errlen);
   cfg_doc_close(&d);
   return rc;
 }
 
+int mission_load(const char *path, mission *m, char *err, size_t errlen) {
+  return mission_load_known(path, m, NULL, NULL, err, errlen);
+}
+
 int mission_load_string(const char *text, const char *name, mission *m,
                         char *err, size_t errlen) {
+  id_check ids = {NULL, NULL};
   cfg_doc d;
   int rc = cfg_doc_open_string(&d, text, name ? name : "<string>", err,
                                errlen);
-  if (!rc) rc = load_doc(&d, m, err, errlen);
+  if (!rc) rc = load_doc(&d, &ids, m, err, errlen);
   cfg_doc_close(&d);
   return rc;
 }

@@ -1,5 +1,6 @@
-/* Reading themes/NAME.theme (libconfig) into a theme (theme.h).  Every
- * key is required; errors read "FILE:LINE: KEY: problem". */
+/* Reading themes/NAME.theme (libconfig, through cfgdoc like every other
+ * georeport file) into a theme (theme.h).  Every key is required; errors
+ * read "FILE:LINE: KEY: problem". */
 #include <libconfig.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -7,6 +8,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "georeport/cfgdoc.h"
 #include "georeport/theme.h"
 
 #ifndef PKGDATADIR
@@ -15,6 +17,7 @@
 
 typedef struct {
   const char *file;
+  const cfg_doc *d;
   char *err;
   size_t errlen;
   int failed;
@@ -34,6 +37,8 @@ static void fail(loader *L, int line, const char *key, const char *fmt, ...) {
   vsnprintf(L->err + n, L->errlen - (size_t)n, fmt, ap);
   va_end(ap);
 }
+
+static int file_missing(const char *path) { return access(path, F_OK) != 0; }
 
 static int line_of(const config_setting_t *s) {
   for (; s; s = config_setting_parent(s)) {
@@ -67,11 +72,12 @@ static double get_number(loader *L, config_setting_t *g, const char *key,
   config_setting_t *s = member(L, g, key, path);
   if (!s) return 0.0;
   double v;
-  switch (config_setting_type(s)) {
-    case CONFIG_TYPE_FLOAT: v = config_setting_get_float(s); break;
-    case CONFIG_TYPE_INT: v = config_setting_get_int(s); break;
-    case CONFIG_TYPE_INT64: v = (double)config_setting_get_int64(s); break;
-    default: fail(L, line_of(s), path, "expected a number"); return 0.0;
+  char why[512];
+  /* cfg_get_number refuses what libconfig 1.5 would wrap silently */
+  if (cfg_get_number(L->d, s, path, &v, why, sizeof why) != 0) {
+    if (!L->failed && L->err && L->errlen) snprintf(L->err, L->errlen, "%s", why);
+    L->failed = 1;
+    return 0.0;
   }
   if (!(v >= lo && v <= hi)) {
     fail(L, line_of(s), path, "%g is outside [%g, %g]", v, lo, hi);
@@ -288,27 +294,20 @@ static void read_theme(loader *L, config_setting_t *root, theme *t) {
 }
 
 static int load_file(const char *path, theme *out, char *err, size_t errlen) {
-  FILE *fp = fopen(path, "r");
-  if (!fp) {
-    if (err && errlen) snprintf(err, errlen, "%s: cannot open theme file", path);
-    return THEME_ENOTFOUND;
+  char why[512];
+  cfg_doc d;
+  /* the shared reader: size cap, NUL bytes, unterminated strings, devices */
+  int rc = cfg_doc_open_file(&d, path, why, sizeof why);
+  if (rc) {
+    if (err && errlen) snprintf(err, errlen, "%s", why);
+    cfg_doc_close(&d);
+    return file_missing(path) ? THEME_ENOTFOUND : THEME_EINVAL;
   }
-  config_t cfg;
-  config_init(&cfg);
-  int ok = config_read(&cfg, fp);
-  fclose(fp);
-  if (!ok) {
-    if (err && errlen)
-      snprintf(err, errlen, "%s:%d: syntax: %s", path, config_error_line(&cfg),
-               config_error_text(&cfg));
-    config_destroy(&cfg);
-    return THEME_EINVAL;
-  }
-  loader L = {path, err, errlen, 0};
+  loader L = {path, &d, err, errlen, 0};
   theme t;
   theme_default(&t);
-  read_theme(&L, config_root_setting(&cfg), &t);
-  config_destroy(&cfg);
+  read_theme(&L, config_root_setting(&d.cfg), &t);
+  cfg_doc_close(&d);
   if (L.failed) return THEME_EINVAL;
   *out = t;
   return THEME_OK;

@@ -23,16 +23,11 @@ typedef struct {
   report_figure_data *data;
 } batch;
 
-/* GEOREPORT_SIM3D_SCALE (0 < s <= 1) shortens the simulation arcs of sim3d
- * figures, as GEOREPORT_POINTS_SCALE thins swept axes: for the tests,
- * which render every figure three times per CI run. */
+/* sim3d_scale (0 < s <= 1; the CLI reads GEOREPORT_SIM3D_SCALE) shortens
+ * the simulation arcs of sim3d figures, as points_scale thins swept axes:
+ * for the tests, which render every figure three times per CI run. */
 static double sim3d_scale(const report_batch_options *o) {
-  if (o->sim3d_scale > 0) return o->sim3d_scale;
-  const char *s = getenv("GEOREPORT_SIM3D_SCALE");
-  if (!s || !*s) return 1.0;
-  char *end;
-  double v = strtod(s, &end);
-  return (*end == '\0' && v > 0 && v <= 1) ? v : 1.0;
+  return o->sim3d_scale > 0 ? o->sim3d_scale : 1.0;
 }
 
 static double now(void) {

@@ -35,12 +35,22 @@ static void show_listed(tui_app *a, const mission *m) {
   for (int i = 0; i < n; i++) a->st->hidden[i] = !listed(m, a->forms[i].def.id);
 }
 
+/* A formation of the file's list exists: built in, or one of ours (a
+ * --formation-file one). */
+static int known_formation(const char *id, const void *ctx) {
+  const tui_app *a = ctx;
+  for (int i = 0; i < a->nforms; i++)
+    if (strcmp(a->forms[i].def.id, id) == 0) return 1;
+  return formation_builtin_find(id) != NULL;
+}
+
 static void load(tui_app *a) {
   tui_state *st = a->st;
   char err[512];
   static mission m; /* kept off the stack */
   mission_defaults(&m);
-  if (mission_load(st->req_path, &m, err, sizeof err) != 0) {
+  if (mission_load_known(st->req_path, &m, known_formation, a, err,
+                         sizeof err) != 0) {
     tui_state_message(st, 1, "%s (mission kept)", err);
     return;
   }
