@@ -180,6 +180,14 @@ START_TEST(test_validation_errors) {
   /* unknown name in find */
   keys("/nosuch\n");
   ck_assert_int_eq(st.status_error, 1);
+  /* fmin above the band's automatic limit, as --set fmin=1 */
+  select_param("fmin");
+  type_value("1 Hz");
+  ck_assert_int_eq(st.mode, TUI_MODE_EDIT);
+  ck_assert_msg(strstr(st.edit_err, "not below the band's upper limit"), "%s",
+                st.edit_err);
+  tui_state_key(&st, ESC, NULL);
+  ck_assert(value("fmin") == 1e-12);
 }
 END_TEST
 

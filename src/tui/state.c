@@ -79,6 +79,15 @@ static void push_undo(tui_state *st) {
   st->nredo = 0;
 }
 
+/* registry_set, then the constraints between parameters (the MDM band)
+ * as for mission files and --set. */
+static int set_checked(georeport_params *p, const registry_param *r, double v,
+                       char *err, size_t errlen) {
+  const char *names[REGISTRY_MAX_INVOLVED + 1];
+  if (registry_set(p, r, v, err, errlen) != 0) return -1;
+  return registry_check(p, names, err, errlen);
+}
+
 /* Every change of p goes through here: validated by the registry, one
  * undo step, and a no-op when the value does not change. */
 int tui_state_set_value(tui_state *st, int reg_index, double v) {
@@ -86,7 +95,7 @@ int tui_state_set_value(tui_state *st, int reg_index, double v) {
   char err[TUI_MSG_LEN], val[64];
   georeport_params next = st->p;
   if (!r) return 0;
-  if (registry_set(&next, r, v, err, sizeof err) != 0) {
+  if (set_checked(&next, r, v, err, sizeof err) != 0) {
     tui_state_message(st, 1, "%s: %s", r->name, err);
     return 0;
   }
@@ -154,7 +163,7 @@ int tui_state_set_text(tui_state *st, const char *text) {
   /* Validate on a copy so that a bad value leaves the inline error and
    * keeps the editor open. */
   georeport_params probe = st->p;
-  if (registry_set(&probe, r, v, st->edit_err, sizeof st->edit_err) != 0)
+  if (set_checked(&probe, r, v, st->edit_err, sizeof st->edit_err) != 0)
     return -1;
   return tui_state_set_value(st, idx, v);
 }
