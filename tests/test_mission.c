@@ -222,7 +222,8 @@ START_TEST(test_setting_caps) {
   ck_assert_ptr_nonnull(strstr(err, "cap:2: g0: unknown parameter"));
   free(text);
   double elapsed = now() - t0;
-  ck_assert_msg(elapsed < 2.0, "took %.2f s", elapsed); /* ~0.1 s here */
+  /* ~0.1 s optimised, ~2 s under ASan; before the caps: minutes */
+  ck_assert_msg(elapsed < 6.0, "took %.2f s", elapsed);
 }
 END_TEST
 
