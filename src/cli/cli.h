@@ -93,8 +93,10 @@ typedef struct {
  * GEOREPORT_SIM3D_SCALE): unset or empty is 1, else it must lie in
  * (0, 1].  Returns 0, or CLI_EXIT_USAGE with the message in err. */
 int cli_env_scale(const char *name, double *out, char *err, size_t errlen);
-/* Defaults, then --preset, then -c FILE, then each --set in order.
- * Returns 0, or CLI_EXIT_USAGE with the message in err. */
+/* Defaults, then --preset, then -c FILE, then each --set in order; the
+ * file's formations must be built-in ones (cli_setup_init also knows the
+ * --formation-file ones).  Returns 0, or CLI_EXIT_USAGE with the message
+ * in err. */
 int cli_mission_build(const cli_options *o, mission *m, char *err,
                       size_t errlen);
 /* Builds the mission and compiles the formations to report: the
