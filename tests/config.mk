@@ -25,7 +25,13 @@ EXTRA_DIST += \
 	tests/data/missions/bad_formations.cfg \
 	tests/data/missions/bad_version.cfg \
 	tests/data/missions/bool_number.cfg \
+	tests/data/missions/nul_byte.cfg \
+	tests/data/missions/unterminated_comment.cfg \
+	tests/data/missions/unterminated_string.cfg \
+	tests/data/missions/version_overflow.cfg \
 	tests/data/missions/choice_type.cfg \
+	tests/data/missions/empty_band.cfg \
+	tests/data/missions/empty_band_auto.cfg \
 	tests/data/missions/int_overflow.cfg \
 	tests/data/missions/negative_length.cfg \
 	tests/data/missions/not_finite.cfg \
@@ -34,8 +40,17 @@ EXTRA_DIST += \
 	tests/data/missions/unknown_name.cfg \
 	tests/data/missions/unknown_top.cfg \
 	tests/data/missions/wrong_type.cfg \
+	tests/data/formations/bad_div_zero.cfg \
+	tests/data/formations/bad_huge_number.cfg \
 	tests/data/formations/bad_key.cfg \
 	tests/data/formations/bad_kind.cfg \
 	tests/data/formations/bad_link.cfg \
+	tests/data/formations/bad_nan.cfg \
+	tests/data/formations/bad_overflow.cfg \
+	tests/data/formations/bad_symbol.cfg \
 	tests/data/formations/bad_term.cfg \
-	tests/data/formations/missing_id.cfg
+	tests/data/formations/missing_id.cfg \
+	tests/data/formations/symbol_inf.cfg
+# Issue 9: bad inputs of the loaders, end to end through the CLI.
+TESTS += tests/test_loaders.sh
+EXTRA_DIST += tests/test_loaders.sh

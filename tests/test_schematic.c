@@ -193,7 +193,7 @@ START_TEST(errors) {
   static const struct {
     const char *position, *mass, *says;
   } bad[] = {{"no_such_symbol", "", "no_such_symbol"},
-             {"1/0", "", "position = inf"},
+             {"1/0", "", "division by zero"},
              {"L12", "0", "mass = 0"},
              {"L12", "-mass_ratio", "mass = -"}};
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {

@@ -220,6 +220,8 @@ START_TEST(test_printed_values_parse_back) {
     for (size_t k = 0; k < 3; k++) {
       char text[96];
       fresh();
+      /* the band's widest setting, so that every fmin is below fmax */
+      st.p.fmax = registry_find("fmax")->max;
       registry_format(r, vals[k], text, sizeof text);
       select_param(r->name);
       type_value(text);
@@ -258,6 +260,14 @@ START_TEST(test_validation_errors) {
   /* unknown name in find */
   keys("/nosuch\n");
   ck_assert_int_eq(st.status_error, 1);
+  /* fmin above the band's automatic limit, as --set fmin=1 */
+  select_param("fmin");
+  type_value("1 Hz");
+  ck_assert_int_eq(st.mode, TUI_MODE_EDIT);
+  ck_assert_msg(strstr(st.edit_err, "not below the band's upper limit"), "%s",
+                st.edit_err);
+  tui_state_key(&st, ESC, NULL);
+  ck_assert(value("fmin") == 1e-12);
 }
 END_TEST
 

@@ -154,10 +154,9 @@ load_bad() {
   wait_for "$2" || die "F3 of $1: no error '$2' in the status line"
   ok "F3 of $1 shows '$2'"
 }
-load_bad bad-range.cfg 'bad-range.cfg:7: .*h.*(mission kept)'
-# formations = ("XX"): refused by the view today; once the mission loader
-# checks ids it names the line too ("bad-formation.cfg:8:").
-load_bad bad-formation.cfg "bad-formation.cfg[:0-9]*: .*'XX'.*(mission kept)"
+load_bad bad-range.cfg 'mission kept: .*bad-range.cfg:7: .*h'
+# formations = ("XX"): the mission loader names the line of the unknown id.
+load_bad bad-formation.cfg "mission kept: .*bad-formation.cfg:8: .*'XX'"
 save_as kept.cfg "$work/micro.json"
 ok "after both refused loads the mission is the one before them"
 

@@ -1,6 +1,7 @@
 /* --batch: render a report (src/report) with the command line's mission,
  * formats, theme and figure selection.  GEOREPORT_POINTS_SCALE (0 < s <=
- * 1) thins every swept axis, for quick test runs. */
+ * 1) thins every swept axis and GEOREPORT_SIM3D_SCALE shortens the
+ * simulation arcs, for quick test runs. */
 #include "config.h"
 
 #include <math.h>
@@ -37,37 +38,19 @@ static int parse_formats(const char *list, unsigned *mask) {
   return 0;
 }
 
-static double points_scale(void) {
-  const char *s = getenv("GEOREPORT_POINTS_SCALE");
-  if (!s || !*s) return 1.0;
-  char *end;
-  double v = strtod(s, &end);
-  return (*end == '\0' && v > 0 && v <= 1) ? v : 1.0;
-}
-
-/* A message stays one line: control characters a report's strings may
- * carry (a "\n" in a figure id) are shown as C escapes. */
-static void printable(const char *in, char *out, size_t len) {
-  size_t n = 0;
-  for (const unsigned char *p = (const unsigned char *)in; *p && n + 5 < len;
-       p++) {
-    if (*p >= 0x20 && *p != 0x7f)
-      out[n++] = (char)*p;
-    else
-      n += (size_t)snprintf(out + n, len - n, *p == '\n' ? "\\n"
-                                              : *p == '\t' ? "\\t"
-                                                           : "\\x%02x",
-                            *p);
-  }
-  out[n] = '\0';
-}
-
 int cli_cmd_batch(const cli_options *o) {
   report_batch_options b;
   char err[1024];
   memset(&b, 0, sizeof b);
   int rc = parse_formats(o->formats, &b.formats);
   if (rc) return rc;
+  if (cli_env_scale("GEOREPORT_POINTS_SCALE", &b.points_scale, err,
+                    sizeof err) ||
+      cli_env_scale("GEOREPORT_SIM3D_SCALE", &b.sim3d_scale, err,
+                    sizeof err)) {
+    cli_error("%s", err);
+    return CLI_EXIT_USAGE;
+  }
   /* --formation-file joins the report's formation files (main.c refuses
    * --formation ID outside --print). */
   const char **files = o->nforms ? calloc((size_t)o->nforms, sizeof *files) : NULL;
@@ -88,14 +71,9 @@ int cli_cmd_batch(const cli_options *o) {
   b.config = o->config;
   b.sets = o->sets;
   b.nsets = o->nsets;
-  b.points_scale = points_scale();
   rc = report_batch(&b, err, sizeof err);
   free(files);
-  if (rc) {
-    char shown[4 * sizeof err];
-    printable(err, shown, sizeof shown);
-    cli_error("%s", shown);
-  }
+  if (rc) cli_error("%s", err);
   return rc == REPORT_EINVAL ? CLI_EXIT_USAGE
          : rc             ? CLI_EXIT_FAILURE
                           : CLI_EXIT_OK;

@@ -14,12 +14,30 @@
 
 #include "cli.h"
 
+/* An error is one line whatever the strings it quotes carry (a "\n" in
+ * a figure id, a control byte in a file name): control characters are
+ * written as C escapes. */
+static void put_printable(const char *s, FILE *fp) {
+  for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
+    if (*p >= 0x20 && *p != 0x7f)
+      fputc(*p, fp);
+    else if (*p == '\n')
+      fputs("\\n", fp);
+    else if (*p == '\t')
+      fputs("\\t", fp);
+    else
+      fprintf(fp, "\\x%02x", *p);
+  }
+}
+
 void cli_error(const char *fmt, ...) {
+  char msg[4096];
   va_list ap;
-  fputs("georeport: ", stderr);
   va_start(ap, fmt);
-  vfprintf(stderr, fmt, ap);
+  vsnprintf(msg, sizeof msg, fmt, ap);
   va_end(ap);
+  fputs("georeport: ", stderr);
+  put_printable(msg, stderr);
   fputc('\n', stderr);
 }
 

@@ -6,8 +6,10 @@ libgeoreport_a_SOURCES += \
 	src/config/cnum.c \
 	src/config/suggest.c \
 	src/config/registry.c \
+	src/config/registry_check.c \
 	src/config/units.c \
 	src/config/cfgdoc.c \
+	src/config/cfgscan.c \
 	src/config/mission.c \
 	src/config/mission_save.c \
 	src/config/datadir.c \

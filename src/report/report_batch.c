@@ -24,16 +24,11 @@ typedef struct {
   report_figure_data *data;
 } batch;
 
-/* GEOREPORT_SIM3D_SCALE (0 < s <= 1) shortens the simulation arcs of sim3d
- * figures, as GEOREPORT_POINTS_SCALE thins swept axes: for the tests,
- * which render every figure three times per CI run. */
+/* sim3d_scale (0 < s <= 1; the CLI reads GEOREPORT_SIM3D_SCALE) shortens
+ * the simulation arcs of sim3d figures, as points_scale thins swept axes:
+ * for the tests, which render every figure three times per CI run. */
 static double sim3d_scale(const report_batch_options *o) {
-  if (o->sim3d_scale > 0) return o->sim3d_scale;
-  const char *s = getenv("GEOREPORT_SIM3D_SCALE");
-  if (!s || !*s) return 1.0;
-  char *end;
-  double v = strtod(s, &end);
-  return (*end == '\0' && v > 0 && v <= 1) ? v : 1.0;
+  return o->sim3d_scale > 0 ? o->sim3d_scale : 1.0;
 }
 
 static double now(void) {
@@ -113,13 +108,9 @@ static int build_mission(batch *b, char *err, size_t errlen) {
     rc = REPORT_EINVAL;
   if (!rc && b->o->config && mission_load(b->o->config, &b->m, err, errlen))
     rc = REPORT_EINVAL;
-  for (int i = 0; !rc && i < b->o->nsets; i++) {
-    char why[256];
-    if (registry_apply_override(&b->m.p, b->o->sets[i], why, sizeof why)) {
-      snprintf(err, errlen, "--set: %s", why);
-      rc = REPORT_EINVAL;
-    }
-  }
+  if (!rc && registry_apply_overrides(&b->m.p, b->o->sets, b->o->nsets, err,
+                                      errlen))
+    rc = REPORT_EINVAL;
   return rc;
 }
 

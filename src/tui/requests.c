@@ -35,19 +35,13 @@ static void show_listed(tui_app *a, const mission *m) {
   for (int i = 0; i < n; i++) a->st->hidden[i] = !listed(m, a->forms[i].def.id);
 }
 
-/* The loader checks formation ids for form only; which exist is the
- * caller's to resolve, as the command line does (issue 9: F3 took
- * formations = ("XX") without a word).  An id is known when the view
- * has it or it is a built-in.  Returns the first unknown one, or NULL. */
-static const char *unknown_listed(const tui_app *a, const mission *m) {
-  for (int k = 0; k < m->nformations; k++) {
-    const char *id = m->formations[k];
-    int known = formation_builtin_find(id) != NULL;
-    for (int i = 0; i < a->nforms && !known; i++)
-      known = strcmp(id, a->forms[i].def.id) == 0;
-    if (!known) return id;
-  }
-  return NULL;
+/* A formation of the file's list exists: built in, or one of ours (a
+ * --formation-file one). */
+static int known_formation(const char *id, const void *ctx) {
+  const tui_app *a = ctx;
+  for (int i = 0; i < a->nforms; i++)
+    if (strcmp(a->forms[i].def.id, id) == 0) return 1;
+  return formation_builtin_find(id) != NULL;
 }
 
 static void load(tui_app *a) {
@@ -55,14 +49,9 @@ static void load(tui_app *a) {
   char err[512];
   static mission m; /* kept off the stack */
   mission_defaults(&m);
-  if (mission_load(st->req_path, &m, err, sizeof err) != 0) {
-    tui_state_message(st, 1, "%s (mission kept)", err);
-    return;
-  }
-  const char *unknown = unknown_listed(a, &m);
-  if (unknown) {
-    tui_state_message(st, 1, "%.200s: formations: unknown formation '%s' (mission kept)",
-                      st->req_path, unknown);
+  if (mission_load_known(st->req_path, &m, known_formation, a, err,
+                         sizeof err) != 0) {
+    tui_state_message(st, 1, "mission kept: %s", err);
     return;
   }
   tui_state_loaded(st, &m.p, st->req_path, st->req_path);
@@ -77,7 +66,7 @@ static void preset(tui_app *a) {
   const char *name = a->preset_names[st->req_index];
   mission_defaults(&m);
   if (mission_load_preset(name, &m, err, sizeof err) != 0) {
-    tui_state_message(st, 1, "%s (mission kept)", err);
+    tui_state_message(st, 1, "mission kept: %s", err);
     return;
   }
   char what[128];
