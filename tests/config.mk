@@ -26,6 +26,7 @@ EXTRA_DIST += \
 	tests/data/missions/bad_version.cfg \
 	tests/data/missions/bool_number.cfg \
 	tests/data/missions/nul_byte.cfg \
+	tests/data/missions/include.cfg \
 	tests/data/missions/unterminated_comment.cfg \
 	tests/data/missions/unterminated_string.cfg \
 	tests/data/missions/version_overflow.cfg \

@@ -138,6 +138,7 @@ static const struct {
     {"unterminated_string.cfg", NULL, "string not terminated", 4},
     {"unterminated_comment.cfg", NULL, "comment not terminated", 3},
     {"nul_byte.cfg", NULL, "NUL byte", 3},
+    {"include.cfg", NULL, "@include is not supported", 3},
     {"version_overflow.cfg", "version", "too large for an integer", 2},
     {"empty_band.cfg", "fmin", "fmin = 10 mHz is not below fmax = 1 mHz", 5},
     {"empty_band_auto.cfg", "h", "not below the band's upper limit", 5},

@@ -4,7 +4,8 @@
  *   - an unterminated string or block comment swallows the rest of the
  *     file, which then loads as if it were empty;
  *   - adding a setting to a group searches the group linearly, so one
- *     group of n settings takes O(n^2) (100 000 settings: minutes).
+ *     group of n settings takes O(n^2) (100 000 settings: minutes);
+ *   - an @include directive reads another file past every check here.
  * The scan follows libconfig's lexical rules (scanner.l): # and // line
  * comments, block comments, strings with backslash escapes; any = or :
  * outside them starts a setting. */
@@ -82,6 +83,10 @@ int cfg_scan_text(const char *text, size_t n, const char *label, char *err,
                                 : "comment not terminated (/* without */)");
     if (q > 0) continue;
     if (c == '\n') sc.line++;
+    if (c == '@' && strncmp(text + i, "@include", 8) == 0)
+      return scan_fail(&sc, sc.line,
+                       "@include is not supported: put the settings in "
+                       "this file");
     if (c == '{' && ++depth >= MAX_DEPTH)
       return scan_fail(&sc, sc.line, "groups nested too deeply");
     if (c == '}' && depth > 0) members[depth--] = 0;
