@@ -3,9 +3,12 @@
  * the model library. */
 #include "paper_closed_forms.h"
 
+#include <check.h>
 #include <complex.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
+#include <gsl/gsl_min.h>
+#include <gsl/gsl_roots.h>
 #include <gsl/gsl_sf_bessel.h>
 #include <math.h>
 #include <stdlib.h>
@@ -13,6 +16,17 @@
 #define PCF_C 299792458.0
 #define PCF_H 6.62607015e-34
 #define PCF_PI 3.14159265358979323846
+
+/* A reference that did not converge is no truth to compare with: the
+ * calling check test fails at once, naming the quantity and GSL's reason
+ * (GSL's own handler is off so that the message is check's, not abort's). */
+static void pcf_require(int status, const char *what, double result,
+                        double abserr) {
+  if (status != GSL_SUCCESS)
+    ck_abort_msg("reference model: %s did not converge: %s (result %.6g, "
+                 "error estimate %.3g)",
+                 what, gsl_strerror(status), result, abserr);
+}
 
 void pcf_params(georeport_params *p) {
   p->h = 500e3;
@@ -101,11 +115,12 @@ double pcf_acc0_fourier(double f, const georeport_params *p) {
   gsl_function F = {acc0_kernel, NULL};
   double r = NAN, err = 0;
   gsl_error_handler_t *old = gsl_set_error_handler_off();
-  gsl_integration_qawf(&F, 0.0, 1e-15, 2000, w, cw, tab, &r, &err);
+  int status = gsl_integration_qawf(&F, 0.0, 1e-15, 2000, w, cw, tab, &r, &err);
   gsl_set_error_handler(old);
   gsl_integration_qawo_table_free(tab);
   gsl_integration_workspace_free(cw);
   gsl_integration_workspace_free(w);
+  pcf_require(status, "|a(f)| by Fourier transform (QAWF)", r, err);
   return 2.0 * p->G * p->M / (p->h * p->v0) * fabs(r);
 }
 
@@ -368,11 +383,15 @@ long double pcf_eta_offset_tail(double a, double w, double d) {
     long double lw = x > 0 ? -x + k * logl(x) - lgammal(k + 1.0L) : 0.0L;
     long double lt = -y + (k + 1) * logl(y) - lgammal(k + 2.0L);
     long double s = 1, term = 1;
-    for (int j = 1; j < 100000; j++) {
+    int j = 1;
+    for (; j < 100000; j++) {
       term *= y / (k + 1 + j);
       s += term;
       if (term < 1e-24L * s && j > y) break;
     }
+    if (j == 100000)
+      ck_abort_msg("reference model: transmissivity tail series did not "
+                   "converge in %d terms (y = %Lg)", j, y);
     total += expl(lw + lt) * s;
   }
   return total;
@@ -411,15 +430,18 @@ double pcf_eta_offset_quad(double a, double w, double d) {
   gsl_function F = {quad_radial, &c};
   double r = 0, err = 0;
   gsl_error_handler_t *old = gsl_set_error_handler_off();
-  gsl_integration_qagp(&F, pts, n, 0.0, 1e-13, 4000, ws, &r, &err);
+  int status = gsl_integration_qagp(&F, pts, n, 0.0, 1e-13, 4000, ws, &r, &err);
   gsl_set_error_handler(old);
   gsl_integration_workspace_free(ws);
+  pcf_require(status, "off-centre transmissivity (QAGP)", r, err);
   return r;
 }
 
 typedef struct {
   double w, d, r;
   gsl_integration_workspace *ws;
+  int status;        /* first failure of an inner integral */
+  double bad_r, err; /* where it failed and its error estimate */
 } quad2_ctx;
 
 static double quad2_inner(double th, void *vctx) {
@@ -433,22 +455,31 @@ static double quad2_outer(double r, void *vctx) {
   c->r = r;
   gsl_function F = {quad2_inner, c};
   double v = 0, err = 0;
-  gsl_integration_qag(&F, 0.0, PCF_PI, 0.0, 1e-12, 2000, GSL_INTEG_GAUSS41,
-                      c->ws, &v, &err);
+  int status = gsl_integration_qag(&F, 0.0, PCF_PI, 0.0, 1e-12, 2000,
+                                   GSL_INTEG_GAUSS41, c->ws, &v, &err);
+  if (status != GSL_SUCCESS && c->status == GSL_SUCCESS) {
+    c->status = status;
+    c->bad_r = r;
+    c->err = err;
+  }
   return 2.0 * r * v; /* theta in [0, 2 pi): symmetric about 0 */
 }
 
 double pcf_eta_offset_quad2d(double a, double w, double d) {
-  quad2_ctx c = {w, d, 0, gsl_integration_workspace_alloc(2000)};
+  quad2_ctx c = {w, d, 0, gsl_integration_workspace_alloc(2000),
+                GSL_SUCCESS, 0, 0};
   gsl_integration_workspace *ws = gsl_integration_workspace_alloc(2000);
   gsl_function F = {quad2_outer, &c};
   double v = 0, err = 0;
   gsl_error_handler_t *old = gsl_set_error_handler_off();
-  gsl_integration_qag(&F, 0.0, a, 0.0, 1e-11, 2000, GSL_INTEG_GAUSS41, ws, &v,
-                      &err);
+  int status = gsl_integration_qag(&F, 0.0, a, 0.0, 1e-11, 2000,
+                                   GSL_INTEG_GAUSS41, ws, &v, &err);
   gsl_set_error_handler(old);
   gsl_integration_workspace_free(ws);
   gsl_integration_workspace_free(c.ws);
+  pcf_require(c.status, "2D transmissivity, angular integral (QAG)", c.bad_r,
+              c.err);
+  pcf_require(status, "2D transmissivity, radial integral (QAG)", v, err);
   return v;
 }
 
@@ -572,16 +603,17 @@ static double ref_integrate(gsl_function *F, const georeport_params *p) {
   qsort(br, n, sizeof br[0], cmp_double);
   gsl_integration_workspace *ws = gsl_integration_workspace_alloc(4000);
   gsl_error_handler_t *old = gsl_set_error_handler_off();
-  double total = 0;
-  for (int i = 0; i + 1 < n; i++) {
+  double total = 0, r = 0, err = 0;
+  int status = GSL_SUCCESS;
+  for (int i = 0; i + 1 < n && status == GSL_SUCCESS; i++) {
     if (br[i + 1] <= br[i] * (1 + 1e-14)) continue;
-    double r = 0, err = 0;
-    gsl_integration_qag(F, log(br[i]), log(br[i + 1]), 0.0, 1e-11, 4000,
-                        GSL_INTEG_GAUSS41, ws, &r, &err);
+    status = gsl_integration_qag(F, log(br[i]), log(br[i + 1]), 0.0, 1e-11,
+                                 4000, GSL_INTEG_GAUSS41, ws, &r, &err);
     total += r;
   }
   gsl_set_error_handler(old);
   gsl_integration_workspace_free(ws);
+  pcf_require(status, "band integral of the reference model (QAG)", r, err);
   return total;
 }
 
@@ -599,4 +631,111 @@ double pcf_ref_weighted(int form, int kind, const georeport_params *p) {
   ref_ctx c = {form, kind, p};
   gsl_function F = {ref_weighted_integrand, &c};
   return ref_integrate(&F, p);
+}
+
+/* ------------------------------------- optimum and equivalent a0 (GSL) */
+
+typedef struct {
+  int form;
+  double target;      /* log MDM to reach (equivalent a0) */
+  georeport_params p; /* a copy: L12, L23 or a0 varied */
+} solve_ctx;
+
+static double log_mdm_of_log_L(double u, void *vctx) {
+  solve_ctx *c = vctx;
+  c->p.L12 = c->p.L23 = exp(u);
+  return log(pcf_ref_mdm(c->form, &c->p));
+}
+
+#define PCF_GRID 48
+#define PCF_MAX_ITER 200
+
+/* GSL's minimisers and root finders share one loop: iterate until the
+ * bracket is tol wide; GSL_EMAXITER when it never gets there.  *width is
+ * the last bracket's width. */
+typedef struct {
+  int (*iterate)(void *s);
+  void (*bracket)(const void *s, double *lo, double *hi);
+} pcf_solver_ops;
+
+static int pcf_solve(const pcf_solver_ops *ops, void *s, double tol,
+                     double *width) {
+  int status = GSL_SUCCESS, done = 0;
+  double lo = 0, hi = 0;
+  for (int it = 0; status == GSL_SUCCESS && !done && it < PCF_MAX_ITER; it++) {
+    status = ops->iterate(s);
+    ops->bracket(s, &lo, &hi);
+    done = gsl_min_test_interval(lo, hi, tol, 0.0) == GSL_SUCCESS;
+  }
+  *width = hi - lo;
+  return status == GSL_SUCCESS && !done ? GSL_EMAXITER : status;
+}
+
+static int min_iterate(void *s) { return gsl_min_fminimizer_iterate(s); }
+static void min_bracket(const void *s, double *lo, double *hi) {
+  *lo = gsl_min_fminimizer_x_lower(s);
+  *hi = gsl_min_fminimizer_x_upper(s);
+}
+static int root_iterate(void *s) { return gsl_root_fsolver_iterate(s); }
+static void root_bracket(const void *s, double *lo, double *hi) {
+  *lo = gsl_root_fsolver_x_lower(s);
+  *hi = gsl_root_fsolver_x_upper(s);
+}
+
+double pcf_ref_optimal_L(int form, const georeport_params *p, double lo,
+                         double hi, double *mdm, int *at_bound) {
+  solve_ctx c = {form, 0.0, *p};
+  gsl_function F = {log_mdm_of_log_L, &c};
+  double u[PCF_GRID], v[PCF_GRID];
+  int best = 0;
+  for (int i = 0; i < PCF_GRID; i++) {
+    u[i] = log(lo) + (log(hi) - log(lo)) * i / (PCF_GRID - 1);
+    v[i] = log_mdm_of_log_L(u[i], &c);
+    if (v[i] < v[best]) best = i;
+  }
+  *at_bound = best == 0 || best == PCF_GRID - 1;
+  if (*at_bound) {
+    *mdm = exp(v[best]);
+    return exp(u[best]);
+  }
+  gsl_min_fminimizer *m = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  int status = gsl_min_fminimizer_set_with_values(
+      m, &F, u[best], v[best], u[best - 1], v[best - 1], u[best + 1],
+      v[best + 1]);
+  double width = 0;
+  if (status == GSL_SUCCESS) {
+    pcf_solver_ops ops = {min_iterate, min_bracket};
+    status = pcf_solve(&ops, m, 1e-5, &width);
+  }
+  gsl_set_error_handler(old);
+  double x = gsl_min_fminimizer_x_minimum(m);
+  gsl_min_fminimizer_free(m);
+  pcf_require(status, "optimal separation (Brent minimiser)", exp(x), width);
+  *mdm = exp(log_mdm_of_log_L(x, &c));
+  return exp(x);
+}
+
+static double log_mdm_gap_of_log_a0(double u, void *vctx) {
+  solve_ctx *c = vctx;
+  c->p.a0 = exp(u);
+  return log(pcf_ref_mdm(c->form, &c->p)) - c->target;
+}
+
+double pcf_ref_equivalent_a0(const georeport_params *p) {
+  solve_ctx c = {PCF_T3, log(pcf_ref_mdm(PCF_T6, p)), *p};
+  gsl_function F = {log_mdm_gap_of_log_a0, &c};
+  gsl_root_fsolver *r = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  int status = gsl_root_fsolver_set(r, &F, log(1e-20), log(1e-8));
+  double width = 0;
+  if (status == GSL_SUCCESS) {
+    pcf_solver_ops ops = {root_iterate, root_bracket};
+    status = pcf_solve(&ops, r, 1e-10, &width);
+  }
+  gsl_set_error_handler(old);
+  double x = gsl_root_fsolver_root(r);
+  gsl_root_fsolver_free(r);
+  pcf_require(status, "equivalent a0 (Brent root finder)", exp(x), width);
+  return exp(x);
 }

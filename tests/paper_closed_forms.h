@@ -119,6 +119,17 @@ double pcf_ref_integral(int form, const georeport_params *p);
 double pcf_ref_mdm(int form, const georeport_params *p);
 /* Integral of sqrt(S_kind) |a_R| (eq:req1, eq:req2); kind 0..3. */
 double pcf_ref_weighted(int form, int kind, const georeport_params *p);
+/* The separation L = L12 = L23 in [lo, hi] that minimises pcf_ref_mdm
+ * (a log grid, then GSL's Brent minimiser in log L); *mdm gets the MDM
+ * there, *at_bound 1 when the minimum is an end of [lo, hi]. */
+double pcf_ref_optimal_L(int form, const georeport_params *p, double lo,
+                         double hi, double *mdm, int *at_bound);
+/* The a0 at which T3 has the MDM of T6-DM at p (GSL's Brent root finder
+ * in log a0, bracket [1e-20, 1e-8]). */
+double pcf_ref_equivalent_a0(const georeport_params *p);
+/* Every reference that integrates, minimises or solves fails the calling
+ * check test (ck_abort_msg: GSL's status and the estimate) when GSL
+ * reports that it did not converge: no unconverged value is returned. */
 /* Upper end of the band: 2 pi f h / v0 = 45, or p->fmax. */
 double pcf_band_fmax(const georeport_params *p);
 
