@@ -1,7 +1,7 @@
 # The command line, tested from the outside by a shell script (it runs
 # src/georeport, which `make check` builds first through `all`).
-TESTS += tests/test_cli.sh
-EXTRA_DIST += tests/test_cli.sh tests/testlib.sh
+TESTS += tests/test_cli.sh tests/test_cli_json.sh
+EXTRA_DIST += tests/test_cli.sh tests/test_cli_json.sh tests/testlib.sh
 # Run through $(SHELL) so that the test does not depend on the file's
 # execute bit surviving a checkout or a tarball.
 TEST_EXTENSIONS = .sh

@@ -117,7 +117,7 @@ EOF
   if python3 "$tmp/svg.py" "$tmp"/a/figures/*.svg 2>"$tmp/svgerr"; then
     pass "every SVG parses"; else fail "SVG: $(cat "$tmp/svgerr")"; fi
 else
-  echo "note: python3 absent, PNG content and SVG parse checks skipped"
+  echo "note: python3 absent, PNG content and SVG parse checks skipped (exit 77)"
 fi
 
 # --- CSV headers ---------------------------------------------------------
@@ -187,10 +187,6 @@ if "$prog" --batch -r "$paper" -o "$tmp/c" --only fig4new --only headline \
     fail "--only/--format wrote the wrong files: $(ls "$tmp/c/figures")"
 else fail "--only fig4new --only headline failed"; fi
 
-if [ "$failures" -ne 0 ]; then
-  echo "$failures check(s) failed"
-  exit 1
-fi
 # --- the mission report follows the mission: its table equals --print ----
 mission_report=$srcdir/reports/mission.cfg
 if "$prog" --batch -r "$mission_report" -o "$tmp/m" --format png --dpi 72 \
@@ -225,5 +221,15 @@ st=$?
   pass "without it: exit 2, unknown formation, nothing written" ||
   fail "report naming an unknown formation: exit $st: $(head -c 300 "$tmp/err")"
 
+if [ "$failures" -ne 0 ]; then
+  echo "$failures check(s) failed"
+  exit 1
+fi
+# The PNG and SVG content checks need python3: without it the test has not
+# checked what it claims, so it is a skip, not a pass.
+if [ "$have_python" -eq 0 ]; then
+  echo "SKIP: python3 absent: PNG content and SVG parse not checked"
+  exit 77
+fi
 echo "all batch checks passed"
 exit 0

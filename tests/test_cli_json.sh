@@ -1,0 +1,94 @@
+#!/bin/sh
+# georeport --print --json from the outside: the output parses, has every
+# key of the schema and every parameter --list-params lists, gives the
+# reference O2 MDM, and follows the order defaults, --preset, -c, --set.
+# Needs python3 (json): without it the whole test is skipped (exit 77).
+
+set -u
+need="grep sed python3"
+. "${srcdir:-.}/tests/testlib.sh"
+
+# every parameter and convention name the registry lists
+names=$("$prog" --list-params | sed -n 's/^| `\([^`]*\)` |.*/\1/p')
+[ -n "$names" ] || { fail "--list-params lists no name"; finish; }
+
+cat >"$tmp/schema.py" <<'EOF'
+import json, sys
+doc = json.load(open(sys.argv[1]))
+names = set(sys.argv[2].split()) - {"L"}
+errors = []
+def need(obj, keys, where):
+    for k in keys:
+        if k not in obj:
+            errors.append("%s lacks %s" % (where, k))
+need(doc, ["parameters", "conventions", "formations", "tdi_gain",
+           "snr_ratio_at_peak", "quantum"], "top level")
+got = set(doc.get("parameters", {})) | set(doc.get("conventions", {}))
+if not names <= got:
+    errors.append("parameters lack " + " ".join(sorted(names - got)))
+if "L" in got:
+    errors.append("the alias L is listed")
+need(doc.get("conventions", {}), ["tdi_noise", "leftover_lpn", "drift_delay",
+                                  "an_model"], "conventions")
+for v in doc.get("conventions", {}).values():
+    if not isinstance(v, str):
+        errors.append("convention value %r is not a string" % (v,))
+forms = doc.get("formations", {})
+need(forms, ["O2", "T3"], "formations")
+for fid, f in forms.items():
+    need(f, ["mdm_kg", "snr", "optimal_separation_m", "mdm_at_optimum_kg",
+             "dominant_noise", "noise_share", "qn_limit_xT", "qn_limit_a0"],
+         fid)
+    ok = f.get("dominant_noise") in ("an", "lpn", "qn", "ng")
+    if not ok and not (f.get("dominant_noise") is None and "error" in f):
+        errors.append("%s dominant_noise %r" % (fid, f.get("dominant_noise")))
+need(doc.get("quantum", {}), ["received_power_w", "delta_qn_m_rthz",
+                              "effective_squeezing_db"], "quantum")
+print("\n".join(errors))
+sys.exit(1 if errors else 0)
+EOF
+cat >"$tmp/o2.py" <<'EOF'
+import json, sys
+print(json.load(open(sys.argv[1]))["formations"]["O2"]["mdm_kg"])
+EOF
+# rel_close X EXPECTED TOL: |X - EXPECTED| <= TOL |EXPECTED|
+rel_close() {
+  python3 -c 'import sys; x, e, t = map(float, sys.argv[1:]); sys.exit(0 if abs(x - e) <= t * abs(e) else 1)' "$@"
+}
+if run 0 "--print --json" --print --json; then
+  if python3 -m json.tool "$out" >/dev/null 2>&1; then pass "JSON parses"
+  else fail "--print --json is not JSON"; fi
+  if python3 "$tmp/schema.py" "$out" "$names" >"$tmp/schema.log" 2>&1; then
+    pass "JSON has every key of the schema"
+  else fail "JSON schema: $(cat "$tmp/schema.log")"; fi
+  python3 "$tmp/o2.py" "$out" >"$tmp/o2-default"
+fi
+if run 0 "--json alone implies --print" --json; then
+  python3 -m json.tool "$out" >/dev/null 2>&1 && pass "--json alone" ||
+    fail "--json alone is not JSON"
+fi
+if run 0 "--set a0=1e-12" --print --json --set a0=1e-12; then
+  m=$(python3 "$tmp/o2.py" "$out")
+  rel_close "$m" 5.68e9 0.005 && pass "O2 MDM at a0 = 1e-12 is $m kg" ||
+    fail "O2 MDM at a0 = 1e-12 is $m kg, want 5.68e9 within 0.5%"
+fi
+# Order of application: defaults, --preset, -c FILE, then --set.
+printf 'version = 1;\nmission = { a0 = 1e-12; };\n' >"$tmp/a0.cfg"
+if run 0 "-c then --set" --print --json -c "$tmp/a0.cfg" --set a0=1e-10; then
+  [ "$(python3 "$tmp/o2.py" "$out")" = "$(cat "$tmp/o2-default")" ] &&
+    pass "--set overrides -c" || fail "--set does not override -c"
+fi
+# If -c applied before --preset, grace-next's a0 would win here.
+printf 'version = 1;\nmission = { a0 = 1e-10; };\n' >"$tmp/a0-10.cfg"
+if run 0 "--preset then --set" --print --json --preset grace-next --set a0=1e-10 &&
+   python3 "$tmp/o2.py" "$out" >"$tmp/o2-set" &&
+   run 0 "--preset then -c" --print --json --preset grace-next -c "$tmp/a0-10.cfg"; then
+  [ "$(python3 "$tmp/o2.py" "$out")" = "$(cat "$tmp/o2-set")" ] &&
+    pass "-c overrides --preset" || fail "-c does not override --preset"
+fi
+if run 0 "--formation O2" --print --json --formation O2; then
+  python3 -c 'import json,sys; sys.exit(0 if list(json.load(open(sys.argv[1]))["formations"]) == ["O2"] else 1)' "$out" &&
+    pass "--formation selects" || fail "--formation O2 reports others"
+fi
+
+finish
