@@ -9,6 +9,7 @@ ARFLAGS = cr
 noinst_LIBRARIES =
 bin_PROGRAMS =
 check_PROGRAMS =
+EXTRA_PROGRAMS =
 TESTS =
 EXTRA_DIST = README.md doc/model.md
 dist_pkgdata_DATA =
@@ -29,20 +30,27 @@ include src/report/local.mk
 include src/tui/local.mk
 include src/cli/local.mk
 include tests/local.mk
+include fuzz/local.mk
 
-# The README's test command: unit tests, the distribution check and one
-# more run of the suite under AddressSanitizer + UBSan.
-check-all: check distcheck check-sanitizers
+# The README's test command: unit tests, the distribution check, one
+# more run of the suite under AddressSanitizer + UBSan, and the loaders'
+# fuzz targets (clang, libFuzzer; fuzz/README.md).
+check-all: check distcheck check-sanitizers check-fuzz
 
 check-sanitizers:
 	rm -rf sanitize && mkdir sanitize
 	cd sanitize && $(abs_top_srcdir)/configure --enable-sanitizers \
 	  CFLAGS="-O1 -g" >configure.log && $(MAKE) $(AM_MAKEFLAGS) check
 
+check-fuzz:
+	rm -rf fuzz-build && mkdir fuzz-build
+	cd fuzz-build && $(abs_top_srcdir)/configure --enable-fuzz CC=clang \
+	  CFLAGS="-O1 -g" >configure.log && $(MAKE) $(AM_MAKEFLAGS) fuzz-run
+
 bench: src/georeport$(EXEEXT)
 	src/georeport$(EXEEXT) --bench
 
 clean-local:
-	rm -rf sanitize
+	rm -rf sanitize fuzz-build fuzz-out
 
-.PHONY: check-all check-sanitizers bench
+.PHONY: check-all check-sanitizers check-fuzz bench

@@ -43,7 +43,29 @@ AC_ARG_ENABLE([sanitizers],
 SAN_CFLAGS=
 AS_IF([test "x$enable_sanitizers" = xyes],
       [SAN_CFLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"])
+
+# libFuzzer harnesses (make fuzz, fuzz/README.md): every object built for
+# the fuzzer's coverage with ASan + UBSan, the harnesses linked with it.
+AC_ARG_ENABLE([fuzz],
+  [AS_HELP_STRING([--enable-fuzz],
+                  [build the libFuzzer harnesses (make fuzz; needs CC=clang)])],
+  [], [enable_fuzz=no])
+FUZZ_LDFLAGS=
+AS_IF([test "x$enable_fuzz" = xyes],
+      [SAN_CFLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+       FUZZ_LDFLAGS="-fsanitize=fuzzer"
+       save_CFLAGS=$CFLAGS
+       CFLAGS="$CFLAGS $SAN_CFLAGS $FUZZ_LDFLAGS"
+       AC_LINK_IFELSE([AC_LANG_SOURCE([[#include <stddef.h>
+#include <stdint.h>
+int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n);
+int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n) { return d && n ? 0 : 0; }
+]])], [],
+         [AC_MSG_ERROR([--enable-fuzz needs a compiler with libFuzzer (CC=clang)])])
+       CFLAGS=$save_CFLAGS])
 AC_SUBST([SAN_CFLAGS])
+AC_SUBST([FUZZ_LDFLAGS])
+AM_CONDITIONAL([ENABLE_FUZZ], [test "x$enable_fuzz" = xyes])
 
 AC_ARG_ENABLE([werror],
   [AS_HELP_STRING([--enable-werror], [treat warnings as errors])],
