@@ -7,7 +7,12 @@
  * leader sees the single-satellite acceleration a(f) e^{-2 pi i f x_k/v0}
  * (acc_0, a(f) = 4 pi i f G M / v0^2 K0(2 pi f h / v0)); a link measures
  * 2 (a_lead - a_trail).  All transfers below multiply a(f) and include
- * that factor 2.  E(t) = e^{-2 pi i f t}, d(t) = 1 - E(t). */
+ * that factor 2.  E(t) = e^{-2 pi i f t}, d(t) = 1 - E(t).
+ *
+ * Every reference that integrates, minimises, solves or sums a series
+ * fails the calling check test (ck_abort_msg, with GSL's reason and the
+ * estimate) when it did not converge: no unconverged value is returned,
+ * so these functions are for use inside check tests only. */
 #ifndef GEOREPORT_TESTS_PAPER_CLOSED_FORMS_H
 #define GEOREPORT_TESTS_PAPER_CLOSED_FORMS_H
 #include "georeport/params.h"
@@ -127,9 +132,6 @@ double pcf_ref_optimal_L(int form, const georeport_params *p, double lo,
 /* The a0 at which T3 has the MDM of T6-DM at p (GSL's Brent root finder
  * in log a0, bracket [1e-20, 1e-8]). */
 double pcf_ref_equivalent_a0(const georeport_params *p);
-/* Every reference that integrates, minimises or solves fails the calling
- * check test (ck_abort_msg: GSL's status and the estimate) when GSL
- * reports that it did not converge: no unconverged value is returned. */
 /* Upper end of the band: 2 pi f h / v0 = 45, or p->fmax. */
 double pcf_band_fmax(const georeport_params *p);
 
