@@ -39,3 +39,9 @@ EXTRA_DIST += tests/test_sim3d_cli.sh tests/test_sim3d_input.sh tests/sim3d_fixt
 	tests/data/gravity/bad_duplicate.gfc tests/data/gravity/bad_norm.gfc \
 	tests/data/gravity/bad_truncated.csv tests/data/gravity/bad_degree.csv \
 	tests/data/gravity/bad_duplicate.csv tests/data/gravity/bad_norm.csv
+# doc/sim3d.md's GNU parallel lines and Slurm job array, run as written
+# (the latter on a one-node Slurm the test starts; both skip, 77, without
+# their tools).
+TESTS += tests/test_sim3d_parallel.sh tests/test_sim3d_slurm.sh
+EXTRA_DIST += tests/test_sim3d_parallel.sh tests/test_sim3d_slurm.sh \
+	tests/doclib.sh tests/slurm_lib.sh
