@@ -324,6 +324,55 @@ START_TEST(marching_squares_log) {
 }
 END_TEST
 
+/* Issue 12: every range gets 4 to 10 labelled ticks, inside the range,
+ * with distinct labels -- log axes from 1e-300 to 1e300 and within one
+ * decade, linear axes with negatives, across 0 and far from 0. */
+static void assert_labelled(const plot_ticks *t, double lo, double hi,
+                            const char *what) {
+  int n = count_major(t);
+  ck_assert_msg(n >= PLOT_MIN_LABELS && n <= PLOT_MAX_LABELS,
+                "%s [%g, %g]: %d labelled ticks", what, lo, hi, n);
+  assert_sorted_in(t, lo, hi);
+  for (int i = 0; i < t->n; i++)
+    for (int j = i + 1; t->t[i].major && j < t->n; j++)
+      ck_assert_msg(!t->t[j].major || strcmp(t->t[i].label, t->t[j].label),
+                    "%s [%g, %g]: label %s twice", what, lo, hi,
+                    t->t[i].label);
+}
+
+START_TEST(labelled_ticks_any_range) {
+  static const double logr[][2] = {
+      {1e-185, 1e-3}, {1e-300, 1e300}, {1e-18, 1e-10}, {1e-30, 1e10},
+      {1, 10},        {2e-13, 9e-13},  {0.37, 0.41},   {1.001, 1.002},
+      {1, 100},       {0.11, 999},     {0.5, 5000},    {3e-7, 4e-7},
+      {1e-12, 1e-12}, {7.3e5, 7.31e5}, {1e-95, 1e-3},  {1e-200, 1e-180}};
+  static const double linr[][2] = {
+      {0, 10},    {-3, 17},     {-17, -3},     {-1e-9, 1e-9},
+      {0.37, 0.41}, {-1e300, 1e300}, {1e6, 1e6 + 1}, {-5, 5},
+      {0, 4e-7},  {1, 1.000001}, {-0.001, 0.0035}, {5, 5}};
+  plot_ticks t;
+  for (int target = 0; target <= 12; target += 3) {
+    for (size_t i = 0; i < sizeof logr / sizeof logr[0]; i++) {
+      ck_assert_int_eq(plot_ticks_log(logr[i][0], logr[i][1], target, &t), 0);
+      double lo = logr[i][0], hi = logr[i][1];
+      if (lo == hi) lo /= sqrt(10.0), hi *= sqrt(10.0);
+      assert_labelled(&t, lo, hi, "log");
+    }
+    for (size_t i = 0; i < sizeof linr / sizeof linr[0]; i++) {
+      ck_assert_int_eq(plot_ticks_linear(linr[i][0], linr[i][1], target, &t),
+                       0);
+      double lo = linr[i][0], hi = linr[i][1];
+      if (lo == hi) lo -= fabs(lo) / 10, hi += fabs(hi) / 10;
+      assert_labelled(&t, lo, hi, "linear");
+    }
+  }
+  /* the mission report's first figure: labels over the whole axis */
+  ck_assert_int_eq(plot_ticks_log(1e-185, 1e-3, 6, &t), 0);
+  ck_assert_int_eq(major_at(&t, 1e-20), 1);
+  ck_assert_int_eq(major_at(&t, 1e-180), 1);
+}
+END_TEST
+
 static Suite *suite(void) {
   Suite *s = suite_create("plot_ticks");
   TCase *tc = tcase_create("core");
@@ -333,6 +382,7 @@ static Suite *suite(void) {
   tcase_add_test(tc, log_many_decades);
   tcase_add_test(tc, log_one_decade);
   tcase_add_test(tc, log_reversed_invalid);
+  tcase_add_test(tc, labelled_ticks_any_range);
   tcase_add_test(tc, format_labels);
   tcase_add_test(tc, format_locale_independent);
   tcase_add_test(tc, markup_from_ascii);

@@ -29,6 +29,9 @@
 /* ---- ticks (pure functions) ------------------------------------------ */
 #define PLOT_MAX_TICKS 96
 #define PLOT_TICK_LABEL_LEN 64
+/* Labelled ticks of any axis, whatever its range. */
+#define PLOT_MIN_LABELS 4
+#define PLOT_MAX_LABELS 10
 
 typedef struct {
   double value;
@@ -43,21 +46,24 @@ typedef struct {
 } plot_ticks;
 
 /* Linear ticks on [min,max] (either order; ticks ascending), steps of
- * 1, 2 or 5 x 10^k giving about `target` majors (<= 0: 6), with minor
+ * 1, 2 or 5 x 10^k giving PLOT_MIN_LABELS..PLOT_MAX_LABELS majors, the
+ * count nearest `target` (<= 0: 6; clamped to that span), with minor
  * ticks between.  A degenerate range (min == max) is widened by |min|/10
  * (1 if min is 0) each side.  Returns 0, or PLOT_EINVAL if a bound is not
  * finite. */
 int plot_ticks_linear(double min, double max, int target, plot_ticks *out);
 
-/* Log ticks on [min,max] (either order, both > 0).  With three or more
- * decades inside: majors at decades labelled "10<sup>n</sup>" (every k-th
- * decade when there are many, step = k; the others become unlabelled
- * minor ticks), minors at 2..9 x 10^n up to ten decades.  Fewer decades:
- * labelled majors at 1-2-5 (else 1-2-3-5, else 1..9) x 10^n, formatted by
- * plot_format_number (3 digits, markup: "2", "0.5", "5×10<sup>-13</sup>"),
- * step = 0; a range too narrow even for that gets linear ticks.  A
- * degenerate range is widened by sqrt(10) each way.  Returns 0 or
- * PLOT_EINVAL (non-positive or non-finite bounds). */
+/* Log ticks on [min,max] (either order, both > 0), always
+ * PLOT_MIN_LABELS..PLOT_MAX_LABELS labelled.  With four or more decades
+ * inside: majors at decades labelled "10<sup>n</sup>" (every k-th decade
+ * when there are many, step = k, k in 1 2 3 5 10 20 50 100 200; other
+ * decades become unlabelled minor ticks, every k/5-th when k >= 10),
+ * minors at 2..9 x 10^n up to ten decades.  Fewer decades: labelled
+ * majors at 1-2-5 (else 1-2-3-5, else 1..9, else 1-3) x 10^n, formatted
+ * by plot_format_number (3 digits, markup: "2", "0.5",
+ * "5×10<sup>-13</sup>"), step = 0; a range too narrow even for that gets
+ * linear ticks.  A degenerate range is widened by sqrt(10) each way.
+ * Returns 0 or PLOT_EINVAL (non-positive or non-finite bounds). */
 int plot_ticks_log(double min, double max, int target, plot_ticks *out);
 
 /* Formats a tick value as Pango markup, locale-independently.
