@@ -23,4 +23,5 @@ tests_test_schematic_LDADD = libgrplot.a $(TEST_LDADD) $(CAIRO_LIBS)
 EXTRA_DIST += tests/data/themes/bad_color.theme \
 	tests/data/themes/bad_missing.theme \
 	tests/data/themes/bad_nested.theme \
-	tests/data/themes/bad_syntax.theme
+	tests/data/themes/bad_syntax.theme \
+	tests/data/themes/bad_role.theme

@@ -48,6 +48,13 @@ START_TEST(paper_matches_default) {
     ck_assert(fabs(f.palette[i].b - d.palette[i].b) < 1e-9);
   }
   ck_assert(fabs(f.background.r - 1) < 1e-12);
+  for (int i = 0; i < THEME_ROLE_COUNT; i++) {
+    ck_assert_msg(fabs(f.role[i].color.r - d.role[i].color.r) < 1e-9 &&
+                      fabs(f.role[i].color.g - d.role[i].color.g) < 1e-9 &&
+                      fabs(f.role[i].color.b - d.role[i].color.b) < 1e-9,
+                  "role %s", theme_role_name(i));
+    ck_assert_int_eq(f.role[i].dash, d.role[i].dash);
+  }
 }
 END_TEST
 
@@ -56,14 +63,40 @@ START_TEST(print_uses_dashes) {
   path_of(path, sizeof path, "themes/print.theme");
   theme t;
   ck_assert_int_eq(theme_load(path, &t, err, sizeof err), 0);
-  /* the first four curves differ by dash style; all greys */
-  for (int i = 0; i < 4; i++)
+  /* the first four slots, each solid and dashed (a report's variants),
+   * are eight different lines: two inks times four dashes */
+  theme_line l[8];
+  for (int i = 0; i < 8; i++) l[i] = theme_curve_line(&t, i / 2, i % 2);
+  for (int i = 0; i < 8; i++)
     for (int j = 0; j < i; j++)
-      ck_assert_int_ne(theme_palette_dash(&t, i), theme_palette_dash(&t, j));
+      ck_assert_msg(l[i].dash != l[j].dash ||
+                        fabs(l[i].color.r - l[j].color.r) > 0.25,
+                    "slot %d/%d and %d/%d", i / 2, i % 2, j / 2, j % 2);
   for (int i = 0; i < t.npalette; i++) {
     ck_assert(fabs(t.palette[i].r - t.palette[i].g) < 1e-9);
     ck_assert(fabs(t.palette[i].g - t.palette[i].b) < 1e-9);
   }
+}
+END_TEST
+
+/* A variant advances the slot's dash: distinct within a slot whatever
+ * the slot's own dash (the colour-blind theme's slot 5 is dashed, and
+ * its two delta_QN lines were both drawn dashed). */
+START_TEST(variants_compose) {
+  char path[1024], err[256];
+  path_of(path, sizeof path, "themes/colorblind.theme");
+  theme t;
+  ck_assert_int_eq(theme_load(path, &t, err, sizeof err), 0);
+  for (int slot = 0; slot < t.npalette; slot++)
+    for (int v = 0; v < 4; v++)
+      for (int w = 0; w < v; w++)
+        ck_assert_int_ne(theme_curve_line(&t, slot, v).dash,
+                         theme_curve_line(&t, slot, w).dash);
+  ck_assert_int_eq(theme_curve_line(&t, 5, 0).dash, THEME_DASH_DASHED);
+  ck_assert_int_eq(theme_curve_line(&t, 5, 1).dash, THEME_DASH_DOTTED);
+  ck_assert_int_eq(theme_role_parse("design-point"), THEME_ROLE_DESIGN_POINT);
+  ck_assert_int_eq(theme_role_parse("brown"), -1);
+  ck_assert_str_eq(theme_role_name(THEME_ROLE_NG_REFERENCE), "ng-reference");
 }
 END_TEST
 
@@ -123,6 +156,8 @@ START_TEST(bad_files) {
   expect_error("tests/data/themes/bad_nested.theme", "19: font.tick: ",
                "missing key");
   expect_error("tests/data/themes/bad_syntax.theme", "17: syntax: ", "error");
+  expect_error("tests/data/themes/bad_role.theme", "26: roles.noise-qn: ",
+               "unknown dash style \"wavy\"");
 }
 END_TEST
 
@@ -158,6 +193,7 @@ static Suite *suite(void) {
   tcase_add_test(tc, shipped_themes_load);
   tcase_add_test(tc, paper_matches_default);
   tcase_add_test(tc, print_uses_dashes);
+  tcase_add_test(tc, variants_compose);
   tcase_add_test(tc, colours_parse);
   tcase_add_test(tc, bad_files);
   tcase_add_test(tc, not_found);

@@ -78,7 +78,8 @@ typedef struct {
   char ref[FORMATION_ID_LEN];       /* "" = the panel's                 */
   int quantity;                     /* quantity_t, -1 = the panel's     */
   report_sets set;
-  int color;                        /* palette index, -1 = automatic    */
+  int color;                        /* palette slot, -1 = automatic     */
+  int role;                         /* theme_role, -1 = none (a slot)   */
   int dash;                         /* plot_dash, -1 = automatic        */
   int tdi_rescale;                  /* spectrum: divide by the TDI factor */
   int right;                        /* against the panel's right axis y2 */
@@ -92,7 +93,8 @@ typedef struct {
   double at;                  /* [SI], NaN when computed               */
   char label[REPORT_STR];
   int dash;                   /* plot_dash                             */
-  char color[32];             /* theme colour name or #rrggbb, "" = foreground */
+  int color;                  /* palette slot, -1 = the role's        */
+  int role;                   /* theme_role (default: reference)       */
   int quantity;               /* quantity_t, -1 = fixed `at`           */
   char formation[FORMATION_ID_LEN];
   report_sets set;

@@ -12,6 +12,8 @@
  *             solid | dashed | dotted | dashdot)
  *   shading = [ "#e06060", "#6080e0", "#b080c0" ];  (>= 3, with alpha)
  *   colormap = "viridis";                   (viridis | magma | gray | ...)
+ *   roles = { reference = [ "#8b4513", "solid" ]; ... };  (colour and
+ *             dash of each line role, every one of theme_role_name's)
  *   lines = { data = 1.5; axis = 0.8; grid = 0.4; };      (points)
  *   font  = { family = "Sans"; title = 12.0; label = 10.0; tick = 8.0;
  *             legend = 8.0; caption = 8.0; };            (points)
@@ -49,6 +51,27 @@ typedef enum {
   THEME_DASH_DASHDOT = 3
 } theme_dash;
 
+/* Lines that mean the same in every figure: reports and the drawing
+ * name the role, the theme gives its colour and dash.  Names (report
+ * files, theme files): theme_role_name. */
+typedef enum {
+  THEME_ROLE_REFERENCE = 0, /* other missions' levels (GRACE-FO, LISA) */
+  THEME_ROLE_DESIGN_POINT,  /* the mission's own design point          */
+  THEME_ROLE_ACCENT,        /* anything else to single out             */
+  THEME_ROLE_TOTAL_NOISE,   /* total noise ASD of a spectrum           */
+  THEME_ROLE_NOISE_AN,      /* accelerometer noise                     */
+  THEME_ROLE_NOISE_LPN,     /* laser phase noise                       */
+  THEME_ROLE_NOISE_QN,      /* quantum noise                           */
+  THEME_ROLE_NOISE_NG,      /* residual non-gravitational noise        */
+  THEME_ROLE_NG_REFERENCE,  /* the non-gravitational acceleration ASD  */
+  THEME_ROLE_COUNT
+} theme_role;
+
+typedef struct {
+  theme_color color;
+  int dash; /* theme_dash */
+} theme_line;
+
 /* A curses colour: 0..255, or -1 for the terminal default. */
 typedef int theme_tui_color;
 
@@ -70,6 +93,7 @@ typedef struct {
   double line_data, line_axis, line_grid; /* widths [pt]                */
   char font_family[THEME_FONT_LEN];     /* Pango family; "Sans" fallback */
   double font_title, font_label, font_tick, font_legend, font_caption; /* pt */
+  theme_line role[THEME_ROLE_COUNT];
   theme_tui tui;
 } theme;
 
@@ -101,6 +125,22 @@ int theme_dash_parse(const char *text, int *out);
 /* Palette entry i (wraps around) and its dash style. */
 theme_color theme_palette(const theme *t, int i);
 int theme_palette_dash(const theme *t, int i);
+
+/* The line of a curve whose identity is palette slot `slot` and line
+ * variant `variant` (a report's style: 0 solid = the slot's own dash,
+ * 1 dashed, 2 dotted, 3 dashdot).  The theme maps the pair to colour and
+ * dash together: the slot's colour, and the slot's dash advanced by the
+ * variant (mod 4), so that a theme telling slots apart by dash (print)
+ * still tells the variants of one slot apart. */
+theme_line theme_curve_line(const theme *t, int slot, int variant);
+/* A role's line with a variant, composed the same way. */
+theme_line theme_role_line(const theme *t, int role, int variant);
+
+/* "reference" "design-point" "accent" "total-noise" "noise-an"
+ * "noise-lpn" "noise-qn" "noise-ng" "ng-reference"; NULL out of range. */
+const char *theme_role_name(int role);
+/* The role of a name, or -1. */
+int theme_role_parse(const char *name);
 
 /* Colour maps for heat maps: v in [0,1] -> colour.  Names: "viridis",
  * "magma", "gray", "coolwarm".  theme_colormap_valid returns 1 if known. */

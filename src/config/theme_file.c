@@ -189,11 +189,37 @@ static void check_keys(loader *L, config_setting_t *g, const char *prefix,
   }
 }
 
+static void dash_elem(loader *L, config_setting_t *e, const char *path,
+                      int *out) {
+  const char *v = config_setting_get_string(e);
+  if (!v || theme_dash_parse(v, out) != THEME_OK)
+    fail(L, line_of(e), path,
+         "unknown dash style \"%s\" (solid dashed dotted dashdot)",
+         v ? v : "?");
+}
+
+/* roles = { NAME = [ "colour", "dash" ]; ... }: every role. */
+static void read_roles(loader *L, config_setting_t *g, theme *t) {
+  const char *known[THEME_ROLE_COUNT + 1];
+  for (int i = 0; i < THEME_ROLE_COUNT; i++) known[i] = theme_role_name(i);
+  known[THEME_ROLE_COUNT] = NULL;
+  check_keys(L, g, "roles.", known);
+  for (int i = 0; i < THEME_ROLE_COUNT && !L->failed; i++) {
+    char path[64];
+    int n;
+    snprintf(path, sizeof path, "roles.%s", known[i]);
+    config_setting_t *s = get_list(L, g, known[i], path, 2, 2, &n);
+    if (!s) continue;
+    color_elem(L, config_setting_get_elem(s, 0), path, &t->role[i].color);
+    dash_elem(L, config_setting_get_elem(s, 1), path, &t->role[i].dash);
+  }
+}
+
 static void read_theme(loader *L, config_setting_t *root, theme *t) {
   static const char *const top[] = {
       "name",    "background", "foreground", "grid",  "axis",
       "hatch",   "palette",    "dashes",     "shading", "colormap",
-      "lines",   "font",       "tui",        NULL};
+      "lines",   "font",       "tui",        "roles",   NULL};
   static const char *const lines[] = {"data", "axis", "grid", NULL};
   static const char *const font[] = {"family", "title", "label",  "tick",
                                      "legend", "caption", NULL};
@@ -220,14 +246,9 @@ static void read_theme(loader *L, config_setting_t *root, theme *t) {
     if (pal && nd != t->npalette)
       fail(L, line_of(dash), "dashes", "needs one entry per palette colour "
            "(%d), has %d", t->npalette, nd);
-    for (int i = 0; i < nd && !L->failed; i++) {
-      config_setting_t *e = config_setting_get_elem(dash, (unsigned)i);
-      const char *v = config_setting_get_string(e);
-      if (!v || theme_dash_parse(v, &t->dash[i]) != THEME_OK)
-        fail(L, line_of(e), "dashes",
-             "unknown dash style \"%s\" (solid dashed dotted dashdot)",
-             v ? v : "?");
-    }
+    for (int i = 0; i < nd && !L->failed; i++)
+      dash_elem(L, config_setting_get_elem(dash, (unsigned)i), "dashes",
+                &t->dash[i]);
   }
   get_colors(L, root, "shading", THEME_MIN_SHADING, THEME_MAX_SHADING,
              t->shading, &t->nshading);
@@ -262,6 +283,8 @@ static void read_theme(loader *L, config_setting_t *root, theme *t) {
                           {"caption", &t->font_caption, 2, 72}};
     get_numbers(L, g, "font", n5, 5);
   }
+  g = get_group(L, root, "roles");
+  if (g) read_roles(L, g, t);
   g = get_group(L, root, "tui");
   if (g) {
     check_keys(L, g, "tui.", tui);

@@ -121,6 +121,54 @@ int theme_palette_dash(const theme *t, int i) {
   return t->dash[i % n];
 }
 
+static theme_line compose(theme_color c, int dash, int variant) {
+  theme_line l = {c, ((dash + variant) % 4 + 4) % 4};
+  return l;
+}
+
+theme_line theme_curve_line(const theme *t, int slot, int variant) {
+  return compose(theme_palette(t, slot), theme_palette_dash(t, slot),
+                 variant);
+}
+
+theme_line theme_role_line(const theme *t, int role, int variant) {
+  if (role < 0 || role >= THEME_ROLE_COUNT) role = THEME_ROLE_ACCENT;
+  return compose(t->role[role].color, t->role[role].dash, variant);
+}
+
+static const char *const role_names[THEME_ROLE_COUNT] = {
+    "reference", "design-point", "accent",   "total-noise", "noise-an",
+    "noise-lpn", "noise-qn",     "noise-ng", "ng-reference"};
+
+const char *theme_role_name(int role) {
+  return role >= 0 && role < THEME_ROLE_COUNT ? role_names[role] : NULL;
+}
+
+int theme_role_parse(const char *name) {
+  for (int i = 0; name && i < THEME_ROLE_COUNT; i++)
+    if (strcmp(name, role_names[i]) == 0) return i;
+  return -1;
+}
+
+/* The paper theme's roles: brown references, the paper's fig:scheme b
+ * noise colours (accelerometer green, laser red, quantum orange, NG
+ * teal), black total noise, purple NG acceleration. */
+static void default_roles(theme *out) {
+  static const struct {
+    unsigned rgb;
+    int dash;
+  } r[THEME_ROLE_COUNT] = {
+      {0x8b4513, THEME_DASH_SOLID},   {0xc000c0, THEME_DASH_SOLID},
+      {0xd62728, THEME_DASH_SOLID},   {0x1a1a1a, THEME_DASH_SOLID},
+      {0x2ca02c, THEME_DASH_SOLID},   {0xd62728, THEME_DASH_SOLID},
+      {0xff8c00, THEME_DASH_SOLID},   {0x17a2a2, THEME_DASH_SOLID},
+      {0x9467bd, THEME_DASH_DASHDOT}};
+  for (int i = 0; i < THEME_ROLE_COUNT; i++) {
+    out->role[i].color = rgb(r[i].rgb);
+    out->role[i].dash = r[i].dash;
+  }
+}
+
 void theme_default(theme *out) {
   /* pgfplots-like: blue, red, orange, green, then black, brown, violet,
    * teal; all solid (colour distinguishes the curves). */
@@ -143,6 +191,7 @@ void theme_default(theme *out) {
   out->shading[1] = rgba(0x3f6fe8, 0.35); /* blue: new formation only  */
   out->shading[2] = rgba(0xa060b0, 0.45); /* mauve: both               */
   strcpy(out->colormap, "viridis");
+  default_roles(out);
   out->line_data = 1.4;
   out->line_axis = 0.8;
   out->line_grid = 0.4;

@@ -57,6 +57,17 @@ void report_axes_init(plot_axes *ax, const report_draw_ctx *c,
   ax->legend_pos = pn->legend;
 }
 
+plot_style report_line_style(const theme *t, int slot, int role, int variant,
+                             const char *label) {
+  plot_style s = plot_style_palette(t, 0, label);
+  int v = variant >= 0 ? variant : 0;
+  theme_line l =
+      slot >= 0 ? theme_curve_line(t, slot, v) : theme_role_line(t, role, v);
+  s.color = l.color;
+  s.dash = l.dash;
+  return s;
+}
+
 int report_axes_layout(plot_axes *ax, const report_draw_ctx *c,
                        const report_panel *pn, char *err, size_t errlen) {
   char why[256];

@@ -8,9 +8,10 @@
 
 #include "report_internal.h"
 
-/* Palette entries of the noise kinds, as the paper's fig:scheme b boxes:
- * accelerometer green, laser red, quantum orange, NG residual teal. */
-static const int kind_color[NOISE_COUNT] = {3, 1, 2, 7};
+/* The theme roles of the noise kinds. */
+static const int kind_role[NOISE_COUNT] = {
+    THEME_ROLE_NOISE_AN, THEME_ROLE_NOISE_LPN, THEME_ROLE_NOISE_QN,
+    THEME_ROLE_NOISE_NG};
 static const char *const kind_short[] = {"accelerometer", "laser phase",
                                          "quantum", "non-grav. (residual)"};
 
@@ -95,25 +96,23 @@ static void style_of(plot_axes *ax, const report *r, const report_panel *pn,
   const report_curve *cv = &pn->curves[c->curve];
   char sym[REPORT_STR];
   symbol_of(r, pn, c->curve, sym, sizeof sym);
-  int color = cv->color >= 0 ? cv->color : c->curve;
-  *s = plot_style_palette(ax->t, color, label);
-  if (cv->dash >= 0) s->dash = cv->dash;
+  int slot = cv->color >= 0 || cv->role >= 0 ? cv->color : c->curve;
+  /* the formation's variant tells its noise lines from the other's */
   if (c->kind == REPORT_KIND_SIGNAL) {
     snprintf(label, len, "%s signal", sym);
+    *s = report_line_style(ax->t, slot, cv->role, cv->dash, label);
   } else if (c->kind == REPORT_KIND_TOTAL) {
     snprintf(label, len, "%s total noise", sym);
-    s->color = ax->t->foreground;
+    *s = report_line_style(ax->t, -1, THEME_ROLE_TOTAL_NOISE, cv->dash,
+                           label);
   } else if (c->kind == REPORT_KIND_NG_REF) {
     snprintf(label, len, "non-grav. acceleration (NGfreqspec)");
-    *s = plot_style_palette(ax->t, 6, label); /* purple */
-    s->dash = PLOT_DASH_DASHDOT;
+    *s = report_line_style(ax->t, -1, THEME_ROLE_NG_REFERENCE, -1, label);
   } else {
     snprintf(label, len, "%s%s%s", pn->ncurves > 1 ? sym : "",
              pn->ncurves > 1 ? " " : "", kind_short[c->kind]);
-    s->color = theme_palette(ax->t, kind_color[c->kind]);
-    s->dash = theme_palette_dash(ax->t, kind_color[c->kind]);
+    *s = report_line_style(ax->t, -1, kind_role[c->kind], cv->dash, label);
   }
-  s->label = label;
 }
 
 int report_draw_spectrum(const report_draw_ctx *c, const report_panel *pn,

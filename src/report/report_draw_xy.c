@@ -75,10 +75,7 @@ void report_draw_marks(plot_axes *ax, const report_panel *pn,
     const report_vline *v = &pn->vlines[i];
     double at = vline_at(pn, d, i);
     if (!isfinite(at)) continue; /* the model found no value: no line */
-    plot_style s = plot_style_palette(ax->t, 0, NULL);
-    s.color = ax->t->foreground;
-    if (v->color[0]) theme_color_parse(v->color, &s.color);
-    s.dash = v->dash;
+    plot_style s = report_line_style(ax->t, v->color, v->role, v->dash, NULL);
     plot_vline(ax, at / pn->x.factor, &s, v->label[0] ? v->label : NULL);
   }
 }
@@ -105,10 +102,10 @@ static int draw_curves(plot_axes *ax, const report *r, const report_panel *pn,
     else
       report_formation_markup(r, report_curve_formation(pn, cv), label,
                               sizeof label);
-    plot_style s = plot_style_palette(
-        ax->t, cv->color >= 0 ? cv->color : c->curve,
+    int slot = cv->color >= 0 || cv->role >= 0 ? cv->color : c->curve;
+    plot_style s = report_line_style(
+        ax->t, slot, cv->role, cv->dash,
         pn->ncurves > 1 || cv->label[0] ? label : NULL);
-    if (cv->dash >= 0) s.dash = cv->dash;
     s.right = cv->right;
     double *y = report_scaled(c, cv->right ? pn->y2.factor : pn->y.factor);
     if (!y) return REPORT_EFAIL;

@@ -40,6 +40,11 @@ int rl_quantity(rl_ctx *c, const config_setting_t *g, const char *name,
                 int kind, int *out);
 int rl_dash(rl_ctx *c, const config_setting_t *g, const char *name,
             int *out);
+/* A line colour: a palette slot (integer) or a theme role name
+ * ("reference", ...), into *slot or *role; a literal colour is refused,
+ * since it could not follow the theme. */
+int rl_line_color(rl_ctx *c, const config_setting_t *g, const char *name,
+                  int *slot, int *role);
 /* What an axis is: shown results (min, max only), a swept registry
  * parameter (param required), or the frequency (from, to preset). */
 #define RL_AXIS_SHOWN 0
@@ -188,6 +193,11 @@ void report_draw_marks(plot_axes *ax, const report_panel *pn,
 void report_axes_init(plot_axes *ax, const report_draw_ctx *c,
                       const report_panel *pn, double x, double y, double w,
                       double h);
+/* The style of a line whose identity is palette slot `slot` (a theme
+ * role when slot < 0) and line variant `variant` (a report's style, -1:
+ * the theme's own): theme_curve_line / theme_role_line. */
+plot_style report_line_style(const theme *t, int slot, int role, int variant,
+                             const char *label);
 /* plot_axes_layout (errors name the figure) and plot_axes_draw. */
 int report_axes_layout(plot_axes *ax, const report_draw_ctx *c,
                        const report_panel *pn, char *err, size_t errlen);

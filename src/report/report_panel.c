@@ -85,6 +85,7 @@ static int read_curve(rl_ctx *c, const config_setting_t *e, int i,
   report_curve *cv = &pn->curves[i];
   cv->quantity = -1;
   cv->color = -1;
+  cv->role = -1;
   cv->dash = -1;
   cv->line = config_setting_source_line(e);
   int rc = rl_string(c, e, "label", cv->label, sizeof cv->label);
@@ -94,7 +95,7 @@ static int read_curve(rl_ctx *c, const config_setting_t *e, int i,
     rc = rl_quantity(c, e, "quantity", rl_quantity_kind(pn->type),
                      &cv->quantity);
   if (!rc) rc = rl_sets(c, e, "set", &cv->set);
-  if (!rc) rc = rl_int(c, e, "color", 0, THEME_MAX_PALETTE - 1, &cv->color);
+  if (!rc) rc = rl_line_color(c, e, "color", &cv->color, &cv->role);
   if (!rc) rc = rl_dash(c, e, "style", &cv->dash);
   if (!rc) rc = rl_bool(c, e, "tdi_rescale", &cv->tdi_rescale);
   if (!rc) rc = read_side(c, e, pn, cv);
@@ -105,7 +106,6 @@ static int read_vline(rl_ctx *c, const config_setting_t *e, int i,
                       void *ctx) {
   report_panel *pn = ctx;
   report_vline *v = &pn->vlines[i];
-  theme_color col;
   v->at = (double)NAN;
   v->quantity = -1;
   v->line = config_setting_source_line(e);
@@ -127,10 +127,9 @@ static int read_vline(rl_ctx *c, const config_setting_t *e, int i,
   }
   if (!rc) rc = rl_string(c, e, "label", v->label, sizeof v->label);
   if (!rc) rc = rl_dash(c, e, "style", &v->dash);
-  if (!rc) rc = rl_string(c, e, "color", v->color, sizeof v->color);
-  if (!rc && v->color[0] && theme_color_parse(v->color, &col))
-    return cfg_fail(c->d, e, "color", c->err, c->errlen,
-                    "unknown colour '%s'", v->color);
+  v->color = -1;
+  v->role = THEME_ROLE_REFERENCE;
+  if (!rc) rc = rl_line_color(c, e, "color", &v->color, &v->role);
   if (!rc && !isfinite(v->at))
     return cfg_fail(c->d, e, "at", c->err, c->errlen, "missing: at = value");
   if (!rc && v->quantity < 0 && pn->x.log && !(v->at > 0)) {
@@ -249,6 +248,7 @@ int rl_default_curve(rl_ctx *c, const config_setting_t *g,
                       "missing: curves = ( { ... } ) or formation");
     pn->ncurves = 1;
     pn->curves[0].quantity = pn->curves[0].color = pn->curves[0].dash = -1;
+    pn->curves[0].role = -1;
     pn->curves[0].line = pn->line;
   }
   return 0;

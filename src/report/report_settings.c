@@ -184,3 +184,23 @@ int rl_dash(rl_ctx *c, const config_setting_t *g, const char *name,
     }
   return unknown_name(c, s, name, word, dash_name, 4);
 }
+
+int rl_line_color(rl_ctx *c, const config_setting_t *g, const char *name,
+                  int *slot, int *role) {
+  const config_setting_t *s = member(g, name);
+  if (!s) return 0;
+  if (config_setting_type(s) != CONFIG_TYPE_STRING)
+    return rl_int(c, g, name, 0, THEME_MAX_PALETTE - 1, slot);
+  char word[32];
+  if (cfg_get_string(c->d, s, name, word, sizeof word, c->err, c->errlen))
+    return 2;
+  *role = theme_role_parse(word);
+  if (*role >= 0) return 0;
+  theme_color col;
+  if (theme_color_parse(word, &col) == THEME_OK)
+    return cfg_fail(c->d, s, name, c->err, c->errlen,
+                    "'%s' is a literal colour, which cannot follow the theme: "
+                    "name a palette slot (0 to %d) or a theme role",
+                    word, THEME_MAX_PALETTE - 1);
+  return unknown_name(c, s, name, word, theme_role_name, THEME_ROLE_COUNT);
+}
