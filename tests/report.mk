@@ -31,3 +31,11 @@ EXTRA_DIST += tests/test_batch.sh tests/test_batch_pages.sh tests/test_batch_inp
 	tests/data/reports/bad_formation_dup.cfg tests/data/reports/cli_formation.cfg \
 	tests/data/reports/bad_axis_side.cfg tests/data/reports/bad_y2_unused.cfg \
 	tests/data/reports/same_line.cfg tests/data/reports/bad_same_line.cfg
+
+# Issue 12: every figure of the shipped reports in every theme keeps the
+# lines of each legend apart (colour and dash as drawn).
+check_PROGRAMS += tests/test_theme_figures
+TESTS += tests/test_theme_figures
+tests_test_theme_figures_SOURCES = tests/test_theme_figures.c
+tests_test_theme_figures_CFLAGS = $(TEST_CFLAGS) $(CAIRO_CFLAGS)
+tests_test_theme_figures_LDADD = libgrreport.a libgrplot.a $(TEST_LDADD) $(CAIRO_LIBS)

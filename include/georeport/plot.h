@@ -288,6 +288,13 @@ int plot_caption(cairo_t *cr, const theme *t, double x, double y, double w,
 void plot_apply_style(cairo_t *cr, const theme *t, const plot_style *s);
 void plot_set_color(cairo_t *cr, theme_color c);
 
+/* Records the axes drawn on cr (for tests: the legend entries, with the
+ * resolved colour and dash of each line a reader sees): from now on
+ * plot_axes_finish calls fn(ax, ctx) for every axes finished on cr.
+ * Returns 0 or PLOT_EINVAL (out of memory). */
+typedef void (*plot_legend_fn)(const plot_axes *ax, void *ctx);
+int plot_record_legends(cairo_t *cr, plot_legend_fn fn, void *ctx);
+
 /* ---- output -------------------------------------------------------- */
 typedef enum { PLOT_FMT_PDF = 0, PLOT_FMT_SVG = 1, PLOT_FMT_PNG = 2 } plot_format;
 #define PLOT_DEFAULT_DPI 150.0

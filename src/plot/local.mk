@@ -15,6 +15,7 @@ libgrplot_a_SOURCES = \
 	src/plot/plot_text.c \
 	src/plot/plot_axes.c \
 	src/plot/plot_legend.c \
+	src/plot/plot_record.c \
 	src/plot/plot_data.c \
 	src/plot/plot_heatmap.c \
 	src/plot/plot_contour.c \

@@ -357,6 +357,7 @@ void plot_axes_finish(plot_axes *ax) {
   cairo_stroke(cr);
   cairo_restore(cr);
   if (ax->cb_set) plot_colorbar_draw(ax);
+  plot_record_axes(ax);
   plot_legend_draw(ax);
   double ty = ax->py - GAP;
   if (ax->title[0])

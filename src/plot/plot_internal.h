@@ -27,6 +27,8 @@ void plot_legend_add(plot_axes *ax, int kind, const plot_style *s,
                      const char *label);
 /* Draws the legend (plot_axes_finish). */
 void plot_legend_draw(plot_axes *ax);
+/* Hands the finished axes to the recorder of plot_record_legends. */
+void plot_record_axes(const plot_axes *ax);
 /* Draws the colour bar recorded by plot_heatmap (plot_axes_finish). */
 void plot_colorbar_draw(plot_axes *ax);
 /* Width reserved right of the box for a colour bar [pt]. */
