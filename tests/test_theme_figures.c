@@ -123,6 +123,82 @@ static int check_report(const char *name, const char *preset,
   return t.panels / nth;
 }
 
+/* The y axis of every panel drawn, its lowest total noise and its
+ * labelled ticks. */
+typedef struct {
+  int n;
+  double ymin[8], ymax[8];
+  int labels[8];
+} axes_seen;
+
+static void seen(const plot_axes *ax, void *ctx) {
+  axes_seen *s = ctx;
+  if (s->n >= 8) return;
+  int k = 0;
+  for (int i = 0; i < ax->yt.n; i++) k += ax->yt.t[i].major;
+  s->ymin[s->n] = fmin(ax->ya.min, ax->ya.max);
+  s->ymax[s->n] = fmax(ax->ya.min, ax->ya.max);
+  s->labels[s->n++] = k;
+}
+
+static double total_min(const report_panel_data *d) {
+  double lo = INFINITY;
+  for (int k = 0; k < d->ncols; k++)
+    for (size_t i = 0; d->col[k].kind == REPORT_KIND_TOTAL && i < d->col[k].n;
+         i++)
+      if (d->col[k].v[i] > 0) lo = fmin(lo, d->col[k].v[i]);
+  return lo;
+}
+
+/* The mission report's first figure at grace-next ran its y axis down to
+ * 1e-185 (the signal's fall-off) with no labels above 1e-95: now the
+ * window ends a decade below the lowest noise, at most 13 decades under
+ * the total noise's minimum, and has 4 to 10 labels. */
+START_TEST(spectrum_window) {
+  char path[1024], err[1024] = "";
+  snprintf(path, sizeof path, "%s/reports/mission.cfg", testutil_srcdir());
+  report r;
+  ck_assert_msg(report_load(path, &r, err, sizeof err) == 0, "%s", err);
+  mission m;
+  mission_defaults(&m);
+  ck_assert_int_eq(report_apply_sets(&r, &r.mission, &m.p, err, sizeof err),
+                   0);
+  ck_assert_int_eq(mission_load_preset("grace-next", &m, err, sizeof err), 0);
+  const report_figure *f = report_find_figure(&r, "design_spectra");
+  ck_assert_ptr_nonnull(f);
+  report_formations *fs = report_formations_new(&r);
+  report_figure_data d;
+  ck_assert_int_eq(report_compute_scaled(&r, f, &m.p, fs, 0.2, 0.05, &d, err,
+                                         sizeof err),
+                   0);
+  theme th;
+  theme_default(&th);
+  axes_seen s = {0};
+  double w, h;
+  report_figure_size(f, &w, &h);
+  cairo_surface_t *sf =
+      cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, NULL);
+  cairo_t *cr = cairo_create(sf);
+  plot_record_legends(cr, seen, &s);
+  report_draw_ctx c = {&r, f, &d, &m.p, &th, cr};
+  ck_assert_int_eq(report_draw_figure(&c, 0, 0, w, h, err, sizeof err), 0);
+  cairo_destroy(cr);
+  cairo_surface_destroy(sf);
+  ck_assert_int_eq(s.n, f->npanels);
+  for (int i = 0; i < s.n; i++) {
+    double tmin = total_min(&d.p[i]);
+    ck_assert_msg(s.ymin[i] < tmin / 10 * 1.0001 && s.ymin[i] >= tmin * 1e-13,
+                  "panel %d: y from %g, total noise from %g", i, s.ymin[i],
+                  tmin);
+    ck_assert_int_ge(s.labels[i], PLOT_MIN_LABELS);
+    ck_assert_int_le(s.labels[i], PLOT_MAX_LABELS);
+  }
+  report_figure_data_free(&d);
+  report_formations_free(fs);
+  report_free(&r);
+}
+END_TEST
+
 START_TEST(legend_lines_apart_in_every_theme) {
   theme th[16];
   int nth = load_themes(th, 16);
@@ -139,6 +215,7 @@ static Suite *suite(void) {
   Suite *s = suite_create("theme_figures");
   TCase *tc = tcase_create("core");
   tcase_set_timeout(tc, 600);
+  tcase_add_test(tc, spectrum_window);
   tcase_add_test(tc, legend_lines_apart_in_every_theme);
   suite_add_tcase(s, tc);
   return s;

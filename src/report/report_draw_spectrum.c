@@ -115,6 +115,34 @@ static void style_of(plot_axes *ax, const report *r, const report_panel *pn,
   }
 }
 
+/* The default floor of a spectrum's y axis.  Spectra are read where the
+ * signal and the noise meet, so the window goes down to the lowest noise
+ * drawn (and a decade below it, where the shading can be seen to close)
+ * and no further: the
+ * signal's fall-off at high frequencies (down to 1e-185 m s^-2 Hz^-1 at
+ * the grace-next preset) is clipped, as in the paper's fig:noise_spec
+ * (1e-22 .. 1e-6).  A noise more than REPORT_SPECTRUM_DEPTH below the
+ * total noise's minimum adds nothing a reader can see and does not lower
+ * the floor.  NaN without a total noise. */
+#define REPORT_SPECTRUM_DEPTH 1e12
+static double noise_floor(const report_panel_data *d) {
+  double lo_noise = INFINITY, lo_total = INFINITY;
+  for (int k = 0; k < d->ncols; k++) {
+    const report_column *c = &d->col[k];
+    if (c->role != REPORT_COL_Y || c->kind == REPORT_KIND_SIGNAL ||
+        c->kind == REPORT_KIND_NG_REF)
+      continue;
+    for (size_t i = 0; i < c->n; i++) {
+      double v = c->v[i];
+      if (!isfinite(v) || v <= 0) continue;
+      lo_noise = fmin(lo_noise, v);
+      if (c->kind == REPORT_KIND_TOTAL) lo_total = fmin(lo_total, v);
+    }
+  }
+  if (!isfinite(lo_total)) return (double)NAN;
+  return fmax(lo_noise, lo_total / REPORT_SPECTRUM_DEPTH) / 10;
+}
+
 int report_draw_spectrum(const report_draw_ctx *c, const report_panel *pn,
                          const report_panel_data *d, double x, double y,
                          double w, double h, char *err, size_t errlen) {
@@ -124,6 +152,8 @@ int report_draw_spectrum(const report_draw_ctx *c, const report_panel *pn,
   report_setup_axis(&ax.ya, &pn->y, "Signal and noise", "m s^-2 Hz^-1/2");
   double lo, hi;
   report_data_range(d, REPORT_COL_Y, 1.0, pn->y.log, &lo, &hi);
+  double floor_y = noise_floor(d);
+  if (pn->y.log && floor_y > lo && floor_y < hi) lo = floor_y;
   report_axis_range(&ax.ya, &pn->y, lo, hi);
   report_axis_range(&ax.xa, &pn->x, pn->x.from / pn->x.factor,
                     pn->x.to / pn->x.factor);
