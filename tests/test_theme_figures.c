@@ -93,20 +93,28 @@ static void draw_all(const report *r, const report_figure *f,
   }
 }
 
+/* Loads reports/NAME.cfg and its mission as the batch does (defaults,
+ * the report's mission group, then the preset if any). */
+static void load_report(const char *name, const char *preset, report *r,
+                        mission *m) {
+  char path[1024], err[1024] = "";
+  snprintf(path, sizeof path, "%s/reports/%s.cfg", testutil_srcdir(), name);
+  ck_assert_msg(report_load(path, r, err, sizeof err) == 0, "%s", err);
+  mission_defaults(m);
+  ck_assert_int_eq(report_apply_sets(r, &r->mission, &m->p, err, sizeof err),
+                   0);
+  if (preset)
+    ck_assert_msg(mission_load_preset(preset, m, err, sizeof err) == 0,
+                  "%s", err);
+}
+
 /* Returns the number of panels with two or more legend lines. */
 static int check_report(const char *name, const char *preset,
                         const theme *th, int nth) {
-  char path[1024], err[1024] = "";
-  snprintf(path, sizeof path, "%s/reports/%s.cfg", testutil_srcdir(), name);
+  char err[1024] = "";
   report r;
-  ck_assert_msg(report_load(path, &r, err, sizeof err) == 0, "%s", err);
   mission m;
-  mission_defaults(&m);
-  ck_assert_int_eq(report_apply_sets(&r, &r.mission, &m.p, err, sizeof err),
-                   0);
-  if (preset)
-    ck_assert_msg(mission_load_preset(preset, &m, err, sizeof err) == 0,
-                  "%s", err);
+  load_report(name, preset, &r, &m);
   report_formations *fs = report_formations_new(&r);
   ck_assert_ptr_nonnull(fs);
   tally t = {NULL, 0, 0};
@@ -155,15 +163,10 @@ static double total_min(const report_panel_data *d) {
  * window ends a decade below the lowest noise, at most 13 decades under
  * the total noise's minimum, and has 4 to 10 labels. */
 START_TEST(spectrum_window) {
-  char path[1024], err[1024] = "";
-  snprintf(path, sizeof path, "%s/reports/mission.cfg", testutil_srcdir());
+  char err[1024] = "";
   report r;
-  ck_assert_msg(report_load(path, &r, err, sizeof err) == 0, "%s", err);
   mission m;
-  mission_defaults(&m);
-  ck_assert_int_eq(report_apply_sets(&r, &r.mission, &m.p, err, sizeof err),
-                   0);
-  ck_assert_int_eq(mission_load_preset("grace-next", &m, err, sizeof err), 0);
+  load_report("mission", "grace-next", &r, &m);
   const report_figure *f = report_find_figure(&r, "design_spectra");
   ck_assert_ptr_nonnull(f);
   report_formations *fs = report_formations_new(&r);
