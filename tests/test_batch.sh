@@ -166,6 +166,11 @@ bad_exit "unknown report setting" \
   -r "$bad/bad_setting.cfg"
 bad_exit "unknown quantity" "bad_quantity.cfg:4: quantity:" -r "$bad/bad_quantity.cfg"
 bad_exit "unknown parameter" "bad_param.cfg:4: param:" -r "$bad/bad_param.cfg"
+bad_exit "a literal colour in a report" \
+  "bad_color.cfg:5: color: '#8b4513' is a literal colour, which cannot follow the theme" \
+  -r "$bad/bad_color.cfg"
+bad_exit "an unknown colour role" "bad_role.cfg:5: color: .*did you mean 'reference'" \
+  -r "$bad/bad_role.cfg"
 bad_exit "--only with an unknown id" "no figure 'fig4neu'; did you mean 'fig4new'" \
   -r "$paper" --only fig4neu
 bad_exit "invalid theme" "theme" -r "$paper" --theme no-such-theme

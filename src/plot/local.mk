@@ -34,3 +34,4 @@ dist_themes_DATA += \
 	themes/dark.theme \
 	themes/print.theme \
 	themes/colorblind.theme
+EXTRA_DIST += themes/README.md
