@@ -15,6 +15,7 @@ libgrplot_a_SOURCES = \
 	src/plot/plot_text.c \
 	src/plot/plot_axes.c \
 	src/plot/plot_legend.c \
+	src/plot/plot_record.c \
 	src/plot/plot_data.c \
 	src/plot/plot_heatmap.c \
 	src/plot/plot_contour.c \
@@ -33,3 +34,4 @@ dist_themes_DATA += \
 	themes/dark.theme \
 	themes/print.theme \
 	themes/colorblind.theme
+EXTRA_DIST += themes/README.md

@@ -8,9 +8,10 @@
 
 #include "report_internal.h"
 
-/* Palette entries of the noise kinds, as the paper's fig:scheme b boxes:
- * accelerometer green, laser red, quantum orange, NG residual teal. */
-static const int kind_color[NOISE_COUNT] = {3, 1, 2, 7};
+/* The theme roles of the noise kinds. */
+static const int kind_role[NOISE_COUNT] = {
+    THEME_ROLE_NOISE_AN, THEME_ROLE_NOISE_LPN, THEME_ROLE_NOISE_QN,
+    THEME_ROLE_NOISE_NG};
 static const char *const kind_short[] = {"accelerometer", "laser phase",
                                          "quantum", "non-grav. (residual)"};
 
@@ -95,25 +96,51 @@ static void style_of(plot_axes *ax, const report *r, const report_panel *pn,
   const report_curve *cv = &pn->curves[c->curve];
   char sym[REPORT_STR];
   symbol_of(r, pn, c->curve, sym, sizeof sym);
-  int color = cv->color >= 0 ? cv->color : c->curve;
-  *s = plot_style_palette(ax->t, color, label);
-  if (cv->dash >= 0) s->dash = cv->dash;
+  int slot = cv->color >= 0 || cv->role >= 0 ? cv->color : c->curve;
+  /* the formation's variant tells its noise lines from the other's */
   if (c->kind == REPORT_KIND_SIGNAL) {
     snprintf(label, len, "%s signal", sym);
+    *s = report_line_style(ax->t, slot, cv->role, cv->dash, label);
   } else if (c->kind == REPORT_KIND_TOTAL) {
     snprintf(label, len, "%s total noise", sym);
-    s->color = ax->t->foreground;
+    *s = report_line_style(ax->t, -1, THEME_ROLE_TOTAL_NOISE, cv->dash,
+                           label);
   } else if (c->kind == REPORT_KIND_NG_REF) {
     snprintf(label, len, "non-grav. acceleration (NGfreqspec)");
-    *s = plot_style_palette(ax->t, 6, label); /* purple */
-    s->dash = PLOT_DASH_DASHDOT;
+    *s = report_line_style(ax->t, -1, THEME_ROLE_NG_REFERENCE, -1, label);
   } else {
     snprintf(label, len, "%s%s%s", pn->ncurves > 1 ? sym : "",
              pn->ncurves > 1 ? " " : "", kind_short[c->kind]);
-    s->color = theme_palette(ax->t, kind_color[c->kind]);
-    s->dash = theme_palette_dash(ax->t, kind_color[c->kind]);
+    *s = report_line_style(ax->t, -1, kind_role[c->kind], cv->dash, label);
   }
-  s->label = label;
+}
+
+/* The default floor of a spectrum's y axis.  Spectra are read where the
+ * signal and the noise meet, so the window goes down to the lowest noise
+ * drawn (and a decade below it, where the shading can be seen to close)
+ * and no further: the
+ * signal's fall-off at high frequencies (down to 1e-185 m s^-2 Hz^-1 at
+ * the grace-next preset) is clipped, as in the paper's fig:noise_spec
+ * (1e-22 .. 1e-6).  A noise more than REPORT_SPECTRUM_DEPTH below the
+ * total noise's minimum adds nothing a reader can see and does not lower
+ * the floor.  NaN without a total noise. */
+#define REPORT_SPECTRUM_DEPTH 1e12
+static double noise_floor(const report_panel_data *d) {
+  double lo_noise = INFINITY, lo_total = INFINITY;
+  for (int k = 0; k < d->ncols; k++) {
+    const report_column *c = &d->col[k];
+    if (c->role != REPORT_COL_Y || c->kind == REPORT_KIND_SIGNAL ||
+        c->kind == REPORT_KIND_NG_REF)
+      continue;
+    for (size_t i = 0; i < c->n; i++) {
+      double v = c->v[i];
+      if (!isfinite(v) || v <= 0) continue;
+      lo_noise = fmin(lo_noise, v);
+      if (c->kind == REPORT_KIND_TOTAL) lo_total = fmin(lo_total, v);
+    }
+  }
+  if (!isfinite(lo_total)) return (double)NAN;
+  return fmax(lo_noise, lo_total / REPORT_SPECTRUM_DEPTH) / 10;
 }
 
 int report_draw_spectrum(const report_draw_ctx *c, const report_panel *pn,
@@ -125,6 +152,8 @@ int report_draw_spectrum(const report_draw_ctx *c, const report_panel *pn,
   report_setup_axis(&ax.ya, &pn->y, "Signal and noise", "m s^-2 Hz^-1/2");
   double lo, hi;
   report_data_range(d, REPORT_COL_Y, 1.0, pn->y.log, &lo, &hi);
+  double floor_y = noise_floor(d);
+  if (pn->y.log && floor_y > lo && floor_y < hi) lo = floor_y;
   report_axis_range(&ax.ya, &pn->y, lo, hi);
   report_axis_range(&ax.xa, &pn->x, pn->x.from / pn->x.factor,
                     pn->x.to / pn->x.factor);
