@@ -17,7 +17,7 @@ PKG_CHECK_MODULES([GSL], [gsl >= 2.5])
 PKG_CHECK_MODULES([LIBCONFIG], [libconfig >= 1.5])
 PKG_CHECK_MODULES([CHECK], [check >= 0.10])
 PKG_CHECK_MODULES([NCURSES], [ncursesw >= 6.0])
-PKG_CHECK_MODULES([CAIRO], [cairo >= 1.14 pangocairo >= 1.40])
+PKG_CHECK_MODULES([CAIRO], [cairo >= 1.16 pangocairo >= 1.40 zlib])
 AC_SEARCH_LIBS([sqrt], [m])
 # results_compute shares formations among the cores.
 AC_SUBST([PTHREAD_CFLAGS], [-pthread])

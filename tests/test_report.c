@@ -18,6 +18,7 @@
 #include "georeport/spectra.h"
 #include "georeport/sweep.h"
 #include "testutil.h"
+#include "../src/report/report_internal.h" /* report_markup_plain */
 
 #define MAX_ROWS 4096
 #define MAX_CSV_COLS 64
@@ -39,14 +40,21 @@ static void csv_read(const char *path, csv_t *c) {
   memset(c, 0, sizeof *c);
   ck_assert(fgets(line, sizeof line, f) != NULL);
   line[strcspn(line, "\n")] = '\0';
-  for (char *save = NULL, *t = strtok_r(line, ",", &save); t;
-       t = strtok_r(NULL, ",", &save)) {
-    snprintf(c->name[c->ncols], sizeof c->name[0], "%s", t);
+  /* header fields per RFC 4180: "a, b" is one field (no "" inside here) */
+  for (char *p = line; *p && c->ncols < MAX_CSV_COLS;) {
+    int quoted = *p == '"';
+    char *end = quoted ? strchr(p + 1, '"') : p + strcspn(p, ",");
+    ck_assert(end != NULL);
+    snprintf(c->name[c->ncols], sizeof c->name[0], "%.*s",
+             (int)(end - p - quoted), p + quoted);
     c->v[c->ncols] = calloc(MAX_ROWS, sizeof(double));
     c->ncols++;
+    p = end + quoted;
+    if (*p == ',') p++;
   }
   while (fgets(line, sizeof line, f) && c->nrows < MAX_ROWS) {
     char *p = line;
+    if (*p == '\n') continue; /* a map's scan break, as numpy skips it */
     for (int k = 0; k < c->ncols; k++) {
       char *end;
       c->v[k][c->nrows] = strtod(p, &end);
@@ -269,8 +277,8 @@ START_TEST(test_spectrum_csv) {
   compute_csv("tests/data/reports/small.cfg", "spec", &r, &d, &c, &base);
   int sig = -1, tot = -1;
   for (int k = 0; k < c.ncols; k++) {
-    if (strstr(c.name[k], "T3 signal")) sig = k;
-    if (strstr(c.name[k], "T3 total noise")) tot = k;
+    if (strstr(c.name[k], "α^T_3 signal")) sig = k;
+    if (strstr(c.name[k], "α^T_3 total noise")) tot = k;
   }
   ck_assert_msg(sig > 0 && tot > 0, "T3 columns missing");
   ck_assert_str_eq(c.name[0], "f [Hz]");
@@ -289,6 +297,24 @@ START_TEST(test_spectrum_csv) {
   csv_free(&c);
   report_figure_data_free(&d);
   report_free(&r);
+}
+END_TEST
+
+/* CSV headers are plain text: tags stripped, scripts as ^ and _ (braced
+ * when more than one token), entities resolved to UTF-8. */
+START_TEST(test_markup_plain) {
+  static const char *const cases[][2] = {
+      {"α<sup>T</sup><sub>3</sub>", "α^T_3"},
+      {"a<sub>0</sub> = 10<sup>-12</sup>", "a_0 = 10^-12"},
+      {"α<sup>T</sup><sub>6,DM</sub>, solid", "α^T_{6,DM}, solid"},
+      {"&#948;<sub>QN</sub> in m Hz<sup>-1/2</sup>", "δ_QN in m Hz^-1/2"},
+      {"<b>bold</b> <span size=\"smaller\">\"q\"</span>", "bold \"q\""},
+  };
+  char out[REPORT_STR];
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+    report_markup_plain(cases[i][0], out, sizeof out);
+    ck_assert_str_eq(out, cases[i][1]);
+  }
 }
 END_TEST
 
@@ -500,6 +526,7 @@ static Suite *suite(void) {
   TCase *tc = tcase_create("report");
   tcase_set_timeout(tc, 60);
   tcase_add_test(tc, test_paper_loads);
+  tcase_add_test(tc, test_markup_plain);
   tcase_add_test(tc, test_sweep_csv);
   tcase_add_test(tc, test_failed_points);
   tcase_add_test(tc, test_spectrum_csv);

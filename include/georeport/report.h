@@ -311,6 +311,8 @@ int report_compute_scaled(const report *r, const report_figure *f,
                           report_figure_data *out, char *err, size_t errlen);
 void report_figure_data_free(report_figure_data *d);
 
+/* The number of data columns of a figure (0: a schematic, no CSV). */
+int report_data_columns(const report_figure_data *d);
 /* Writes the figure's data as CSV (temporary file + rename). */
 int report_write_csv(const report_figure_data *d, const report_figure *f,
                      const char *path, char *err, size_t errlen);

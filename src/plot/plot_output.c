@@ -1,5 +1,9 @@
 /* Output backends: PDF (multi-page), SVG and PNG files written to a
- * temporary name in the target directory and renamed when complete. */
+ * temporary name in the target directory and renamed when complete.
+ * PNGs say their resolution (a pHYs chunk: cairo writes none), PDFs their
+ * title and author, so that LaTeX and word processors size them right. */
+#include "config.h"
+
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <errno.h>
@@ -10,6 +14,7 @@
 #include <strings.h>
 #include <time.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include "plot_internal.h"
 
@@ -44,7 +49,7 @@ static cairo_status_t write_fp(void *closure, const unsigned char *data,
                                unsigned int length) {
   plot_output *o = closure;
   if (o->failed) return CAIRO_STATUS_WRITE_ERROR;
-  if (o->format == PLOT_FMT_SVG) { /* collected, see renumber_svg */
+  if (o->format != PLOT_FMT_PDF) { /* collected: renumber_svg, write_png */
     if (o->memlen + length > o->memcap) {
       size_t cap = o->memcap ? o->memcap : 65536;
       while (cap < o->memlen + length) cap *= 2;
@@ -114,6 +119,41 @@ static int renumber_svg(plot_output *o) {
   return 0;
 }
 
+static void put_be32(unsigned char *p, unsigned long v) {
+  p[0] = (unsigned char)(v >> 24);
+  p[1] = (unsigned char)(v >> 16);
+  p[2] = (unsigned char)(v >> 8);
+  p[3] = (unsigned char)v;
+}
+
+/* Writes the collected PNG with a pHYs chunk (pixels per metre, both
+ * axes) right after IHDR, where the PNG specification wants it: before
+ * the image data. */
+static int write_png(plot_output *o) {
+  static const unsigned char sig[8] = {137, 'P', 'N', 'G', 13, 10, 26, 10};
+  const size_t after_ihdr = 8 + 4 + 4 + 13 + 4;
+  if (o->memlen < after_ihdr || memcmp(o->mem, sig, 8) != 0 ||
+      memcmp(o->mem + 12, "IHDR", 4) != 0) {
+    errno = EINVAL; /* not what cairo writes */
+    return -1;
+  }
+  unsigned char phys[4 + 4 + 9 + 4];
+  unsigned long ppm = (unsigned long)lround(o->dpi / 0.0254);
+  put_be32(phys, 9);
+  memcpy(phys + 4, "pHYs", 4);
+  put_be32(phys + 8, ppm);
+  put_be32(phys + 12, ppm);
+  phys[16] = 1; /* unit: the metre */
+  put_be32(phys + 17, crc32(crc32(0L, Z_NULL, 0), phys + 4, 4 + 9));
+  FILE *fp = o->file.fp;
+  if (fwrite(o->mem, 1, after_ihdr, fp) != after_ihdr ||
+      fwrite(phys, 1, sizeof phys, fp) != sizeof phys ||
+      fwrite(o->mem + after_ihdr, 1, o->memlen - after_ihdr, fp) !=
+          o->memlen - after_ihdr)
+    return -1;
+  return 0;
+}
+
 static void release(plot_output *o) {
   o->failed = 1; /* what the surface still flushes goes nowhere */
   if (o->cr) cairo_destroy(o->cr);
@@ -159,6 +199,8 @@ int plot_surface_open(plot_output *o, const char *path, int format,
                                    date);
     cairo_pdf_surface_set_metadata(o->surface, CAIRO_PDF_METADATA_CREATOR,
                                    "georeport");
+    cairo_pdf_surface_set_metadata(o->surface, CAIRO_PDF_METADATA_AUTHOR,
+                                   "georeport " PACKAGE_VERSION);
   } else if (format == PLOT_FMT_SVG) {
     o->surface = cairo_svg_surface_create_for_stream(write_fp, o, width_pt,
                                                      height_pt);
@@ -223,7 +265,8 @@ int plot_surface_close(plot_output *o, char *err, size_t errlen) {
   o->surface = NULL;
   int bad = st != CAIRO_STATUS_SUCCESS || o->failed;
   errno = 0;
-  if (!bad && o->format == PLOT_FMT_SVG && renumber_svg(o) != 0) {
+  if (!bad && (o->format == PLOT_FMT_SVG ? renumber_svg(o)
+                : o->format == PLOT_FMT_PNG ? write_png(o) : 0) != 0) {
     bad = 1;
     o->write_errno = errno ? errno : EIO;
   }

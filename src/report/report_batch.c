@@ -182,7 +182,8 @@ static int one_figure(batch *b, report_formations *fs, int k, char *err,
   int rc = report_compute_scaled(&b->r, f, &b->m.p, fs, b->o->points_scale,
                                  sim3d_scale(b->o), &b->data[k], err, errlen);
   snprintf(path, sizeof path, "%s/data/%s.csv", b->dir, f->id);
-  if (!rc) rc = report_write_csv(&b->data[k], f, path, err, errlen);
+  if (!rc && report_data_columns(&b->data[k]) > 0) /* schematics: none */
+    rc = report_write_csv(&b->data[k], f, path, err, errlen);
   report_draw_ctx c = {&b->r, f, &b->data[k], &b->m.p, &b->t, NULL};
   for (int fmt = 0; !rc && fmt < 3; fmt++) {
     if (!(b->o->formats & (1u << fmt))) continue;

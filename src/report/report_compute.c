@@ -200,7 +200,7 @@ static int frequency_curve(const report *r, const report_figure *f,
   if (c->label[0])
     snprintf(name, sizeof name, "%s", c->label);
   else
-    snprintf(name, sizeof name, "%s", report_fq_name(q));
+    snprintf(name, sizeof name, "%s", report_fq_label(q));
   report_column *col = report_data_add(d, REPORT_COL_Y, ci, 0, name, "", n);
   if (!col || engine_bind(fm, &p, &b))
     return report_fail(r, c->line, REPORT_EFAIL, err, errlen,

@@ -1,6 +1,7 @@
-/* The data behind a figure: named columns, and their CSV file.  One
- * column per plotted curve with "name [unit]" headers; numbers in the C
- * locale with the shortest digits that read back exactly; written to a
+/* The data behind a figure: named columns, and their CSV file (RFC 4180,
+ * UTF-8).  One column per plotted curve with unique plain-text "name
+ * [unit]" headers; numbers in the C locale with the shortest digits that
+ * read back exactly, an empty field where there is none; written to a
  * temporary file and renamed, so no half-written CSV is ever left. */
 #include <math.h>
 #include <stdio.h>
@@ -47,21 +48,65 @@ void report_figure_data_free(report_figure_data *d) {
   d->npanels = 0;
 }
 
-static void write_header(FILE *fp, const report_figure_data *d,
-                         const report_figure *f) {
-  int first = 1;
-  for (int i = 0; i < d->npanels; i++) {
-    const report_panel_data *pd = &d->p[i];
-    const char *tag = f->npanels > 1 ? f->panels[pd->panel].tag : "";
-    for (int k = 0; k < pd->ncols; k++) {
-      const report_column *c = &pd->col[k];
-      fprintf(fp, "%s%s%s%s", first ? "" : ",", tag, tag[0] ? " " : "",
-              c->name);
-      if (c->unit[0]) fprintf(fp, " [%s]", c->unit);
-      first = 0;
-    }
+/* An RFC 4180 field: quoted (quotes doubled) when it holds a comma, a
+ * quote or a line break, else as it is. */
+static void write_field(FILE *fp, const char *s) {
+  if (!strpbrk(s, ",\"\r\n")) {
+    fputs(s, fp);
+    return;
   }
+  fputc('"', fp);
+  for (; *s; s++) {
+    if (*s == '"') fputc('"', fp);
+    fputc(*s, fp);
+  }
+  fputc('"', fp);
+}
+
+/* "a) name [unit]" ("a) name (2) [unit]" for the second of that name):
+ * a dimensionless number says [1]; a table's values carry their units in
+ * its "unit" column. */
+static void column_title(const report_figure *f, const report_panel_data *pd,
+                         const report_column *c, int copy, char *out,
+                         size_t len) {
+  const report_panel *pn = &f->panels[pd->panel];
+  const char *tag = f->npanels > 1 ? pn->tag : "";
+  int unitless = c->role == REPORT_COL_TEXT || pn->type == REPORT_TABLE;
+  char nth[16] = "";
+  if (copy > 1) snprintf(nth, sizeof nth, " (%d)", copy);
+  snprintf(out, len, "%s%s%s%s%s%s%s", tag, tag[0] ? " " : "", c->name, nth,
+           unitless ? "" : " [", unitless ? "" : c->unit[0] ? c->unit : "1",
+           unitless ? "" : "]");
+}
+
+typedef char column_title_buf[2 * REPORT_STR + 32];
+
+static int title_seen(const column_title_buf *seen, int n, const char *t) {
+  for (int j = 0; j < n; j++)
+    if (strcmp(seen[j], t) == 0) return 1;
+  return 0;
+}
+
+/* Column titles, each unique. */
+static int write_header(FILE *fp, const report_figure_data *d,
+                        const report_figure *f) {
+  column_title_buf *seen = calloc((size_t)report_data_columns(d) + 1,
+                                  sizeof *seen);
+  int nseen = 0;
+  if (!seen) return -1;
+  for (int i = 0; i < d->npanels; i++)
+    for (int k = 0; k < d->p[i].ncols; k++) {
+      int copy = 1;
+      do
+        column_title(f, &d->p[i], &d->p[i].col[k], copy++, seen[nseen],
+                     sizeof seen[0]);
+      while (title_seen(seen, nseen, seen[nseen]));
+      if (nseen) fputc(',', fp);
+      write_field(fp, seen[nseen++]);
+    }
   fputc('\n', fp);
+  free(seen);
+  return 0;
 }
 
 static size_t rows_of(const report_figure_data *d) {
@@ -72,22 +117,34 @@ static size_t rows_of(const report_figure_data *d) {
   return rows;
 }
 
+/* One NaN spelling: the empty field (also past a column's end). */
 static void write_cell(FILE *fp, const report_column *c, size_t row) {
   char num[40];
   if (row >= c->n) return;
   if (c->text) {
-    fputs(c->text[row] ? c->text[row] : "", fp);
+    write_field(fp, c->text[row] ? c->text[row] : "");
   } else if (isfinite(c->v[row])) {
     cfg_format_exact(c->v[row], num, sizeof num);
     fputs(num, fp);
-  } else {
-    fputs("nan", fp);
   }
 }
 
+/* A figure that is one heat map is written as gnuplot's pm3d reads it:
+ * a blank line after each scan (each y value).  pandas and numpy skip
+ * blank lines. */
+static size_t scan_length(const report_figure_data *d) {
+  if (d->npanels != 1) return 0;
+  for (int k = 0; k < d->p[0].ncols; k++)
+    if (d->p[0].col[k].role < REPORT_COL_MAP_X ||
+        d->p[0].col[k].role > REPORT_COL_MAP_Z)
+      return 0;
+  return d->p[0].nx;
+}
+
 static void write_rows(FILE *fp, const report_figure_data *d) {
-  size_t rows = rows_of(d);
+  size_t rows = rows_of(d), scan = scan_length(d);
   for (size_t r = 0; r < rows; r++) {
+    if (scan && r > 0 && r % scan == 0) fputc('\n', fp);
     int first = 1;
     for (int i = 0; i < d->npanels; i++)
       for (int k = 0; k < d->p[i].ncols; k++) {
@@ -99,11 +156,21 @@ static void write_rows(FILE *fp, const report_figure_data *d) {
   }
 }
 
+int report_data_columns(const report_figure_data *d) {
+  int n = 0;
+  for (int i = 0; i < d->npanels; i++) n += d->p[i].ncols;
+  return n;
+}
+
 int report_write_csv(const report_figure_data *d, const report_figure *f,
                      const char *path, char *err, size_t errlen) {
   atomic_file a;
   if (atomic_file_open(&a, path, err, errlen) != 0) return REPORT_EFAIL;
-  write_header(a.fp, d, f);
+  if (write_header(a.fp, d, f) != 0) {
+    atomic_file_abort(&a);
+    snprintf(err, errlen, "%s: out of memory", path);
+    return REPORT_EFAIL;
+  }
   write_rows(a.fp, d);
   return atomic_file_commit(&a, err, errlen) == 0 ? 0 : REPORT_EFAIL;
 }

@@ -5,6 +5,14 @@
 
 #include "report_render.h"
 
+/* The PDF's Title and Subject, as plain text (no Pango markup). */
+static void set_title(plot_output *o, const char *title, const char *subject) {
+  char t[2 * REPORT_STR], s[2 * REPORT_STR];
+  report_markup_plain(title, t, sizeof t);
+  report_markup_plain(subject, s, sizeof s);
+  plot_surface_set_title(o, t, s[0] ? s : NULL);
+}
+
 int report_render_figure(const report_draw_ctx *c, const char *path,
                          int format, int dpi, char *err, size_t errlen) {
   plot_output o;
@@ -13,7 +21,7 @@ int report_render_figure(const report_draw_ctx *c, const char *path,
   report_figure_size(c->f, &w, &h);
   if (plot_surface_open(&o, path, format, w, h, dpi, why, sizeof why))
     return report_fail(c->r, 0, REPORT_EFAIL, err, errlen, "%s", why);
-  plot_surface_set_title(&o, c->f->title, c->r->title);
+  set_title(&o, c->f->title, c->r->title);
   report_draw_ctx dc = *c;
   dc.cr = o.cr;
   /* the page background */
@@ -45,7 +53,7 @@ int report_render_pdf(const report_doc *doc, const char *path, char *err,
   if (plot_surface_open(&o, path, PLOT_FMT_PDF, REPORT_PAGE_W, REPORT_PAGE_H,
                         0, why, sizeof why))
     return report_fail(r, 0, REPORT_EFAIL, err, errlen, "%s", why);
-  plot_surface_set_title(&o, r->title, r->subtitle);
+  set_title(&o, r->title, r->subtitle);
   report_draw_ctx c = doc->ctx;
   c.cr = o.cr;
   plot_set_color(o.cr, c.t->background);

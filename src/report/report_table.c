@@ -28,7 +28,8 @@ static int text_columns(report_panel_data *d, const report_panel *pn) {
     char plain[REPORT_STR];
     report_markup_plain(pn->rows[i].label, plain, sizeof plain);
     label->text[i] = dup_text(plain);
-    paper->text[i] = dup_text(pn->rows[i].paper);
+    report_markup_plain(pn->rows[i].paper, plain, sizeof plain);
+    paper->text[i] = dup_text(plain);
     unit->text[i] = dup_text(sweep_quantity_unit(pn->rows[i].quantity));
     if (!label->text[i] || !paper->text[i] || !unit->text[i])
       return REPORT_EFAIL;

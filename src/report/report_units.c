@@ -84,17 +84,77 @@ void report_format_value(double v, char *out, size_t len) {
   cfg_snprintf(out, len, "%s×10<sup>%d</sup>", mant, (int)e);
 }
 
+/* Private-use code points stand for <sup>, </sup>, <sub>, </sub> while
+ * Pango strips the other tags and resolves the entities. */
+static const char *const script_tag[4] = {"<sup>", "</sup>", "<sub>",
+                                          "</sub>"};
+static const char *const script_mark[4] = {"\xee\x80\x80", "\xee\x80\x81",
+                                           "\xee\x80\x82", "\xee\x80\x83"};
+
+static void mark_scripts(const char *in, char *out, size_t len) {
+  size_t n = 0;
+  while (*in && n + 4 < len) {
+    int k = 0;
+    while (k < 4 && strncmp(in, script_tag[k], strlen(script_tag[k])) != 0) k++;
+    if (k < 4) {
+      memcpy(out + n, script_mark[k], 3);
+      n += 3;
+      in += strlen(script_tag[k]);
+    } else {
+      out[n++] = *in++;
+    }
+  }
+  out[n] = '\0';
+}
+
+/* A script that is one token ("-12", "T", "-1/2") needs no braces. */
+static int script_is_token(const char *s, size_t n) {
+  for (size_t i = 0; i < n; i++) {
+    unsigned char ch = (unsigned char)s[i];
+    if (!(ch >= 0x80 || (ch >= '0' && ch <= '9') || (ch >= 'a' && ch <= 'z') ||
+          (ch >= 'A' && ch <= 'Z') || ch == '-' || ch == '.' || ch == '/'))
+      return 0;
+  }
+  return n > 0;
+}
+
+/* "10\ue000-12\ue001" -> "10^-12", "\ue002T6,DM\ue003" -> "_{T6,DM}". */
+static void unmark_scripts(const char *s, char *out, size_t len) {
+  size_t n = 0;
+  out[0] = '\0';
+  while (*s && n + 1 < len) {
+    int k = 0;
+    while (k < 4 && strncmp(s, script_mark[k], 3) != 0) k++;
+    if (k == 1 || k == 3) { /* a stray close */
+      s += 3;
+      continue;
+    }
+    if (k == 4) {
+      out[n++] = *s++;
+      out[n] = '\0';
+      continue;
+    }
+    const char *body = s + 3, *end = strstr(body, script_mark[k + 1]);
+    size_t bl = end ? (size_t)(end - body) : strlen(body);
+    int braces = !script_is_token(body, bl);
+    n += (size_t)snprintf(out + n, len - n, "%c%s%.*s%s", k == 0 ? '^' : '_',
+                          braces ? "{" : "", (int)bl, body, braces ? "}" : "");
+    if (n >= len) n = len - 1;
+    s = end ? end + 3 : body + bl;
+  }
+}
+
 void report_markup_plain(const char *markup, char *out, size_t len) {
-  char *text = NULL;
-  if (pango_parse_markup(markup, -1, 0, NULL, &text, NULL, NULL) && text) {
-    snprintf(out, len, "%s", text);
+  char marked[1024], *text = NULL;
+  mark_scripts(markup, marked, sizeof marked);
+  if (pango_parse_markup(marked, -1, 0, NULL, &text, NULL, NULL) && text) {
+    unmark_scripts(text, out, len);
     g_free(text);
   } else {
-    snprintf(out, len, "%s", markup);
+    unmark_scripts(marked, out, len);
   }
-  /* a CSV header field: no commas, quotes or line breaks */
-  for (char *p = out; *p; p++)
-    if (*p == ',' || *p == '"' || *p == '\n') *p = *p == ',' ? ';' : ' ';
+  for (char *p = out; *p; p++) /* one line: a header is one CSV record */
+    if (*p == '\n' || *p == '\r' || *p == '\t') *p = ' ';
 }
 
 static const char *const quantity_labels[QUANTITY_COUNT] = {
