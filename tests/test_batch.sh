@@ -36,6 +36,10 @@ GEOREPORT_SIM3D_SCALE=0.05
 export GEOREPORT_POINTS_SCALE GEOREPORT_SIM3D_SCALE
 ids=$(sed -n 's/^ *id = "\([^"]*\)";.*/\1/p' "$paper")
 nfig=$(echo "$ids" | wc -l)
+# figures that are only a schematic: no data, so no CSV
+schematics=$(awk '/^ *id = "/ { match($0, /id = "[^"]*"/); id = substr($0, RSTART + 6, RLENGTH - 7) }
+  /^    type = "schematic";/ { print id }' "$paper" | tr '\n' ' ')
+[ -n "$schematics" ] || { echo "FAIL: no schematic figure found in $paper"; exit 1; }
 
 # --- the whole paper report ----------------------------------------------
 if "$prog" --batch -r "$paper" -o "$tmp/a" --dpi 72 2>"$tmp/err"; then
@@ -52,9 +56,12 @@ for id in $ids; do
   for ext in pdf png svg; do
     [ -s "$tmp/a/figures/$id.$ext" ] || missing="$missing $id.$ext"
   done
-  [ -s "$tmp/a/data/$id.csv" ] || missing="$missing $id.csv"
+  case " $schematics " in
+    *" $id "*) [ -e "$tmp/a/data/$id.csv" ] && missing="$missing (no data:) $id.csv" ;;
+    *) [ -s "$tmp/a/data/$id.csv" ] || missing="$missing $id.csv" ;;
+  esac
 done
-[ -z "$missing" ] && pass "every figure in three formats with its CSV" ||
+[ -z "$missing" ] && pass "every figure in three formats with its CSV (schematics none)" ||
   fail "missing:$missing"
 [ -z "$(find "$tmp/a" -name '*.tmp*')" ] && pass "no temporary files left" ||
   fail "temporary files left behind: $(find "$tmp/a" -name '*.tmp*')"
@@ -137,7 +144,8 @@ if "$prog" --batch -r "$paper" -o "$tmp/b" --dpi 72 2>/dev/null; then
       cmp -s "$tmp/a/figures/$id.$ext" "$tmp/b/figures/$id.$ext" ||
         diff="$diff $id.$ext"
     done
-    cmp -s "$tmp/a/data/$id.csv" "$tmp/b/data/$id.csv" || diff="$diff $id.csv"
+    [ ! -e "$tmp/a/data/$id.csv" ] || cmp -s "$tmp/a/data/$id.csv" "$tmp/b/data/$id.csv" ||
+      diff="$diff $id.csv"
   done
   [ -z "$diff" ] && pass "two runs give identical PDF, SVG and CSV" ||
     fail "not deterministic:$diff"
@@ -196,7 +204,7 @@ mission_report=$srcdir/reports/mission.cfg
 if "$prog" --batch -r "$mission_report" -o "$tmp/m" --format png --dpi 72 \
   --preset grace-next >/dev/null 2>"$tmp/err"; then
   pass "the mission report renders"
-  got=$(sed -n 's/^MDM of .O2,,kg,//p' "$tmp/m/data/design_numbers.csv")
+  got=$(sed -n 's/^MDM of [^,]*O_2,,kg,//p' "$tmp/m/data/design_numbers.csv")
   want=$("$prog" --print --json --preset grace-next 2>/dev/null |
     sed -n 's/.*"O2": *{ *"mdm_kg": *\([0-9.eE+-]*\).*/\1/p' | head -n 1)
   if [ -z "$want" ]; then

@@ -1,6 +1,6 @@
 /* The data behind a figure: named columns, and their CSV file (RFC 4180,
  * UTF-8).  One column per plotted curve with unique plain-text "name
- * [unit]" headers; numbers in the C locale with the shortest digits that
+ * [unit]" headers without commas (text cells are quoted); numbers in the C locale with the shortest digits that
  * read back exactly, an empty field where there is none; written to a
  * temporary file and renamed, so no half-written CSV is ever left. */
 #include <math.h>
@@ -63,6 +63,23 @@ static void write_field(FILE *fp, const char *s) {
   fputc('"', fp);
 }
 
+/* A header name holds no comma: numpy's genfromtxt(names=True) knows no
+ * quotes.  "2 W, x_c" -> "2 W - x_c", "α^T_{6,DM}" -> "α^T_{6 DM}". */
+static void name_without_commas(const char *in, char *out, size_t len) {
+  size_t n = 0;
+  for (; *in && n + 3 < len; in++) {
+    if (*in != ',') {
+      out[n++] = *in;
+    } else if (in[1] == ' ') {
+      memcpy(out + n, " -", 2);
+      n += 2;
+    } else {
+      out[n++] = ' ';
+    }
+  }
+  out[n] = '\0';
+}
+
 /* "a) name [unit]" ("a) name (2) [unit]" for the second of that name):
  * a dimensionless number says [1]; a table's values carry their units in
  * its "unit" column. */
@@ -72,9 +89,10 @@ static void column_title(const report_figure *f, const report_panel_data *pd,
   const report_panel *pn = &f->panels[pd->panel];
   const char *tag = f->npanels > 1 ? pn->tag : "";
   int unitless = c->role == REPORT_COL_TEXT || pn->type == REPORT_TABLE;
-  char nth[16] = "";
+  char nth[16] = "", name[2 * REPORT_STR];
   if (copy > 1) snprintf(nth, sizeof nth, " (%d)", copy);
-  snprintf(out, len, "%s%s%s%s%s%s%s", tag, tag[0] ? " " : "", c->name, nth,
+  name_without_commas(c->name, name, sizeof name);
+  snprintf(out, len, "%s%s%s%s%s%s%s", tag, tag[0] ? " " : "", name, nth,
            unitless ? "" : " [", unitless ? "" : c->unit[0] ? c->unit : "1",
            unitless ? "" : "]");
 }
