@@ -5,7 +5,8 @@
 # plain-text names (no Pango markup, no superscript digits), a unit in each
 # header, empty fields for missing values, a blank line between the scans
 # of a map; figures that are only a schematic write no CSV; every PNG
-# carries the --dpi in a pHYs chunk and every PDF a Title and an Author.
+# carries the --dpi in a pHYs chunk and every PDF a Title and an Author;
+# no page prints one of the paper's LaTeX labels.
 # Needs python3 with numpy (exit 77 without); pandas and pdfinfo are used
 # when present.
 set -u
@@ -159,6 +160,18 @@ if command -v pdfinfo >/dev/null 2>&1; then
     fail "PDF without a plain Title or Author:$missing"
 else
   echo "note: no pdfinfo, PDF metadata not checked"
+fi
+
+# The paper's LaTeX labels stay in the code and the docs, not in print.
+if command -v pdftotext >/dev/null 2>&1; then
+  labels='NGfreqspec|analysis_snr_ratio|eq:|apen:|sec:|TDIcomb|an_aspec|LPNexp|SixSatApen|_apen|lpn_aspec'
+  found=
+  for f in "$tmp"/*/*.pdf "$tmp"/*/figures/*.pdf; do
+    hit=$(pdftotext "$f" - 2>/dev/null | grep -oE "$labels" | sort -u | tr '\n' ' ')
+    [ -z "$hit" ] || found="$found ${f#"$tmp"/}: $hit"
+  done
+  [ -z "$found" ] && pass "no LaTeX label of the paper in print" ||
+    fail "labels in print:$found"
 fi
 
 if [ "$failures" -ne 0 ]; then

@@ -104,7 +104,7 @@ static void style_of(plot_axes *ax, const report *r, const report_panel *pn,
     snprintf(label, len, "%s total noise", sym);
     s->color = ax->t->foreground;
   } else if (c->kind == REPORT_KIND_NG_REF) {
-    snprintf(label, len, "non-grav. acceleration (NGfreqspec)");
+    snprintf(label, len, "non-gravitational acceleration");
     *s = plot_style_palette(ax->t, 6, label); /* purple */
     s->dash = PLOT_DASH_DASHDOT;
   } else {

@@ -16,6 +16,35 @@ static void text(cairo_t *cr, const theme *t, double x, double y,
   plot_text(cr, t, x, y, markup, size, t->foreground, PLOT_ANCHOR_NW, 0, wrap);
 }
 
+/* A LaTeX label of the paper ("an_aspec", "eq:req1", "LPNexp"): one word
+ * with a colon or an underscore, or with small letters and a capital
+ * after its first letter. */
+static int is_paper_label(const char *s, size_t n) {
+  int mark = 0, small = 0, inner_capital = 0;
+  for (size_t i = 0; i < n; i++) {
+    if (s[i] == ' ') return 0;
+    if (s[i] == ':' || s[i] == '_') mark = 1;
+    if (s[i] >= 'a' && s[i] <= 'z') small = 1;
+    if (i > 0 && s[i] >= 'A' && s[i] <= 'Z') inner_capital = 1;
+  }
+  return n > 0 && (mark || (small && inner_capital));
+}
+
+/* Help text for print: the registry's " (label)" references to the paper
+ * stay in --list-params and the docs, not on the page. */
+static void help_for_print(const char *help, char *out, size_t len) {
+  size_t n = 0;
+  for (const char *p = help; *p && n + 1 < len;) {
+    const char *close = p[0] == ' ' && p[1] == '(' ? strchr(p + 2, ')') : NULL;
+    if (close && is_paper_label(p + 2, (size_t)(close - p - 2))) {
+      p = close + 1;
+      continue;
+    }
+    out[n++] = *p++;
+  }
+  out[n] = '\0';
+}
+
 /* One "symbol  value  (name)" line per registry parameter of a group set. */
 static double param_lines(cairo_t *cr, const theme *t, const mission *m,
                           int conventions, double x, double y, double w) {
@@ -32,8 +61,9 @@ static double param_lines(cairo_t *cr, const theme *t, const mission *m,
     text(cr, t, x, y, line, t->font_caption, w);
     y += lh;
     if (conventions) {
-      char help[256];
-      plot_markup_escape(r->help, help, sizeof help);
+      char plain[256], help[256];
+      help_for_print(r->help, plain, sizeof plain);
+      plot_markup_escape(plain, help, sizeof help);
       text(cr, t, x + 12, y, help, t->font_caption * 0.9, w - 12);
       y += lh * 1.6;
     }
