@@ -171,7 +171,7 @@ else
 fi
 
 # --- --spectrum -----------------------------------------------------------
-header='f_hz,signal,an,lpn,qn,ng,total'
+header='f [Hz],signal [m s^-2 Hz^-1],an [m s^-2 Hz^-1/2],lpn [m s^-2 Hz^-1/2],qn [m s^-2 Hz^-1/2],ng [m s^-2 Hz^-1/2],total [m s^-2 Hz^-1/2]'
 if run 0 "--spectrum O2 --csv" --spectrum O2 --csv; then
   [ "$(head -n 1 "$out")" = "$header" ] && [ "$(wc -l <"$out")" -eq 201 ] &&
     pass "--spectrum O2 --csv: header and 200 rows" ||

@@ -1,5 +1,6 @@
 #!/bin/sh
-# The files of every shipped report, read as a user's tools read them:
+# The files of every shipped report (and --spectrum --csv), read as a
+# user's tools read them:
 # every CSV loads with numpy (genfromtxt names=True, delimiter ',') and
 # with pandas (read_csv), with as many columns as its header names, unique
 # plain-text names (no Pango markup, no superscript digits), a unit in each
@@ -46,6 +47,11 @@ for r in paper mission sim3d; do
   fi
 done
 
+# --spectrum --csv follows the same rules: checked with the reports' CSVs
+mkdir -p "$tmp/spectrum/data"
+"$prog" --spectrum T3 --csv --points 50 >"$tmp/spectrum/data/T3.csv" 2>"$tmp/sp.err" ||
+  fail "--spectrum T3 --csv: exit $?: $(cat "$tmp/sp.err")"
+
 # figures that are only a schematic: no data, so no CSV
 for r in paper mission sim3d; do
   for id in $(awk '/^ *id = "/ { match($0, /id = "[^"]*"/); id = substr($0, RSTART + 6, RLENGTH - 7) }
@@ -71,7 +77,7 @@ def fail(msg):
     bad += 1
     print("FAIL: " + msg)
 files = sorted(glob.glob(os.path.join(top, "*", "data", "*.csv")))
-if len(files) < 20:
+if len(files) < 24:
     fail("only %d CSV files" % len(files))
 for path in files:
     name = os.path.relpath(path, top)

@@ -9,9 +9,14 @@
 #include "cli.h"
 
 #define NCOLS (2 + NOISE_COUNT + 1) /* f, signal, noises, total */
+#define ASD_UNIT " [m s^-2 Hz^-1/2]"
 
+/* Aligned columns: one word each; CSV: the report CSVs' "name [unit]". */
 static const char *const header[NCOLS] = {"f_hz", "signal", "an",   "lpn",
                                           "qn",   "ng",     "total"};
+static const char *const csv_header[NCOLS] = {
+    "f [Hz]",         "signal [m s^-2 Hz^-1]", "an" ASD_UNIT, "lpn" ASD_UNIT,
+    "qn" ASD_UNIT,    "ng" ASD_UNIT,           "total" ASD_UNIT};
 
 /* The column order of the header must follow the noise kinds. */
 _Static_assert(NOISE_AN == 0 && NOISE_LPN == 1 && NOISE_QN == 2 &&
@@ -32,20 +37,27 @@ static int width(int c, int csv) { return csv || c == NCOLS - 1 ? 0 : 17; }
 static const char *sep(int c, int csv) { return c == 0 ? "" : csv ? "," : " "; }
 
 static void print_header(FILE *out, const char *id, int csv) {
-  /* CSV stays bare (one header line) so that any CSV reader takes it. */
+  /* CSV stays bare (one header line, the units in it) so that any CSV
+   * reader takes it. */
   if (!csv)
     fprintf(out,
             "# %s: signal |a| in m s^-2 Hz^-1, noise ASDs in "
             "m s^-2 Hz^-1/2\n",
             id);
   for (int c = 0; c < NCOLS; c++)
-    fprintf(out, "%s%-*s", sep(c, csv), width(c, csv), header[c]);
+    fprintf(out, "%s%-*s", sep(c, csv), width(c, csv),
+            csv ? csv_header[c] : header[c]);
   fputc('\n', out);
 }
 
 static void print_row(FILE *out, const double v[NCOLS], int csv) {
-  for (int c = 0; c < NCOLS; c++)
+  for (int c = 0; c < NCOLS; c++) {
+    if (csv && !isfinite(v[c])) { /* the CSV's one NaN spelling: empty */
+      fputs(sep(c, csv), out);
+      continue;
+    }
     fprintf(out, "%s%-*.10e", sep(c, csv), width(c, csv), v[c]);
+  }
   fputc('\n', out);
 }
 
