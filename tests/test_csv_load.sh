@@ -5,7 +5,8 @@
 # with pandas (read_csv), with as many columns as its header names, unique
 # plain-text names (no Pango markup, no superscript digits), a unit in each
 # header, empty fields for missing values, a blank line between the scans
-# of a map; figures that are only a schematic write no CSV; every PNG
+# of a map, a JSON sidecar with the provenance; figures that are only a
+# schematic write no CSV; every PNG
 # carries the --dpi in a pHYs chunk and every PDF a Title and an Author;
 # no page prints one of the paper's LaTeX labels.
 # Needs python3 with numpy (exit 77 without); pandas and pdfinfo are used
@@ -63,7 +64,7 @@ for r in paper mission sim3d; do
 done
 
 cat >"$tmp/check.py" <<'EOF'
-import csv, glob, os, re, struct, sys, zlib
+import csv, glob, json, os, re, struct, sys, zlib
 import numpy as np
 try:
     import pandas as pd
@@ -111,6 +112,17 @@ for path in files:
             fail("%s: numpy reads %d rows of %d" % (name, a.size, len(body)))
     if ncols != len(header):
         fail("%s: numpy reads %d columns, header %d" % (name, ncols, len(header)))
+    meta = path[:-4] + ".json"
+    if "/spectrum/" not in path:
+        try:
+            m = json.load(open(meta, encoding="utf-8"))
+            if m["csv"] != os.path.basename(path) or \
+                    m["figure"] != os.path.basename(path)[:-4] or \
+                    not m["georeport"] or m["mission"] != "../mission.cfg" or \
+                    m["points_scale"] != 0.2 or not m["title"]:
+                fail("%s: provenance %s" % (name, m))
+        except (OSError, ValueError, KeyError) as e:
+            fail("%s: no provenance sidecar: %s" % (name, e))
     if pd is not None:
         d = pd.read_csv(path)
         if list(d.columns) != header or len(d) != len(body):

@@ -316,6 +316,12 @@ int report_data_columns(const report_figure_data *d);
 /* Writes the figure's data as CSV (temporary file + rename). */
 int report_write_csv(const report_figure_data *d, const report_figure *f,
                      const char *path, char *err, size_t errlen);
+/* Writes the CSV's provenance, a JSON object (figure, report, the mission
+ * file, the figure's overrides, the thinning, the georeport version), so
+ * that the CSV itself stays one header line and the numbers. */
+int report_write_csv_meta(const report *r, const report_figure *f,
+                          double points_scale, double sim_scale,
+                          const char *path, char *err, size_t errlen);
 
 /* ---- the batch ------------------------------------------------------ */
 typedef struct {

@@ -182,8 +182,13 @@ static int one_figure(batch *b, report_formations *fs, int k, char *err,
   int rc = report_compute_scaled(&b->r, f, &b->m.p, fs, b->o->points_scale,
                                  sim3d_scale(b->o), &b->data[k], err, errlen);
   snprintf(path, sizeof path, "%s/data/%s.csv", b->dir, f->id);
-  if (!rc && report_data_columns(&b->data[k]) > 0) /* schematics: none */
+  if (!rc && report_data_columns(&b->data[k]) > 0) { /* schematics: none */
     rc = report_write_csv(&b->data[k], f, path, err, errlen);
+    snprintf(path, sizeof path, "%s/data/%s.json", b->dir, f->id);
+    if (!rc)
+      rc = report_write_csv_meta(&b->r, f, b->o->points_scale,
+                                 sim3d_scale(b->o), path, err, errlen);
+  }
   report_draw_ctx c = {&b->r, f, &b->data[k], &b->m.p, &b->t, NULL};
   for (int fmt = 0; !rc && fmt < 3; fmt++) {
     if (!(b->o->formats & (1u << fmt))) continue;
@@ -269,7 +274,8 @@ static void where(const batch *b, double seconds) {
     }
   fprintf(stderr, "figures: %s/figures/<id>.{%s} (%d figures)\n", b->dir, list,
           b->n);
-  fprintf(stderr, "data:    %s/data/<id>.csv\n", b->dir);
+  fprintf(stderr, "data:    %s/data/<id>.csv (provenance: <id>.json)\n",
+          b->dir);
   fprintf(stderr, "mission: %s/mission.cfg\n", b->dir);
   fprintf(stderr, "done in %.2f s\n", seconds);
 }

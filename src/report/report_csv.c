@@ -1,8 +1,11 @@
-/* The data behind a figure: named columns, and their CSV file (RFC 4180,
- * UTF-8).  One column per plotted curve with unique plain-text "name
- * [unit]" headers without commas (text cells are quoted); numbers in the C locale with the shortest digits that
- * read back exactly, an empty field where there is none; written to a
- * temporary file and renamed, so no half-written CSV is ever left. */
+/* The data behind a figure: named columns, their CSV file (RFC 4180,
+ * UTF-8) and its provenance (JSON).  One column per plotted curve with
+ * unique plain-text "name [unit]" headers without commas (text cells are
+ * quoted); numbers in the C locale with the shortest digits that read
+ * back exactly, an empty field where there is none; written to a
+ * temporary file and renamed, so no half-written file is ever left. */
+#include "config.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -190,5 +193,58 @@ int report_write_csv(const report_figure_data *d, const report_figure *f,
     return REPORT_EFAIL;
   }
   write_rows(a.fp, d);
+  return atomic_file_commit(&a, err, errlen) == 0 ? 0 : REPORT_EFAIL;
+}
+
+/* A JSON string: quotes, backslashes and control characters escaped. */
+static void json_string(FILE *fp, const char *s) {
+  fputc('"', fp);
+  for (; *s; s++) {
+    unsigned char ch = (unsigned char)*s;
+    if (ch == '"' || ch == '\\')
+      fprintf(fp, "\\%c", ch);
+    else if (ch < 0x20)
+      fprintf(fp, "\\u%04x", ch);
+    else
+      fputc(ch, fp);
+  }
+  fputc('"', fp);
+}
+
+static void json_member(FILE *fp, const char *key, const char *value) {
+  fputs(",\n  ", fp);
+  json_string(fp, key);
+  fputs(": ", fp);
+  json_string(fp, value);
+}
+
+int report_write_csv_meta(const report *r, const report_figure *f,
+                          double points_scale, double sim_scale,
+                          const char *path, char *err, size_t errlen) {
+  atomic_file a;
+  char title[2 * REPORT_STR], csv[REPORT_ID_LEN + 8], num[40];
+  if (atomic_file_open(&a, path, err, errlen) != 0) return REPORT_EFAIL;
+  snprintf(csv, sizeof csv, "%s.csv", f->id);
+  fputs("{\n  \"csv\": ", a.fp);
+  json_string(a.fp, csv);
+  json_member(a.fp, "figure", f->id);
+  report_markup_plain(f->title, title, sizeof title);
+  json_member(a.fp, "title", title);
+  json_member(a.fp, "report", r->name);
+  report_markup_plain(r->title, title, sizeof title);
+  json_member(a.fp, "report_title", title);
+  json_member(a.fp, "mission", "../mission.cfg");
+  fputs(",\n  \"figure_set\": [", a.fp);
+  for (int i = 0; i < f->set.n; i++) {
+    fputs(i ? ", " : "", a.fp);
+    json_string(a.fp, f->set.s[i]);
+  }
+  fputs("]", a.fp);
+  cfg_format_exact(points_scale > 0 ? points_scale : 1, num, sizeof num);
+  fprintf(a.fp, ",\n  \"points_scale\": %s", num);
+  cfg_format_exact(sim_scale > 0 ? sim_scale : 1, num, sizeof num);
+  fprintf(a.fp, ",\n  \"sim3d_scale\": %s", num);
+  json_member(a.fp, "georeport", PACKAGE_VERSION);
+  fputs("\n}\n", a.fp);
   return atomic_file_commit(&a, err, errlen) == 0 ? 0 : REPORT_EFAIL;
 }
