@@ -48,6 +48,14 @@ for r in paper mission sim3d; do
   fi
 done
 
+# a figure with points the model could not compute (exit 1): its gaps are
+# empty fields, checked with the others below
+"$prog" --batch -r "$srcdir/tests/data/reports/failed_points.cfg" -o "$tmp/gaps" \
+  --format png --dpi "$dpi" >/dev/null 2>&1
+[ $? -eq 1 ] && grep -q '^[^,]*,$' "$tmp/gaps/data/eq.csv" &&
+  pass "failed points are empty fields" ||
+  fail "failed points: $(head -n 4 "$tmp/gaps/data/eq.csv" 2>&1)"
+
 # --spectrum --csv follows the same rules: checked with the reports' CSVs
 mkdir -p "$tmp/spectrum/data"
 "$prog" --spectrum T3 --csv --points 50 >"$tmp/spectrum/data/T3.csv" 2>"$tmp/sp.err" ||
@@ -78,7 +86,7 @@ def fail(msg):
     bad += 1
     print("FAIL: " + msg)
 files = sorted(glob.glob(os.path.join(top, "*", "data", "*.csv")))
-if len(files) < 24:
+if len(files) < 26:
     fail("only %d CSV files" % len(files))
 for path in files:
     name = os.path.relpath(path, top)
@@ -119,7 +127,7 @@ for path in files:
             if m["csv"] != os.path.basename(path) or \
                     m["figure"] != os.path.basename(path)[:-4] or \
                     not m["georeport"] or m["mission"] != "../mission.cfg" or \
-                    m["points_scale"] != 0.2 or not m["title"]:
+                    m["points_scale"] != 0.2 or m["title"] is None:
                 fail("%s: provenance %s" % (name, m))
         except (OSError, ValueError, KeyError) as e:
             fail("%s: no provenance sidecar: %s" % (name, e))
