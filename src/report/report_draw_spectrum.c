@@ -106,7 +106,7 @@ static void style_of(plot_axes *ax, const report *r, const report_panel *pn,
     *s = report_line_style(ax->t, -1, THEME_ROLE_TOTAL_NOISE, cv->dash,
                            label);
   } else if (c->kind == REPORT_KIND_NG_REF) {
-    snprintf(label, len, "non-grav. acceleration (NGfreqspec)");
+    snprintf(label, len, "non-gravitational acceleration");
     *s = report_line_style(ax->t, -1, THEME_ROLE_NG_REFERENCE, -1, label);
   } else {
     snprintf(label, len, "%s%s%s", pn->ncurves > 1 ? sym : "",
