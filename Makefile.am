@@ -2,7 +2,8 @@
 ACLOCAL_AMFLAGS = -I m4
 AM_CPPFLAGS = -I$(top_srcdir)/include -DPKGDATADIR='"$(pkgdatadir)"' \
 	-DGEOREPORT_SRCDIR='"$(abs_top_srcdir)"'
-AM_CFLAGS = $(WARN_CFLAGS) $(SAN_CFLAGS) $(PTHREAD_CFLAGS) $(GSL_CFLAGS) $(LIBCONFIG_CFLAGS)
+AM_CFLAGS = $(WARN_CFLAGS) $(SAN_CFLAGS) $(PTHREAD_CFLAGS) $(GSL_CFLAGS) $(LIBCONFIG_CFLAGS) \
+	$(FIELD_CFLAGS)
 AM_LDFLAGS = $(SAN_CFLAGS) $(PTHREAD_CFLAGS)
 
 ARFLAGS = cr
@@ -23,6 +24,8 @@ dist_reports_DATA =
 CLEANFILES =
 
 include src/model/local.mk
+include src/sphharm/local.mk
+include src/field/local.mk
 include src/config/local.mk
 include src/plot/local.mk
 include src/report/local.mk

@@ -18,6 +18,9 @@ PKG_CHECK_MODULES([LIBCONFIG], [libconfig >= 1.5])
 PKG_CHECK_MODULES([CHECK], [check >= 0.10])
 PKG_CHECK_MODULES([NCURSES], [ncursesw >= 6.0])
 PKG_CHECK_MODULES([CAIRO], [cairo >= 1.14 pangocairo >= 1.40])
+# --field (issue 10): dense normal equations (CBLAS dsyrk, LAPACKE
+# dpotrf/dpotri) and long real FFTs.
+PKG_CHECK_MODULES([FIELD], [openblas lapacke fftw3 >= 3.3])
 AC_SEARCH_LIBS([sqrt], [m])
 # results_compute shares formations among the cores.
 AC_SUBST([PTHREAD_CFLAGS], [-pthread])

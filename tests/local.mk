@@ -1,6 +1,6 @@
 # Test programs: each fragment adds to check_PROGRAMS and TESTS.
 TEST_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
-TEST_LDADD = libgeoreport.a $(CHECK_LIBS) $(LIBCONFIG_LIBS) $(GSL_LIBS) -lm
+TEST_LDADD = libgeoreport.a $(CHECK_LIBS) $(LIBCONFIG_LIBS) $(GSL_LIBS) $(FIELD_LIBS) -lm
 AM_TESTS_ENVIRONMENT = srcdir='$(srcdir)'; top_builddir='$(top_builddir)'; export srcdir top_builddir;
 EXTRA_DIST += tests/testutil.h
 include tests/physics.mk
@@ -10,3 +10,4 @@ include tests/plot.mk
 include tests/report.mk
 include tests/tui.mk
 include tests/sim3d.mk
+include tests/field.mk

@@ -21,4 +21,4 @@ src_georeport_SOURCES = \
 src_georeport_SOURCES += $(CLI_BATCH_SOURCES) $(CLI_TUI_SOURCES)
 src_georeport_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(NCURSES_CFLAGS)
 src_georeport_LDADD = libgrtui.a libgrreport.a libgrplot.a libgeoreport.a \
-	$(NCURSES_LIBS) $(CAIRO_LIBS) $(LIBCONFIG_LIBS) $(GSL_LIBS) -lm
+	$(NCURSES_LIBS) $(CAIRO_LIBS) $(LIBCONFIG_LIBS) $(GSL_LIBS) $(FIELD_LIBS) -lm

@@ -1,0 +1,7 @@
+# Gravity-field error analysis (issue 10): spherical harmonics, the
+# closed loop, Monte Carlo and white-noise equivalence, the command line.
+check_PROGRAMS += tests/test_sphharm
+TESTS += tests/test_sphharm
+tests_test_sphharm_SOURCES = tests/test_sphharm.c
+tests_test_sphharm_CFLAGS = $(TEST_CFLAGS)
+tests_test_sphharm_LDADD = $(TEST_LDADD)
