@@ -21,6 +21,9 @@ PKG_CHECK_MODULES([CAIRO], [cairo >= 1.14 pangocairo >= 1.40])
 # --field (issue 10): dense normal equations (CBLAS dsyrk, LAPACKE
 # dpotrf/dpotri) and long real FFTs.
 PKG_CHECK_MODULES([FIELD], [openblas lapacke fftw3 >= 3.3])
+# GSL takes its CBLAS from OpenBLAS: with GSL's reference CBLAS linked
+# too, dsyrk would resolve to the slow one.
+GSL_LIBS=`echo "$GSL_LIBS" | $SED 's/-lgslcblas//'`
 AC_SEARCH_LIBS([sqrt], [m])
 # results_compute shares formations among the cores.
 AC_SUBST([PTHREAD_CFLAGS], [-pthread])

@@ -35,6 +35,7 @@ typedef struct {
   /* orbit and signal */
   double h;    /* orbital height [m]                                  */
   double v0;   /* along-track velocity [m/s]                          */
+  double inclination; /* orbit inclination (--field) [rad]              */
   double L12;  /* separation of satellites 1-2 [m]                    */
   double L23;  /* separation of satellites 2-3 [m]                    */
   double M;    /* point mass [kg]                                     */

@@ -34,3 +34,5 @@ libgeoreport_a_SOURCES += include/georeport/sim3d.h src/model/sim3d_internal.h \
 	src/model/sim3d_variational.c src/model/sim3d_lsq.c \
 	src/model/sim3d_gls.c \
 	src/model/sim3d_sweep.c
+# The output combination flattened onto raw links (--field, issue 10).
+libgeoreport_a_SOURCES += include/georeport/engine_links.h src/model/engine_links.c

@@ -1,0 +1,148 @@
+/* The recovery problem of one formation: settings checked, the
+ * unknowns' order, the satellites' lags along the orbit, the links and
+ * their combination (from the formation engine), the noise PSD per bin
+ * (the engine's total S_T / 4, or white). */
+#include "georeport/field.h"
+
+#include <gsl/gsl_errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int settings_ok(const field_settings *s) {
+  if (s->degree < FIELD_MIN_DEGREE || s->degree > FIELD_MAX_DEGREE) return 0;
+  if (!(s->step > 0.0) || !(s->arc > 0.0) || !(s->days > 0.0)) return 0;
+  if (!(s->white_asd >= 0.0) || !isfinite(s->white_asd)) return 0;
+  if (!(s->arc / s->step >= FIELD_MIN_SAMPLES)) return 0;
+  return s->days * 86400.0 / s->arc >= 1.0 - 1e-9;
+}
+
+static int order_unknowns(field_problem *pb) {
+  int N = pb->s.degree;
+  pb->nunknowns = (size_t)(N + 1) * (size_t)(N + 1) - 4;
+  pb->pl = malloc(pb->nunknowns * sizeof *pb->pl);
+  pb->pm = malloc(pb->nunknowns * sizeof *pb->pm);
+  pb->ps = malloc(pb->nunknowns * sizeof *pb->ps);
+  if (!pb->pl || !pb->pm || !pb->ps) return GSL_ENOMEM;
+  size_t j = 0;
+  for (int l = 2; l <= N; l++)
+    for (int m = 0; m <= l; m++)
+      for (int s = 0; s <= (m > 0); s++, j++) {
+        pb->pl[j] = l;
+        pb->pm[j] = m;
+        pb->ps[j] = s;
+      }
+  return GSL_SUCCESS;
+}
+
+/* Satellites sorted by their distance behind the leader; each trails
+ * the one ahead by the angle whose chord is the distance between them. */
+static int place_satellites(field_problem *pb, const engine_links *el) {
+  int idx[FORMATION_MAX_SATS];
+  if (el->nsats < 2) return GSL_EINVAL;
+  pb->nsats = el->nsats;
+  for (int s = 0; s < el->nsats; s++) idx[s] = s;
+  for (int i = 1; i < el->nsats; i++)
+    for (int k = i; k > 0 && el->x[idx[k]] < el->x[idx[k - 1]]; k--) {
+      int t = idx[k];
+      idx[k] = idx[k - 1];
+      idx[k - 1] = t;
+    }
+  double lag = 0.0;
+  pb->lag[idx[0]] = 0.0;
+  for (int i = 1; i < el->nsats; i++) {
+    double d = el->x[idx[i]] - el->x[idx[i - 1]];
+    if (d > 2.0 * pb->semi_major) return GSL_EINVAL;
+    lag += 2.0 * asin(d / (2.0 * pb->semi_major));
+    pb->lag[idx[i]] = lag;
+  }
+  return GSL_SUCCESS;
+}
+
+/* The distinct raw links of the combination, each of nonzero length. */
+static int collect_links(field_problem *pb, const engine_formation *f,
+                         const engine_links *el) {
+  int link_of[FORMATION_MAX_MEAS];
+  for (int m = 0; m < FORMATION_MAX_MEAS; m++) link_of[m] = -1;
+  pb->nlinks = pb->nterms = 0;
+  for (int k = 0; k < el->nterms; k++) {
+    int m = el->term[k].meas;
+    if (link_of[m] < 0) {
+      field_link L = {f->meas_at[m], f->meas_from[m]};
+      if (pb->lag[L.at] == pb->lag[L.from]) return GSL_EINVAL;
+      link_of[m] = pb->nlinks;
+      pb->links[pb->nlinks++] = L;
+    }
+    field_term t = {link_of[m], el->term[k].coef, el->term[k].delay};
+    pb->terms[pb->nterms++] = t;
+  }
+  return pb->nterms > 0 ? GSL_SUCCESS : GSL_EINVAL;
+}
+
+/* The 1D model's S_T belongs to twice the line-of-sight difference. */
+static int noise_psd(field_problem *pb, const engine_formation *f,
+                     const georeport_params *p) {
+  size_t n = pb->nsamples;
+  pb->nbins = (n - 1) / 2;
+  pb->psd = malloc((pb->nbins + 1) * sizeof *pb->psd);
+  if (!pb->psd) return GSL_ENOMEM;
+  pb->psd[0] = 0.0;
+  if (pb->s.white_asd > 0.0) {
+    for (size_t k = 1; k <= pb->nbins; k++)
+      pb->psd[k] = pb->s.white_asd * pb->s.white_asd;
+    return GSL_SUCCESS;
+  }
+  engine_bound b;
+  int status = engine_bind(f, p, &b);
+  if (status) return status;
+  for (size_t k = 1; k <= pb->nbins && status == GSL_SUCCESS; k++) {
+    engine_point pt;
+    double S = engine_eval(&b, (double)k / ((double)n * pb->s.step), &pt);
+    pb->psd[k] = S / 4.0;
+    if (!(pb->psd[k] > 0.0) || !isfinite(pb->psd[k])) status = GSL_EDOM;
+  }
+  engine_bound_free(&b);
+  return status;
+}
+
+int field_problem_init(field_problem *pb, const engine_formation *f,
+                       const georeport_params *p, const field_settings *s) {
+  memset(pb, 0, sizeof *pb);
+  if (!settings_ok(s)) return GSL_EINVAL;
+  pb->s = *s;
+  pb->semi_major = s->radius + p->h;
+  pb->inclination = p->inclination;
+  pb->mean_motion = sqrt(s->gm / (pb->semi_major * pb->semi_major *
+                                  pb->semi_major));
+  pb->nsamples = (size_t)floor(s->arc / s->step + 1e-9);
+  pb->narcs = (int)floor(s->days * 86400.0 / s->arc + 1e-9);
+  engine_links el;
+  int status = order_unknowns(pb);
+  if (!status) status = engine_link_terms(f, p, &el);
+  if (!status) status = place_satellites(pb, &el);
+  if (!status) status = collect_links(pb, f, &el);
+  if (!status) status = noise_psd(pb, f, p);
+  if (status) field_problem_free(pb);
+  return status;
+}
+
+void field_problem_free(field_problem *pb) {
+  free(pb->pl);
+  free(pb->pm);
+  free(pb->ps);
+  free(pb->psd);
+  pb->pl = pb->pm = pb->ps = NULL;
+  pb->psd = NULL;
+}
+
+/* Inertial r = a (cos u, sin u cos i, sin u sin i), node on x; the
+ * Earth-fixed frame is rotated by omega t about z. */
+void field_position(const field_problem *pb, int sat, double t, double x[3]) {
+  double u = pb->mean_motion * t - pb->lag[sat];
+  double a = pb->semi_major, ci = cos(pb->inclination), si = sin(pb->inclination);
+  double xi = a * cos(u), yi = a * sin(u) * ci, zi = a * sin(u) * si;
+  double th = pb->s.omega * t, c = cos(th), s = sin(th);
+  x[0] = c * xi + s * yi;
+  x[1] = -s * xi + c * yi;
+  x[2] = zi;
+}
