@@ -61,7 +61,12 @@ enum {
   OPT_OBSERVABLE,
   OPT_SWEEP,
   OPT_SHARD,
-  OPT_MERGE
+  OPT_MERGE,
+  /* --field (issue 10) */
+  OPT_FIELD,
+  OPT_DAYS,
+  OPT_NOISE,
+  OPT_EWH_THRESHOLD
 };
 
 static const struct option long_options[] = {
@@ -106,6 +111,10 @@ static const struct option long_options[] = {
     {"sweep", required_argument, NULL, OPT_SWEEP},
     {"shard", required_argument, NULL, OPT_SHARD},
     {"merge", no_argument, NULL, OPT_MERGE},
+    {"field", no_argument, NULL, OPT_FIELD},
+    {"days", required_argument, NULL, OPT_DAYS},
+    {"noise", required_argument, NULL, OPT_NOISE},
+    {"ewh-threshold", required_argument, NULL, OPT_EWH_THRESHOLD},
     {"help", no_argument, NULL, 'h'},
     {"version", no_argument, NULL, OPT_VERSION},
     {NULL, 0, NULL, 0}};
@@ -118,6 +127,8 @@ typedef struct {
   int points_set;
   int batch_option;       /* an option only --batch takes was given */
   const char *sim3d_name; /* the first option only --sim3d takes */
+  const char *shared_name; /* the first of --degree, --arc, --step */
+  const char *field_name;  /* the first option only --field takes */
 } parsed;
 
 static void print_help(void) {
@@ -132,6 +143,9 @@ static void print_help(void) {
       "       georeport --sim3d [--json] [SIM3D OPTIONS] [MISSION OPTIONS]\n"
       "       georeport --sim3d --sweep aperture|tdi [--shard K/N] [SIM3D OPTIONS]\n"
       "       georeport --merge FILE...\n"
+      "       georeport --field [--formation ID]... [--degree N] [--arc S] [--step S]\n"
+      "                 [--days D] [--noise white:ASD] [--ewh-threshold M]\n"
+      "                 [--json|--csv] [MISSION OPTIONS]\n"
       "Figures of merit of satellite-geodesy formations (Conlon et al.,\n"
       "\"Enhancing the precision limits of interferometric satellite geodesy\n"
       "missions\"): minimum detectable mass, SNR, optimal separation, noise\n"
@@ -160,6 +174,8 @@ static void print_help(void) {
       "      --sim3d             3D simulation: estimate one coefficient\n"
       "                          from the noisy inter-satellite range\n"
       "      --merge FILE...     join --sim3d --shard outputs into one sweep\n"
+      "      --field             gravity-field error spectra (doc/field.md): per\n"
+      "                          degree rms, geoid, EWH, and the resolution\n"
       "  -h, --help              show this help and exit\n"
       "      --version           show the version and exit\n"
       "\n"
@@ -192,6 +208,17 @@ static void print_help(void) {
       "      --observable OBS    range (default) or range-rate (derived from the range)\n"
       "      --sweep NAME        aperture (fig_3Dapersq) or tdi (Fig:TDI_SNlim)\n"
       "      --shard K/N         with --sweep: part K (1..N) of N only\n"
+      "\n"
+      "FIELD options (with --field; see doc/field.md):\n"
+      "      --formation ID      formation (repeatable; default O2 and T3)\n"
+      "      --degree N          maximum degree, 2..360 (30)\n"
+      "      --arc S             arc length [s] (86400)\n"
+      "      --step S            sampling interval [s] (30)\n"
+      "      --days D            span of the arcs [days] (3)\n"
+      "      --noise white:ASD   white noise of this ASD [m s^-2 Hz^-1/2] instead\n"
+      "                          of the formation's total noise\n"
+      "      --ewh-threshold M   cumulative EWH error defining the resolution [m] (0.01)\n"
+      "      --json, --csv       one JSON object / one CSV row per degree\n"
       "\n"
       "Exit status: 0 success, 1 computation or write failure, 2 bad input.\n",
       stdout);
@@ -350,8 +377,11 @@ static int handle_sim3d_option(parsed *ps, int c, const char *arg) {
   }
   for (size_t i = 0; i < sizeof text / sizeof *text; i++)
     if (text[i].c == c) {
-      if (!ps->sim3d_name) ps->sim3d_name = text[i].name;
-      ps->o.sim3d_option = 1;
+      /* --degree, --arc and --step serve --field too. */
+      int shared = c == OPT_DEGREE || c == OPT_ARC || c == OPT_STEP;
+      if (shared && !ps->shared_name) ps->shared_name = text[i].name;
+      if (!shared && !ps->sim3d_name) ps->sim3d_name = text[i].name;
+      if (!shared) ps->o.sim3d_option = 1;
       return set_once((const char **)((char *)&ps->o + text[i].offset), arg,
                       text[i].name);
     }
@@ -365,8 +395,22 @@ static int handle_sim3d_option(parsed *ps, int c, const char *arg) {
   return -1;
 }
 
+/* The options of --field (issue 10); values are checked by field_cmd.c. */
+static int handle_field_option(parsed *ps, int c, const char *arg) {
+  const char **slot = c == OPT_DAYS ? &ps->o.field_days
+                      : c == OPT_NOISE ? &ps->o.field_noise
+                      : c == OPT_EWH_THRESHOLD ? &ps->o.field_threshold : NULL;
+  if (c == OPT_FIELD) return set_mode(ps, CLI_MODE_FIELD, "--field");
+  if (!slot) return -1;
+  const char *name = c == OPT_DAYS ? "--days" : c == OPT_NOISE ? "--noise"
+                                                               : "--ewh-threshold";
+  if (!ps->field_name) ps->field_name = name;
+  return set_once(slot, arg, name);
+}
+
 static int handle_option(parsed *ps, int c, const char *arg) {
   int r = handle_mission_option(ps, c, arg);
+  if (r < 0) r = handle_field_option(ps, c, arg);
   if (r < 0) r = handle_view_option(ps, c, arg);
   if (r < 0) r = handle_sim3d_option(ps, c, arg);
   if (r >= 0) return r;
@@ -403,24 +447,31 @@ static int check_combinations(const parsed *ps) {
   int printing = m == CLI_MODE_DEFAULT || m == CLI_MODE_PRINT;
   int listing = m == CLI_MODE_LIST_PARAMS || m == CLI_MODE_LIST_FORMATIONS ||
                 m == CLI_MODE_LIST_PRESETS;
-  if (ps->o.json && !printing && m != CLI_MODE_SIM3D)
-    return reject("--json", "applies to --print and --sim3d only");
+  int field = m == CLI_MODE_FIELD;
+  if (ps->o.json && !printing && m != CLI_MODE_SIM3D && !field)
+    return reject("--json", "applies to --print, --sim3d and --field only");
   if (ps->o.sim3d_option && (m != CLI_MODE_SIM3D || ps->o.sim3d_merge))
     return reject(ps->sim3d_name, "applies to --sim3d only");
+  if (ps->shared_name && ((m != CLI_MODE_SIM3D && !field) || ps->o.sim3d_merge))
+    return reject(ps->shared_name, "applies to --sim3d and --field only");
+  if (ps->field_name && !field)
+    return reject(ps->field_name, "applies to --field only");
+  if (field && ps->o.json && ps->o.csv)
+    return usage_error("--json and --csv cannot be combined");
   if (ps->o.sim3d_merge && (ps->o.json || ps->o.config || ps->o.preset ||
                             ps->o.nsets || ps->o.nforms))
     return reject("--merge", "takes only shard files");
   if (m == CLI_MODE_SIM3D && ps->o.nforms)
     return reject("--formation", "does not apply to --sim3d");
-  if (ps->o.csv && m != CLI_MODE_SPECTRUM)
-    return reject("--csv", "applies to --spectrum only");
+  if (ps->o.csv && m != CLI_MODE_SPECTRUM && !field)
+    return reject("--csv", "applies to --spectrum and --field only");
   if (ps->points_set && m != CLI_MODE_SPECTRUM)
     return reject("--points", "applies to --spectrum only");
   if (listing && (ps->o.config || ps->o.preset || ps->o.nsets || ps->o.nforms))
     return reject(ps->mode_name, "takes no mission options");
   for (int i = 0; i < ps->o.nforms; i++)
-    if (!ps->o.forms[i].is_file && !printing)
-      return reject("--formation", "applies to --print only");
+    if (!ps->o.forms[i].is_file && !printing && !field)
+      return reject("--formation", "applies to --print and --field only");
   if (m == CLI_MODE_BENCH && ps->o.nforms)
     return reject("--formation-file", "does not apply to --bench");
   if (ps->batch_option && m != CLI_MODE_BATCH)
@@ -465,6 +516,7 @@ static int dispatch(const cli_options *o) {
   case CLI_MODE_BENCH: return cli_cmd_bench(o);
   case CLI_MODE_BATCH: return cli_cmd_batch(o);
   case CLI_MODE_SIM3D: return cli_cmd_sim3d(o);
+  case CLI_MODE_FIELD: return cli_cmd_field(o);
   case CLI_MODE_DEFAULT: break;
   }
   /* No mode: the interactive view on a terminal, else the --print table

@@ -10,3 +10,5 @@ TESTS += tests/test_field
 tests_test_field_SOURCES = tests/test_field.c
 tests_test_field_CFLAGS = $(TEST_CFLAGS)
 tests_test_field_LDADD = $(TEST_LDADD)
+TESTS += tests/test_field_cli.sh
+EXTRA_DIST += tests/test_field_cli.sh

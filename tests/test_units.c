@@ -139,7 +139,8 @@ START_TEST(test_format_engineering) {
 END_TEST
 
 /* What registry_format prints, registry_parse reads back (to the six
- * significant digits printed). */
+ * significant digits printed: half a unit of the sixth digit is up to
+ * 5e-6 relative, e.g. 89 deg = 1.55334303 rad prints as 1.55334). */
 START_TEST(test_format_parses_back) {
   for (size_t i = 0; i < registry_count(); i++) {
     const registry_param *r = registry_at(i);
@@ -150,7 +151,7 @@ START_TEST(test_format_parses_back) {
       registry_format(r, probes[k], buf, sizeof buf);
       ck_assert_msg(registry_parse(r, buf, &v, err, sizeof err) == 0,
                     "%s: '%s': %s", r->name, buf, err);
-      ck_assert_rel(v, probes[k], 1e-6);
+      ck_assert_rel(v, probes[k], 5e-6);
     }
   }
 }

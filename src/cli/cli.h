@@ -7,6 +7,7 @@
 #include <stddef.h>
 #include <stdio.h>
 #include "georeport/engine.h"
+#include "georeport/field.h"
 #include "georeport/mission.h"
 #include "georeport/results.h"
 #include "georeport/sim3d.h"
@@ -30,7 +31,8 @@ typedef enum {
   CLI_MODE_LIST_PRESETS,
   CLI_MODE_BENCH,
   CLI_MODE_BATCH,         /* --batch: render a report (issue 3)  */
-  CLI_MODE_SIM3D          /* --sim3d, --merge: 3D simulation (issue 5) */
+  CLI_MODE_SIM3D,         /* --sim3d, --merge: 3D simulation (issue 5) */
+  CLI_MODE_FIELD          /* --field: gravity-field error spectra (issue 10) */
 } cli_mode;
 
 #define CLI_DPI_DEFAULT 150
@@ -77,6 +79,8 @@ typedef struct {
   int sim3d_option;           /* an option only --sim3d takes was given */
   int sim3d_merge;            /* --merge: the operands are shard files */
   char **operands;            /* non-option arguments (--merge only) */
+  /* --field (issue 10): also --degree, --arc, --step (sim3d_*) */
+  const char *field_days, *field_noise, *field_threshold;
   int noperands;
 } cli_options;
 
@@ -135,6 +139,22 @@ int cli_cmd_batch(const cli_options *o);
 int cli_cmd_tui(const cli_options *o);
 /* sim3d_cmd.c (issue 5): --sim3d one case or a sweep, --merge */
 int cli_cmd_sim3d(const cli_options *o);
+/* field_cmd.c (issue 10): --field */
+int cli_cmd_field(const cli_options *o);
+/* field_love.c: k'_l, l = 0..degree, from data/love_numbers.txt. */
+int cli_field_love(int degree, double *love);
+/* print_field.c: the --field views. */
+typedef struct {
+  const field_settings *s;
+  const georeport_params *p;
+  double threshold;
+  const engine_formation *forms;
+  const field_result *res;
+  int n;
+} cli_field_view;
+int cli_print_field_table(FILE *out, const cli_field_view *v);
+int cli_print_field_csv(FILE *out, const cli_field_view *v);
+int cli_print_field_json(FILE *out, const cli_field_view *v);
 /* lists.c */
 int cli_cmd_list_params(void);
 int cli_cmd_list_formations(void);

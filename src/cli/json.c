@@ -66,20 +66,35 @@ void json_end_object(json_writer *w) {
   if (w->depth == 0) fputc('\n', w->out);
 }
 
-void json_number(json_writer *w, const char *key, double v) {
+/* The shortest of %.15g..%.17g that reads back exactly: lossless, and
+ * 0.005 stays 0.005 rather than 0.0050000000000000001; null for NaN, Inf. */
+static void put_number(FILE *out, double v) {
   if (!isfinite(v)) {
-    json_null(w, key);
+    fputs("null", out);
     return;
   }
-  /* The shortest of %.15g..%.17g that reads back exactly: lossless, and
-   * 0.005 stays 0.005 rather than 0.0050000000000000001. */
   char buf[32];
   for (int prec = 15; prec <= 17; prec++) {
     snprintf(buf, sizeof buf, "%.*g", prec, v);
     if (strtod(buf, NULL) == v) break;
   }
+  fputs(buf, out);
+}
+
+void json_number(json_writer *w, const char *key, double v) {
   member(w, key);
-  fputs(buf, w->out);
+  put_number(w->out, v);
+}
+
+void json_number_array(json_writer *w, const char *key, const double *v,
+                       size_t n) {
+  member(w, key);
+  fputc('[', w->out);
+  for (size_t i = 0; i < n; i++) {
+    if (i) fputs(", ", w->out);
+    put_number(w->out, v[i]);
+  }
+  fputc(']', w->out);
 }
 
 void json_string(json_writer *w, const char *key, const char *s) {

@@ -4,7 +4,9 @@
  * read back exactly; NaN and Inf become null, which is all JSON allows. */
 #ifndef GEOREPORT_CLI_JSON_H
 #define GEOREPORT_CLI_JSON_H
+#include <stddef.h>
 #include <stdio.h>
+#include "georeport/params.h"
 
 #define JSON_MAX_DEPTH 8
 
@@ -22,5 +24,11 @@ void json_number(json_writer *w, const char *key, double v);
 void json_string(json_writer *w, const char *key, const char *s);
 void json_null(json_writer *w, const char *key);
 void json_bool(json_writer *w, const char *key, int v);
+/* An array of numbers on one line (issue 10's degree curves). */
+void json_number_array(json_writer *w, const char *key, const double *v,
+                       size_t n);
 
+/* print_json.c: the "parameters" and "conventions" members of --print
+ * --json, shared by every JSON output that states its mission. */
+void cli_json_params(json_writer *w, const georeport_params *p);
 #endif

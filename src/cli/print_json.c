@@ -81,12 +81,16 @@ static void quantum(json_writer *w, const results_set *r) {
   json_end_object(w);
 }
 
+void cli_json_params(json_writer *w, const georeport_params *p) {
+  param_group(w, "parameters", p, 0);
+  param_group(w, "conventions", p, 1);
+}
+
 int cli_print_json(FILE *out, const georeport_params *p, const results_set *r) {
   json_writer w;
   json_init(&w, out);
   json_begin_object(&w, NULL);
-  param_group(&w, "parameters", p, 0);
-  param_group(&w, "conventions", p, 1);
+  cli_json_params(&w, p);
   json_begin_object(&w, "formations");
   for (int i = 0; i < r->n; i++) formation(&w, &r->f[i]);
   json_end_object(&w);

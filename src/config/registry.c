@@ -47,7 +47,7 @@ static const registry_param params[] = {
          "along-track velocity; sets f_L = 2 v0/L12 and transit times L/v0",
          OFF(v0), NO2, 7600.0, 1.0, 1e5, 0),
     LINP("inclination", "i", "i", "rad", "orbit",
-         "orbit inclination of the --field recovery (issue 10)",
+         "orbit inclination of the --field recovery (default 89 deg)",
          OFF(inclination), 89.0 * M_PI / 180.0, 0.0, M_PI, M_PI / 180.0),
     LOGP("L", "L", "L", "m", "orbit",
          "both arm lengths at once: sets L12 and L23 (reads back L12)",

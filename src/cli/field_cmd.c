@@ -1,0 +1,203 @@
+/* --field (issue 10): gravity-field error spectra of formations.  Option
+ * values arrive as text from main.c and are checked here (bad input: one
+ * line, exit 2, nothing written); the model is src/field; the views
+ * (table, CSV, JSON) only format its results. */
+#include "config.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "cli.h"
+#include "georeport/field.h"
+#include "georeport/sim3d.h"
+#include "json.h"
+
+/* Defaults (README, doc/field.md): degree 30 needs more ground track
+ * than one day gives (15.5 revolutions resolve about degree 15), so
+ * three one-day arcs; 30 s keeps degree 30 (about 5 mHz) below Nyquist
+ * (17 mHz), and finer sampling only adds bins without signal. */
+#define FIELD_DEFAULT_DEGREE 30
+#define FIELD_DEFAULT_ARC 86400.0
+#define FIELD_DEFAULT_STEP 30.0
+#define FIELD_DEFAULT_DAYS 3.0
+#define FIELD_DEFAULT_THRESHOLD 0.01
+#define FIELD_MAX_SAMPLES 10000000.0
+
+static const char *const default_formations[] = {"O2", "T3"};
+
+static int bad(const char *opt, const char *expected, const char *text) {
+  cli_error("%s: expected %s, got '%.40s'", opt, expected, text);
+  return CLI_EXIT_USAGE;
+}
+
+/* A finite number above lo (text NULL: keep *out). */
+static int number_above(const char *opt, const char *text, double lo,
+                        double *out) {
+  if (!text) return 0;
+  char *end, expected[64];
+  errno = 0;
+  double v = strtod(text, &end);
+  snprintf(expected, sizeof expected, "a number above %g", lo);
+  if (errno || end == text || *end || !isfinite(v) || !(v > lo))
+    return bad(opt, expected, text);
+  *out = v;
+  return 0;
+}
+
+static int parse_degree(const char *text, int *out) {
+  if (!text) return 0;
+  char *end;
+  errno = 0;
+  long v = strtol(text, &end, 10);
+  if (errno || end == text || *end || v < FIELD_MIN_DEGREE || v > FIELD_MAX_DEGREE)
+    return bad("--degree", "an integer from 2 to 360", text);
+  *out = (int)v;
+  return 0;
+}
+
+static int parse_noise(const char *text, double *asd) {
+  if (!text) return 0;
+  if (strncmp(text, "white:", 6) != 0)
+    return bad("--noise", "white:ASD (ASD > 0, m s^-2 Hz^-1/2)", text);
+  char *end;
+  errno = 0;
+  double v = strtod(text + 6, &end);
+  if (errno || end == text + 6 || *end || !isfinite(v) || !(v > 0))
+    return bad("--noise", "white:ASD (ASD > 0, m s^-2 Hz^-1/2)", text);
+  *asd = v;
+  return 0;
+}
+
+static int build_settings(const cli_options *o, field_settings *s,
+                          double *threshold) {
+  field_settings d = {FIELD_DEFAULT_DEGREE, FIELD_DEFAULT_ARC,
+                      FIELD_DEFAULT_STEP,   FIELD_DEFAULT_DAYS,
+                      0.0,                  SIM3D_GM,
+                      SIM3D_RADIUS,         SIM3D_OMEGA};
+  *s = d;
+  *threshold = FIELD_DEFAULT_THRESHOLD;
+  int st = parse_degree(o->sim3d_degree, &s->degree);
+  if (!st) st = number_above("--arc", o->sim3d_arc, 0, &s->arc);
+  if (!st) st = number_above("--step", o->sim3d_step, 0, &s->step);
+  if (!st) st = number_above("--days", o->field_days, 0, &s->days);
+  if (!st) st = parse_noise(o->field_noise, &s->white_asd);
+  if (!st) st = number_above("--ewh-threshold", o->field_threshold, 0, threshold);
+  if (st) return st;
+  double n = floor(s->arc / s->step + 1e-9);
+  if (n < FIELD_MIN_SAMPLES || n > FIELD_MAX_SAMPLES) {
+    cli_error("--step: %.0f samples per --arc; need %d to %.0f", n,
+              FIELD_MIN_SAMPLES, FIELD_MAX_SAMPLES);
+    return CLI_EXIT_USAGE;
+  }
+  if (s->days * 86400.0 < s->arc * (1 - 1e-9)) {
+    cli_error("--days: %g days hold no whole --arc of %g s", s->days, s->arc);
+    return CLI_EXIT_USAGE;
+  }
+  return 0;
+}
+
+/* The formations: --formation/--formation-file, the mission's list, or
+ * O2 and T3. */
+static int select_formations(const cli_options *o, cli_setup *su, char *err,
+                             size_t errlen) {
+  int st = cli_setup_init(o, su, err, errlen);
+  if (st || su->nforms > 0) return st;
+  for (size_t i = 0; i < sizeof default_formations / sizeof *default_formations; i++) {
+    if (engine_compile(formation_builtin_find(default_formations[i]),
+                       &su->forms[su->nforms], err, errlen) != 0)
+      return CLI_EXIT_FAILURE;
+    su->nforms++;
+  }
+  return 0;
+}
+
+typedef struct {
+  const char *id;
+  int tty;
+  double start;
+} progress_ctx;
+
+static void progress(int done, int total, void *vctx) {
+  progress_ctx *c = vctx;
+  if (!c->tty) return;
+  double el = cli_bench_now() - c->start;
+  fprintf(stderr, "\rgeoreport: --field %s: arc %d/%d, %.0f s left   ", c->id,
+          done, total, el / done * (total - done));
+  if (done == total) fputc('\n', stderr);
+}
+
+static int run_one(const engine_formation *f, const georeport_params *p,
+                   const field_settings *s, const double *love,
+                   double threshold, field_result *r) {
+  field_problem pb;
+  int st = field_problem_init(&pb, f, p, s);
+  if (st == GSL_EINVAL) {
+    cli_error("--formation %s: a link joins two satellites at the same place "
+              "on the orbit (no line of sight) or its combination is empty",
+              f->def.id);
+    return CLI_EXIT_USAGE;
+  }
+  if (st) {
+    cli_error("--formation %s: %s", f->def.id,
+              st == GSL_EDOM ? "the noise PSD is not positive at every bin"
+                             : gsl_strerror(st));
+    return CLI_EXIT_FAILURE;
+  }
+  progress_ctx pc = {f->def.id, isatty(STDERR_FILENO), cli_bench_now()};
+  st = field_run(&pb, love, threshold, progress, &pc, r);
+  field_problem_free(&pb);
+  if (st == GSL_ESING) {
+    cli_error("--formation %s: singular normal matrix (condition number %.3g): "
+              "the arcs do not resolve degree %d; use more --days or a lower "
+              "--degree",
+              f->def.id, r->condition, s->degree);
+    return CLI_EXIT_FAILURE;
+  }
+  if (st) {
+    cli_error("--formation %s: %s", f->def.id, gsl_strerror(st));
+    return CLI_EXIT_FAILURE;
+  }
+  return 0;
+}
+
+int cli_cmd_field(const cli_options *o) {
+  field_settings s;
+  double threshold;
+  char err[512];
+  int st = build_settings(o, &s, &threshold);
+  if (st) return st;
+  cli_setup su;
+  if ((st = select_formations(o, &su, err, sizeof err))) {
+    cli_error("%s", err);
+    return st;
+  }
+  double *love = malloc((size_t)(s.degree + 1) * sizeof *love);
+  field_result *res = calloc((size_t)su.nforms, sizeof *res);
+  if (!love || !res) st = CLI_EXIT_FAILURE;
+  if (!st) st = cli_field_love(s.degree, love);
+  for (int i = 0; i < su.nforms && !st; i++)
+    st = run_one(&su.forms[i], &su.m.p, &s, love, threshold, &res[i]);
+  if (!st) {
+    cli_output out;
+    if (cli_output_open(&out)) {
+      st = CLI_EXIT_FAILURE;
+    } else {
+      cli_field_view v = {&s, &su.m.p, threshold, su.forms, res, su.nforms};
+      int ok = (o->json ? cli_print_field_json(out.fp, &v)
+                : o->csv ? cli_print_field_csv(out.fp, &v)
+                         : cli_print_field_table(out.fp, &v)) == 0;
+      st = cli_output_close(&out, ok);
+    }
+  }
+  for (int i = 0; res && i < su.nforms; i++) field_result_free(&res[i]);
+  free(res);
+  free(love);
+  cli_setup_free(&su);
+  return st;
+}
