@@ -13,6 +13,7 @@
 #include <time.h>
 
 #include "georeport/sphharm.h"
+#include "../model/parallel.h"
 
 #define FIELD_TIME_BLOCK 32 /* samples computed before their columns are written */
 
@@ -28,38 +29,46 @@ static double now(void) {
 typedef struct {
   const field_problem *pb;
   size_t ld, ncols;
-  sphharm_ws w;
-  double *ga, *gsa, *gb, *gsb; /* gradients at the two ends          */
-  double *blk;                 /* FIELD_TIME_BLOCK x ncols            */
 } arc_work;
 
-static int work_init(arc_work *aw, const field_problem *pb, int with_obs) {
-  memset(aw, 0, sizeof *aw);
+static void work_init(arc_work *aw, const field_problem *pb, int with_obs) {
   aw->pb = pb;
   aw->ld = 2 * (pb->nsamples / 2 + 1);
   aw->ncols = pb->nunknowns + (with_obs ? 1 : 0);
-  size_t nc = 3 * sphharm_count(pb->s.degree);
-  int status = sphharm_alloc(&aw->w, pb->s.degree);
+}
+
+/* One thread's share of an arc: FIELD_CHUNK samples, computed
+ * FIELD_TIME_BLOCK at a time so that each column is written in runs. */
+#define FIELD_CHUNK 512
+typedef struct {
+  sphharm_ws w;
+  double *ga, *gsa, *gb, *gsb; /* gradients at the two ends          */
+  double *blk;                 /* FIELD_TIME_BLOCK x ncols            */
+} chunk_work;
+
+static int chunk_init(chunk_work *cw, const arc_work *aw) {
+  size_t nc = 3 * sphharm_count(aw->pb->s.degree);
+  int status = sphharm_alloc(&cw->w, aw->pb->s.degree);
+  cw->ga = malloc(4 * nc * sizeof(double));
+  cw->blk = malloc(FIELD_TIME_BLOCK * aw->ncols * sizeof(double));
+  if (!status && (!cw->ga || !cw->blk)) status = GSL_ENOMEM;
   if (status) return status;
-  aw->ga = fftw_malloc(4 * nc * sizeof(double));
-  aw->blk = fftw_malloc(FIELD_TIME_BLOCK * aw->ncols * sizeof(double));
-  if (!aw->ga || !aw->blk) return GSL_ENOMEM;
-  aw->gsa = aw->ga + nc;
-  aw->gb = aw->gsa + nc;
-  aw->gsb = aw->gb + nc;
+  cw->gsa = cw->ga + nc;
+  cw->gb = cw->gsa + nc;
+  cw->gsb = cw->gb + nc;
   return GSL_SUCCESS;
 }
 
-static void work_free(arc_work *aw) {
-  sphharm_free(&aw->w);
-  fftw_free(aw->ga);
-  fftw_free(aw->blk);
+static void chunk_free(chunk_work *cw) {
+  sphharm_free(&cw->w);
+  free(cw->ga);
+  free(cw->blk);
 }
 
 /* The link's line-of-sight acceleration difference per unknown at t, and
  * the observation the truth gives, into row out (ncols values). */
-static int sample(arc_work *aw, const field_link *L, double t,
-                  const double *truth, double *out) {
+static int sample(const arc_work *aw, chunk_work *cw, const field_link *L,
+                  double t, const double *truth, double *out) {
   const field_problem *pb = aw->pb;
   double xa[3], xb[3], e[3];
   field_position(pb, L->at, t, xa);
@@ -68,15 +77,15 @@ static int sample(arc_work *aw, const field_link *L, double t,
                   (xb[1] - xa[1]) * (xb[1] - xa[1]) +
                   (xb[2] - xa[2]) * (xb[2] - xa[2]));
   for (int k = 0; k < 3; k++) e[k] = (xb[k] - xa[k]) / d;
-  int status = sphharm_gradient(&aw->w, pb->s.gm, pb->s.radius, xa, 2, aw->ga, aw->gsa);
+  int status = sphharm_gradient(&cw->w, pb->s.gm, pb->s.radius, xa, 2, cw->ga, cw->gsa);
   if (!status)
-    status = sphharm_gradient(&aw->w, pb->s.gm, pb->s.radius, xb, 2, aw->gb, aw->gsb);
+    status = sphharm_gradient(&cw->w, pb->s.gm, pb->s.radius, xb, 2, cw->gb, cw->gsb);
   if (status) return status;
   double obs = 0.0;
   for (size_t j = 0; j < pb->nunknowns; j++) {
     size_t i = 3 * sphharm_index(pb->pl[j], pb->pm[j]);
-    const double *a = (pb->ps[j] ? aw->gsa : aw->ga) + i;
-    const double *b = (pb->ps[j] ? aw->gsb : aw->gb) + i;
+    const double *a = (pb->ps[j] ? cw->gsa : cw->ga) + i;
+    const double *b = (pb->ps[j] ? cw->gsb : cw->gb) + i;
     out[j] = e[0] * (b[0] - a[0]) + e[1] * (b[1] - a[1]) + e[2] * (b[2] - a[2]);
     if (truth) obs += out[j] * truth[j];
   }
@@ -84,25 +93,50 @@ static int sample(arc_work *aw, const field_link *L, double t,
   return GSL_SUCCESS;
 }
 
-/* Fills buf with link L's series over the arc, a block of samples at a
- * time so that each column is written in runs. */
-static int fill_link(arc_work *aw, const field_link *L, int arc,
-                     const double *truth, double *buf) {
-  const field_problem *pb = aw->pb;
-  size_t n = pb->nsamples;
-  double t0 = arc * pb->s.arc;
-  for (size_t k0 = 0; k0 < n; k0 += FIELD_TIME_BLOCK) {
+typedef struct {
+  const arc_work *aw;
+  const field_link *L;
+  double t0;
+  const double *truth;
+  double *buf;
+  int *status;                 /* per chunk                           */
+} fill_ctx;
+
+/* Chunks write disjoint rows of buf: no two threads share a cache line
+ * but at the chunk edges, where each writes its own doubles. */
+static void fill_chunk(size_t c, void *vctx) {
+  const fill_ctx *fc = vctx;
+  const arc_work *aw = fc->aw;
+  size_t n = aw->pb->nsamples, end = (c + 1) * FIELD_CHUNK;
+  chunk_work cw;
+  int status = chunk_init(&cw, aw);
+  for (size_t k0 = c * FIELD_CHUNK; k0 < n && k0 < end && !status;
+       k0 += FIELD_TIME_BLOCK) {
     size_t nb = n - k0 < FIELD_TIME_BLOCK ? n - k0 : FIELD_TIME_BLOCK;
-    for (size_t b = 0; b < nb; b++) {
-      int status = sample(aw, L, t0 + (double)(k0 + b) * pb->s.step, truth,
-                          aw->blk + b * aw->ncols);
-      if (status) return status;
-    }
-    for (size_t j = 0; j < aw->ncols; j++)
+    for (size_t b = 0; b < nb && !status; b++)
+      status = sample(aw, &cw, fc->L, fc->t0 + (double)(k0 + b) * aw->pb->s.step,
+                      fc->truth, cw.blk + b * aw->ncols);
+    for (size_t j = 0; j < aw->ncols && !status; j++)
       for (size_t b = 0; b < nb; b++)
-        buf[j * aw->ld + k0 + b] = aw->blk[b * aw->ncols + j];
+        fc->buf[j * aw->ld + k0 + b] = cw.blk[b * aw->ncols + j];
   }
-  return GSL_SUCCESS;
+  chunk_free(&cw);
+  fc->status[c] = status;
+}
+
+/* Fills buf with link L's series over the arc, the chunks shared among
+ * the cores. */
+static int fill_link(const arc_work *aw, const field_link *L, int arc,
+                     const double *truth, double *buf) {
+  size_t nchunks = (aw->pb->nsamples + FIELD_CHUNK - 1) / FIELD_CHUNK;
+  int *status = calloc(nchunks, sizeof *status);
+  if (!status) return GSL_ENOMEM;
+  fill_ctx fc = {aw, L, arc * aw->pb->s.arc, truth, buf, status};
+  parallel_for(nchunks, 0, fill_chunk, &fc, NULL, NULL);
+  int st = GSL_SUCCESS;
+  for (size_t c = 0; c < nchunks && !st; c++) st = status[c];
+  free(status);
+  return st;
 }
 
 /* sum over the link's terms of coef e^{-i w delay} at bin k. */
@@ -174,7 +208,7 @@ static void whiten(const arc_work *aw, double *comb) {
   }
 }
 
-static int build_design(arc_work *aw, int arc, const double *truth,
+static int build_design(const arc_work *aw, int arc, const double *truth,
                         double *comb, double *buf, field_timing *tm) {
   const field_problem *pb = aw->pb;
   for (int li = 0; li < pb->nlinks; li++) {
@@ -195,12 +229,12 @@ int field_arc_accumulate(const field_problem *pb, int arc, double *nmat,
                          double *rhs, const double *truth,
                          const double *noise, field_timing *tm) {
   arc_work aw;
-  int with_obs = truth || noise;
-  int status = work_init(&aw, pb, with_obs);
+  int with_obs = truth || noise, status = GSL_SUCCESS;
+  work_init(&aw, pb, with_obs);
   size_t size = aw.ld * aw.ncols * sizeof(double);
-  double *comb = status ? NULL : fftw_malloc(size);
+  double *comb = fftw_malloc(size);
   double *buf = comb && pb->nlinks > 1 ? fftw_malloc(size) : NULL;
-  if (!status && (!comb || (pb->nlinks > 1 && !buf))) status = GSL_ENOMEM;
+  if (!comb || (pb->nlinks > 1 && !buf)) status = GSL_ENOMEM;
   if (!status) status = build_design(&aw, arc, truth, comb, buf, tm);
   double t = now();
   if (!status && noise) status = add_noise(&aw, noise, comb);
@@ -218,6 +252,5 @@ int field_arc_accumulate(const field_problem *pb, int arc, double *nmat,
   }
   fftw_free(comb);
   fftw_free(buf);
-  work_free(&aw);
   return status;
 }
