@@ -7,11 +7,20 @@
  * log f with the signal nulls as break points.  Relative tolerance only:
  * the integrand is ~1e-40 in SI units. */
 int mdm_integral(const engine_bound *b, double rel_tol, double *out);
+/* The same with the relative accuracy reached (an estimate, 0 when the
+ * goal was met): above rel_tol where rounding stopped the adaptive rule
+ * short or the oscillations were too many to resolve one by one. */
+int mdm_integral_acc(const engine_bound *b, double rel_tol, double *out,
+                     double *rel_err);
+/* Top of the band: fmax, capped at the K0 cutoff (GR_K0_CUTOFF). */
+double mdm_band_top(const georeport_params *p);
 /* Tolerances from here up take a fixed rule instead (a few digits). */
 #define MDM_QUICK_TOL 1e-4
 
 /* minmass: 3 / sqrt(4 I). */
 int mdm_minimum_mass(const engine_bound *b, double rel_tol, double *mdm);
+int mdm_minimum_mass_acc(const engine_bound *b, double rel_tol, double *mdm,
+                         double *rel_err);
 
 /* SNR of the mass p.M: sqrt(4 int |a_R|^2/S_T df) = 3 M / M_min.  The
  * paper's eq. SNR omits the square root; see doc/model.md. */

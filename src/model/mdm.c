@@ -2,6 +2,7 @@
 #include "georeport/mdm.h"
 
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_math.h>
 #include <gsl/gsl_integration.h>
 #include <math.h>
 
@@ -16,6 +17,15 @@
 #define QUICK_NODES 12
 #define QUICK_WAVES 4.0 /* oscillations per 12-point panel */
 
+/* The band's top: fmax, but never above the K0 cutoff: beyond it the
+ * signal is below 1e-21 of its peak (GR_K0_CUTOFF), so integrating on
+ * would add nothing but oscillations to resolve (fmax = 1 kHz took
+ * minutes). */
+double mdm_band_top(const georeport_params *p) {
+  double cutoff = GR_K0_CUTOFF * p->v0 / (2.0 * M_PI * p->h);
+  return fmin(spectra_band_fmax(p), cutoff);
+}
+
 /* Break points in ln f: a few wide intervals below the first signal null,
  * where the integrand is smooth in ln f and rises steeply, then every
  * multiple of 1/T, T the longest delay of the signal combination, so that
@@ -23,7 +33,7 @@
  * at fmin (1e-12 Hz), not at 1e-4 Hz. */
 static int break_points(const engine_bound *b, double *u) {
   static const double below[] = {1e-4, 0.03, 0.3};
-  double lo = b->p.fmin, hi = spectra_band_fmax(&b->p);
+  double lo = b->p.fmin, hi = mdm_band_top(&b->p);
   double spacing = b->longest_delay > 0.0 ? 1.0 / b->longest_delay : hi;
   int n = 0;
   if (!(lo > 0.0) || !(hi > lo)) return 0;
@@ -79,52 +89,168 @@ static int integrate_fixed(const engine_bound *b, const double *u, int n,
 
 /* Thousands of oscillations (a 10 000 km formation in a 50 km orbit) can
  * defeat qagp's bisection.  A 24-point rule on every single oscillation
- * then decides: its value stands when it lies within qagp's error bar. */
+ * then decides: its value stands, good to qagp's error bar when the two
+ * agree, else to their difference, which rel_err reports. */
 static int confirm_fixed(const engine_bound *b, const double *u, int n,
                          gsl_function *fn, double adaptive, double err,
-                         double *out) {
+                         double *out, double *rel_err) {
   double fine;
   int status = integrate_fixed(b, u, n, fn, 24, 1.0, &fine);
   if (status != GSL_SUCCESS) return status;
   if (!(fabs(fine - adaptive) <= 1e-6 * fabs(fine) + 2.0 * err))
-    return GSL_EROUND;
+    *rel_err = fine != 0.0 ? fabs(fine - adaptive) / fabs(fine) : HUGE_VAL;
   *out = fine;
   return GSL_SUCCESS;
 }
 
+/* Resolving every oscillation costs ~20 evaluations each; beyond this
+ * many (h = 1 km with L = 100 000 km has 10^6, a formation delay of 1e9 s
+ * 10^8) the windowed rule below takes over, at a bounded cost. */
+#define WAVE_BUDGET 5.0e3
+#define WAVE_BUDGET_QUICK 2.0e3
+/* Below f T = SWITCH_WAVES the oscillations are resolved one by one; above,
+ * a window of a few of them is narrow (< 2 %) against f. */
+#define SWITCH_WAVES 500.0
+#define PANEL_LOG_WIDTH 0.25 /* in ln f, for the smooth mean */
+
+typedef struct {
+  size_t points;  /* Gauss-Legendre points per oscillation          */
+  size_t nodes;   /* per ln-f panel of the mean                     */
+  int waves;      /* oscillations per window (multiple of 1, 2, 4)  */
+} window_rule;
+
+static const window_rule precise_rule = {24, 12, 8};
+static const window_rule quick_rule = {12, 6, 4};
+
+/* Mean of the integrand (in f) over `waves` oscillations centred on f. */
+static double window_mean(gsl_function *fn, double f, double period, int waves,
+                          const gsl_integration_glfixed_table *t) {
+  double a = f - 0.5 * waves * period, sum = 0.0;
+  for (int k = 0; k < waves; k++)
+    sum += gsl_integration_glfixed(fn, log(a + k * period),
+                                   log(a + (k + 1) * period), t);
+  return sum / (waves * period);
+}
+
+/* int_fa^fb F df as the integral of F's moving mean over a window of
+ * whole oscillations: the mean is smooth, so a few Gauss-Legendre nodes
+ * per ln-f panel take it, and the difference from the exact integral
+ * telescopes to O(window^2 F') at the ends (Euler-Maclaurin).  With
+ * `waves` and half as many: est gets their difference, the accuracy the
+ * window reached (delays that are not multiples of one another beat). */
+static double windowed(gsl_function *fn, double ua, double ub, double period,
+                       const window_rule *r, const gsl_integration_glfixed_table *pt,
+                       const gsl_integration_glfixed_table *nt, double *est) {
+  int panels = (int)ceil((ub - ua) / PANEL_LOG_WIDTH);
+  double h = (ub - ua) / panels, sum = 0.0, half = 0.0;
+  for (int k = 0; k < panels; k++)
+    for (size_t j = 0; j < r->nodes; j++) {
+      double x, w;
+      gsl_integration_glfixed_point(ua + k * h, ua + (k + 1) * h, j, &x, &w, nt);
+      double f = exp(x);
+      sum += w * f * window_mean(fn, f, period, r->waves, pt);
+      if (est) half += w * f * window_mean(fn, f, period, r->waves / 2, pt);
+    }
+  if (est) *est += fabs(sum - half);
+  return sum;
+}
+
+/* The bounded-cost rule: oscillations one by one up to f T =
+ * SWITCH_WAVES (break interval by break interval), the windowed mean on
+ * ln-f panels above (the break points there are capped, not nulls). */
+static int integrate_windowed(const engine_bound *b, const double *u, int n,
+                              gsl_function *fn, const window_rule *r,
+                              double *out, double *est) {
+  gsl_integration_glfixed_table *pt = gsl_integration_glfixed_table_alloc(r->points);
+  gsl_integration_glfixed_table *nt = gsl_integration_glfixed_table_alloc(r->nodes);
+  if (!pt || !nt) {
+    if (pt) gsl_integration_glfixed_table_free(pt);
+    if (nt) gsl_integration_glfixed_table_free(nt);
+    return GSL_ENOMEM;
+  }
+  double period = 1.0 / b->longest_delay;
+  double us = fmin(u[n - 1], fmax(u[0], log(SWITCH_WAVES * period)));
+  double sum = 0.0;
+  if (est) *est = 0.0;
+  for (int i = 0; i + 1 < n && u[i] < us; i++) {
+    double a = u[i], c = fmin(u[i + 1], us);
+    double waves = (exp(c) - exp(a)) * b->longest_delay;
+    int panels = waves > 1.0 ? (int)ceil(waves) : 1;
+    for (int k = 0; k < panels; k++)
+      sum += gsl_integration_glfixed(fn, a + k * (c - a) / panels,
+                                     a + (k + 1) * (c - a) / panels, pt);
+  }
+  if (u[n - 1] > us) sum += windowed(fn, us, u[n - 1], period, r, pt, nt, est);
+  gsl_integration_glfixed_table_free(pt);
+  gsl_integration_glfixed_table_free(nt);
+  *out = sum;
+  return GSL_SUCCESS;
+}
+
+static double total_waves(const engine_bound *b, const double *u, int n) {
+  return (exp(u[n - 1]) - exp(u[0])) * b->longest_delay;
+}
+
+/* rel_err: the relative accuracy reached (an estimate).  qagp's goal is
+ * rel_tol; where rounding stops it short, or the windowed rule is used,
+ * the value stands with the accuracy it has, and the caller reports it. */
 static int integrate(const engine_bound *b, int kind, double rel_tol,
-                     double *out) {
-  double u[MDM_MAX_POINTS];
+                     double *out, double *rel_err) {
+  double u[MDM_MAX_POINTS], err = 0.0;
   int n = break_points(b, u);
+  *rel_err = 0.0;
   if (n < 2) return GSL_EINVAL;
   integrand_ctx ctx = {b, kind};
   gsl_function fn = {snr_integrand, &ctx};
-  if (rel_tol >= MDM_QUICK_TOL)
+  int quick = rel_tol >= MDM_QUICK_TOL;
+  if (total_waves(b, u, n) > (quick ? WAVE_BUDGET_QUICK : WAVE_BUDGET)) {
+    int status = integrate_windowed(b, u, n, &fn, quick ? &quick_rule : &precise_rule,
+                                    out, quick ? NULL : &err);
+    *rel_err = quick || *out == 0.0 ? 0.0 : err / fabs(*out);
+    return status;
+  }
+  if (quick)
     return integrate_fixed(b, u, n, &fn, QUICK_NODES, QUICK_WAVES, out);
   gsl_integration_workspace *ws = gsl_integration_workspace_alloc(MDM_LIMIT);
   if (!ws) return GSL_ENOMEM;
-  double err;
   int status = gsl_integration_qagp(&fn, u, (size_t)n, 0.0, rel_tol, MDM_LIMIT,
                                     ws, out, &err);
   gsl_integration_workspace_free(ws);
   /* Rounding stopped the bisection near the goal: the value is good to
-   * the error qagp reports, so keep it when that is within reach. */
-  if (status == GSL_EROUND && err <= 100.0 * rel_tol * fabs(*out))
+   * the error qagp reports; keep it when that is within 100 rel_tol and
+   * say how good it is. */
+  if (status == GSL_EROUND && err <= 100.0 * rel_tol * fabs(*out)) {
     status = GSL_SUCCESS;
+    if (err > rel_tol * fabs(*out)) *rel_err = err / fabs(*out);
+  }
   if (status == GSL_EROUND || status == GSL_EMAXITER)
-    status = confirm_fixed(b, u, n, &fn, *out, err, out);
+    status = confirm_fixed(b, u, n, &fn, *out, err, out, rel_err);
   return status;
+}
+
+int mdm_integral_acc(const engine_bound *b, double rel_tol, double *out,
+                     double *rel_err) {
+  return integrate(b, -1, rel_tol, out, rel_err);
 }
 
 int mdm_integral(const engine_bound *b, double rel_tol, double *out) {
-  return integrate(b, -1, rel_tol, out);
+  double rel_err;
+  return integrate(b, -1, rel_tol, out, &rel_err);
+}
+
+/* I = 0 (no signal in the band, or no light: infinite quantum noise)
+ * gives an infinite MDM: the mass is undetectable, not unknown. */
+int mdm_minimum_mass_acc(const engine_bound *b, double rel_tol, double *mdm,
+                         double *rel_err) {
+  double I;
+  int status = mdm_integral_acc(b, rel_tol, &I, rel_err);
+  *mdm = status == GSL_SUCCESS ? 3.0 / sqrt(4.0 * I) : GR_NAN;
+  return status;
 }
 
 int mdm_minimum_mass(const engine_bound *b, double rel_tol, double *mdm) {
-  double I;
-  int status = mdm_integral(b, rel_tol, &I);
-  *mdm = status == GSL_SUCCESS ? 3.0 / sqrt(4.0 * I) : GR_NAN;
-  return status;
+  double rel_err;
+  return mdm_minimum_mass_acc(b, rel_tol, mdm, &rel_err);
 }
 
 int mdm_snr(const engine_bound *b, double rel_tol, double *snr) {
@@ -136,8 +262,9 @@ int mdm_snr(const engine_bound *b, double rel_tol, double *snr) {
 
 int mdm_weighted_noise_tol(const engine_bound *b, int kind, double rel_tol,
                            double *out) {
+  double rel_err;
   if (kind < 0 || kind >= NOISE_COUNT) return GSL_EINVAL;
-  return integrate(b, kind, rel_tol, out);
+  return integrate(b, kind, rel_tol, out, &rel_err);
 }
 
 int mdm_weighted_noise(const engine_bound *b, int kind, double *out) {
