@@ -8,6 +8,12 @@
 
 #define ANALYSIS_TOL 1e-8      /* relative accuracy of a reported MDM */
 
+/* Why a figure is missing (NaN) or infinite: a fixed text, NULL when the
+ * figure is there.  Views show it (--print footnotes, --json "reasons",
+ * the interactive view); a failure also keeps its GSL status. */
+#define ANALYSIS_WHY_FAILED "the search failed"
+#define ANALYSIS_WHY_UNDETECTABLE "undetectable: the MDM is infinite at every separation"
+
 int analysis_mdm(const engine_formation *f, const georeport_params *p,
                  double rel_tol, double *mdm);
 
@@ -19,6 +25,7 @@ typedef struct {
   double L;         /* [m]  */
   double mdm;       /* [kg] */
   int at_bound;     /* -1 lower edge, +1 upper edge, 0 inside */
+  const char *why;  /* NULL, or why L and mdm are missing/infinite */
 } analysis_optimum;
 #define ANALYSIS_L_MIN 10.0
 #define ANALYSIS_L_MAX 1.0e7
@@ -28,10 +35,13 @@ int analysis_optimal_separation(const engine_formation *f,
 
 /* eq:req1 = eq:req2: the x_T (or x_c, following lpn_model) and the a0 at
  * which the LPN (AN) weighted integral equals the QN one, by root finding
- * in log space.  NaN where the formation has no such noise. */
+ * in log space.  NaN, with the reason, where the formation has no such
+ * noise (not applicable) or the root search failed (status says how). */
 typedef struct {
   double xT;  /* laser noise constant at the QN limit (x_T or x_c)   */
   double a0;  /* accelerometer white noise at the QN limit            */
+  const char *xT_why, *a0_why; /* NULL when the value is there        */
+  int xT_status, a0_status;    /* GSL status of each root search      */
 } analysis_requirements;
 int analysis_qn_requirements(const engine_formation *f,
                              const georeport_params *p,

@@ -9,7 +9,9 @@
 typedef struct {
   char id[FORMATION_ID_LEN];
   int status;                 /* GSL status of the whole row         */
-  double mdm;                 /* [kg]                                 */
+  double mdm;                 /* [kg]; +inf: undetectable (mdm_why)   */
+  double mdm_rel_err;         /* accuracy reached, 0: ANALYSIS_TOL met */
+  const char *mdm_why;        /* NULL, or why mdm is missing/infinite */
   double snr;                 /* of p.M                               */
   analysis_optimum optimum;
   int dominant;               /* noise_kind_t                         */
@@ -34,7 +36,8 @@ typedef struct {
 #define RESULTS_REQUIREMENTS 2u
 #define RESULTS_ALL (RESULTS_OPTIMUM | RESULTS_REQUIREMENTS)
 
-/* forms: compiled formations to report (NULL, n = 0: all built-ins).
+/* forms: compiled formations to report (NULL, n = 0: all built-ins);
+ * more than RESULTS_MAX_FORMATIONS: GSL_EBADLEN, nothing computed.
  * O2 and T3 are looked up among the built-ins for the TDI gain. */
 int results_compute(const georeport_params *p, const engine_formation *forms,
                     int n, unsigned what, results_set *out);

@@ -32,7 +32,7 @@ double cli_bench_now(void) {
 }
 
 typedef struct {
-  const char *ids[3]; /* O2, T3, T6-DM                        */
+  const char *const *ids; /* O2, T3, T6-DM (static names)      */
   engine_formation f[3];
   engine_bound b[3];
   int ncompiled, nbound;
@@ -102,9 +102,9 @@ static int bench_prepare(bench_ctx *c, const georeport_params *p) {
   static const char *const ids[3] = {"O2", "T3", "T6-DM"};
   char err[256];
   c->p = p;
+  c->ids = ids;
   for (int i = 0; i < 3; i++) {
     const formation_def *def = formation_builtin_find(ids[i]);
-    c->ids[i] = ids[i];
     if (!def || engine_compile(def, &c->f[i], err, sizeof err) != 0) {
       cli_error("--bench: cannot compile %s", ids[i]);
       return CLI_EXIT_FAILURE;
@@ -186,8 +186,9 @@ static int bench_tui(const cli_setup *s) {
   return CLI_EXIT_OK;
 }
 
+/* The context is large (three compiled formations), so it lives on the
+ * heap, not in a static that would keep pointing at this frame's setup. */
 int cli_cmd_bench(const cli_options *o) {
-  static bench_ctx c;
   cli_setup s;
   char err[512];
   int status = cli_setup_init(o, &s, err, sizeof err);
@@ -195,16 +196,17 @@ int cli_cmd_bench(const cli_options *o) {
     cli_error("%s", err);
     return status;
   }
-  memset(&c, 0, sizeof c);
-  status = bench_prepare(&c, &s.m.p);
+  bench_ctx *c = calloc(1, sizeof *c);
+  status = c ? bench_prepare(c, &s.m.p) : CLI_EXIT_FAILURE;
   if (!status) {
     cli_output out;
     status = cli_output_open(&out);
     if (!status)
-      status = cli_output_close(&out, bench_table(out.fp, &c) == 0 &&
+      status = cli_output_close(&out, bench_table(out.fp, c) == 0 &&
                                           cli_bench_sim3d(out.fp, &s.m.p) == 0);
   }
-  bench_release(&c);
+  if (c) bench_release(c);
+  free(c);
   if (!status) status = bench_tui(&s);
   cli_setup_free(&s);
   return status;

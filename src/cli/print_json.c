@@ -50,6 +50,28 @@ static void noise_share(json_writer *w, const results_formation *f) {
   json_end_object(w);
 }
 
+static void reason(json_writer *w, const char *key, const char *why,
+                   int status) {
+  char text[160];
+  if (!why) return;
+  snprintf(text, sizeof text, "%s%s%s", why, status ? ": " : "",
+           status ? gsl_strerror(status) : "");
+  json_string(w, key, text);
+}
+
+/* Why a value is null (or the MDM infinite, also null): keyed like the
+ * value; a figure that is there has no entry. */
+static void reasons(json_writer *w, const results_formation *f) {
+  json_begin_object(w, "reasons");
+  reason(w, "mdm_kg", f->mdm_why, 0);
+  reason(w, "snr", f->mdm_why, 0);
+  reason(w, "optimal_separation_m", f->optimum.why, 0);
+  reason(w, "mdm_at_optimum_kg", f->optimum.why, 0);
+  reason(w, "qn_limit_xT", f->req.xT_why, f->req.xT_status);
+  reason(w, "qn_limit_a0", f->req.a0_why, f->req.a0_status);
+  json_end_object(w);
+}
+
 /* A failed row keeps its keys (so consumers need no special case) but
  * carries nulls and the reason. */
 static void formation(json_writer *w, const results_formation *f) {
@@ -68,6 +90,8 @@ static void formation(json_writer *w, const results_formation *f) {
   noise_share(w, f);
   json_number(w, "qn_limit_xT", ok ? f->req.xT : nan);
   json_number(w, "qn_limit_a0", ok ? f->req.a0 : nan);
+  json_number(w, "mdm_relative_accuracy", ok ? fmax(f->mdm_rel_err, ANALYSIS_TOL) : nan);
+  if (ok) reasons(w, f);
   if (!ok) json_string(w, "error", gsl_strerror(f->status));
   json_end_object(w);
 }

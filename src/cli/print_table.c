@@ -16,11 +16,13 @@
 static const char *const header_params[] = {
     "h", "L12", "L23", "a0", "lpn_model", "P0", "aperture", "M"};
 
+/* "inf" for an undetectable mass, "-" for a missing figure; the
+ * footnotes say why. */
 static void sci(double v, char *buf, size_t len) {
   if (isfinite(v))
     snprintf(buf, len, "%.2e", v);
   else
-    snprintf(buf, len, "-");
+    snprintf(buf, len, isinf(v) ? "inf" : "-");
 }
 
 /* One "name = value" list, wrapped before column 79. */
@@ -80,6 +82,29 @@ static void print_row(FILE *out, int w, const results_formation *f) {
           snr, lopt, bound_mark(&f->optimum), mopt, dom, xt, a0);
 }
 
+/* One line per missing or infinite figure of a row: what and why. */
+static void reason_line(FILE *out, const char *id, const char *what,
+                        const char *why, int status) {
+  if (!why) return;
+  fprintf(out, "%s %s: %s%s%s\n", id, what, why,
+          status != GSL_SUCCESS ? ": " : "",
+          status != GSL_SUCCESS ? gsl_strerror(status) : "");
+}
+
+static void print_reasons(FILE *out, const results_set *r) {
+  for (int i = 0; i < r->n; i++) {
+    const results_formation *f = &r->f[i];
+    if (f->status != GSL_SUCCESS) continue;
+    reason_line(out, f->id, "MDM", f->mdm_why, GSL_SUCCESS);
+    if (f->mdm_rel_err > ANALYSIS_TOL)
+      fprintf(out, "%s MDM: good to %.1e only (asked %.0e)\n", f->id,
+              f->mdm_rel_err, ANALYSIS_TOL);
+    if (!f->mdm_why) reason_line(out, f->id, "Lopt", f->optimum.why, GSL_SUCCESS);
+    reason_line(out, f->id, "x_T@QN", f->req.xT_why, f->req.xT_status);
+    reason_line(out, f->id, "a0@QN", f->req.a0_why, f->req.a0_status);
+  }
+}
+
 static void print_footnotes(FILE *out, const results_set *r) {
   int lo = 0, hi = 0;
   for (int i = 0; i < r->n; i++) {
@@ -97,6 +122,7 @@ static void print_footnotes(FILE *out, const results_set *r) {
             "> optimum at the upper edge of the search range (%g km);\n"
             "  the true optimum is at or above it\n",
             ANALYSIS_L_MAX / 1e3);
+  print_reasons(out, r);
   fputs(
       "noise: the dominant one, with the largest share of the SNR loss\n"
       "  (an accelerometer, lpn laser phase, qn quantum, ng "

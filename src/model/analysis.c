@@ -42,7 +42,7 @@ typedef struct {
 /* ln MDM as a function of ln L, both arms set to L. */
 static double log_mdm_of_log_l(double u, void *vctx) {
   scan_ctx *c = vctx;
-  double mdm;
+  double mdm = GR_NAN;
   c->p.L12 = c->p.L23 = exp(u);
   int status = analysis_mdm(c->f, &c->p, c->tol, &mdm);
   if (status != GSL_SUCCESS) c->status = status;
@@ -55,9 +55,11 @@ static int brent_min(scan_ctx *c, double a, double x, double b, double *xmin) {
   gsl_function fn = {log_mdm_of_log_l, c};
   *xmin = x;
   int status = gsl_min_fminimizer_set(m, &fn, x, a, b);
-  if (status != GSL_SUCCESS) { /* a flat scan: keep its best point */
+  if (status != GSL_SUCCESS) {
+    /* a flat scan (ties) keeps its best point; anything else failed */
+    int flat = status == GSL_EINVAL && isfinite(gsl_min_fminimizer_f_minimum(m));
     gsl_min_fminimizer_free(m);
-    return GSL_SUCCESS;
+    return flat ? c->status : status;
   }
   int it = 0;
   do {
@@ -68,6 +70,7 @@ static int brent_min(scan_ctx *c, double a, double x, double b, double *xmin) {
   } while (status == GSL_CONTINUE && ++it < MAX_ITER);
   *xmin = gsl_min_fminimizer_x_minimum(m);
   gsl_min_fminimizer_free(m);
+  if (status == GSL_SUCCESS) status = c->status; /* the refinement's own */
   return status == GSL_CONTINUE ? GSL_EMAXITER : status;
 }
 
@@ -82,14 +85,22 @@ int analysis_optimal_separation(const engine_formation *f,
     v[i] = log_mdm_of_log_l(u[i], &c);
     if (v[i] < v[best]) best = i;
   }
+  out->L = out->mdm = GR_NAN;
+  out->at_bound = 0;
+  out->why = ANALYSIS_WHY_FAILED;
   if (c.status != GSL_SUCCESS) return c.status;
+  if (!isfinite(v[best])) { /* infinite everywhere: nothing to refine */
+    out->why = ANALYSIS_WHY_UNDETECTABLE;
+    out->mdm = HUGE_VAL;
+    return GSL_SUCCESS;
+  }
   double umin = u[best];
   int lo_i = best - 1, hi_i = best + 1;
-  out->at_bound = 0;
   if (best == 0 || best == SCAN_POINTS - 1) {
     /* the minimum may still lie inside the last interval: try its middle */
     int in = best == 0 ? 1 : SCAN_POINTS - 2;
     double mid = 0.5 * (u[best] + u[in]), vm = log_mdm_of_log_l(mid, &c);
+    if (c.status != GSL_SUCCESS) return c.status;
     if (!(vm < v[best])) out->at_bound = best == 0 ? -1 : 1;
     lo_i = hi_i = -1;
     if (!out->at_bound) umin = mid;
@@ -102,8 +113,12 @@ int analysis_optimal_separation(const engine_formation *f,
     if (status != GSL_SUCCESS) return status;
   }
   georeport_params q = *p;
-  q.L12 = q.L23 = out->L = exp(umin);
-  return analysis_mdm(f, &q, ANALYSIS_TOL, &out->mdm);
+  q.L12 = q.L23 = exp(umin);
+  int status = analysis_mdm(f, &q, ANALYSIS_TOL, &out->mdm);
+  if (status != GSL_SUCCESS) return status;
+  out->L = q.L12;
+  out->why = NULL;
+  return GSL_SUCCESS;
 }
 
 /* ln of the eq:req1 integral over the eq:req2 one, as the noise constant
@@ -151,19 +166,31 @@ static int brent_root(gsl_function *fn, double lo, double hi, double *root) {
   return status == GSL_CONTINUE ? GSL_EMAXITER : status;
 }
 
-/* NaN where the formation has no noise of that kind to trade. */
+/* The root, or NaN with why (and *status) where the formation has no
+ * noise of that kind to trade or the search failed. */
 static double requirement(const engine_formation *f, const georeport_params *p,
-                          int kind, double qn) {
+                          int kind, double qn, const char **why, int *status) {
   req_ctx c = {f, *p, kind, qn, GSL_SUCCESS};
+  *status = GSL_SUCCESS;
+  *why = "not applicable: lpn_model = none, no laser noise to trade";
   if (kind == NOISE_LPN && p->lpn_model == LPN_NONE) return GR_NAN;
   double now = *req_field(&c.p, kind);
   double centre = log(now > 0.0 ? now : (kind == NOISE_AN ? 1e-12 : 1e-15));
-  if (!isfinite(log_ratio(centre, &c))) return GR_NAN;
+  *why = "not applicable: no finite quantum noise to match";
+  if (!(qn > 0.0) || !isfinite(qn)) return GR_NAN;
+  double here = log_ratio(centre, &c);
+  *why = kind == NOISE_AN
+             ? "not applicable: no accelerometer noise reaches the output"
+             : "not applicable: no laser noise reaches the output";
+  if (c.status == GSL_SUCCESS && here == -HUGE_VAL) return GR_NAN;
+  *why = ANALYSIS_WHY_FAILED;
   gsl_function fn = {log_ratio, &c};
   double root;
-  if (brent_root(&fn, centre - 80.0, centre + 40.0, &root) != GSL_SUCCESS ||
-      c.status != GSL_SUCCESS)
-    return GR_NAN;
+  *status = c.status;
+  if (*status == GSL_SUCCESS) *status = brent_root(&fn, centre - 80.0, centre + 40.0, &root);
+  if (*status == GSL_SUCCESS) *status = c.status;
+  if (*status != GSL_SUCCESS) return GR_NAN;
+  *why = NULL;
   return exp(root);
 }
 
@@ -172,13 +199,17 @@ int analysis_qn_requirements(const engine_formation *f,
                              analysis_requirements *out) {
   engine_bound b;
   double qn;
+  out->xT = out->a0 = GR_NAN;
+  out->xT_why = out->a0_why = ANALYSIS_WHY_FAILED;
   int status = engine_bind(f, p, &b);
+  out->xT_status = out->a0_status = status;
   if (status != GSL_SUCCESS) return status;
   status = mdm_weighted_noise_tol(&b, NOISE_QN, REQ_TOL, &qn);
   engine_bound_free(&b);
+  out->xT_status = out->a0_status = status;
   if (status != GSL_SUCCESS) return status;
-  out->xT = requirement(f, p, NOISE_LPN, qn);
-  out->a0 = requirement(f, p, NOISE_AN, qn);
+  out->xT = requirement(f, p, NOISE_LPN, qn, &out->xT_why, &out->xT_status);
+  out->a0 = requirement(f, p, NOISE_AN, qn, &out->a0_why, &out->a0_status);
   return GSL_SUCCESS;
 }
 
@@ -191,7 +222,7 @@ typedef struct {
 
 static double equiv_residual(double u, void *vctx) {
   equiv_ctx *c = vctx;
-  double mdm;
+  double mdm = GR_NAN;
   c->p.a0 = exp(u);
   int status = analysis_mdm(c->ref, &c->p, 1e-10, &mdm);
   if (status != GSL_SUCCESS) c->status = status;

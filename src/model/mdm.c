@@ -274,7 +274,8 @@ int mdm_weighted_noise(const engine_bound *b, int kind, double *out) {
 /* A fixed Gauss-Legendre rule per break-point interval: the shares need
  * three digits, not the MDM's eight. */
 int mdm_noise_budget(const engine_bound *b, double share[NOISE_COUNT]) {
-  double u[MDM_MAX_POINTS], acc[NOISE_COUNT] = {0}, sum = 0.0;
+  double u[MDM_MAX_POINTS], acc[NOISE_COUNT] = {0}, lost[NOISE_COUNT] = {0};
+  double sum = 0.0;
   int n = break_points(b, u);
   gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(BUDGET_NODES);
   if (n < 2 || !t) {
@@ -287,12 +288,16 @@ int mdm_noise_budget(const engine_bound *b, double share[NOISE_COUNT]) {
       engine_point pt;
       gsl_integration_glfixed_point(u[i], u[i + 1], j, &x, &w, t);
       double f = exp(x), total = engine_eval(b, f, &pt);
-      if (total <= 0.0 || pt.signal == 0.0) continue;
+      if (isinf(total)) /* an infinite noise takes the whole share there */
+        for (int k = 0; k < NOISE_COUNT; k++) lost[k] += isinf(pt.psd[k]) ? w : 0.0;
+      if (!isfinite(total) || total <= 0.0 || pt.signal == 0.0) continue;
       double s = pt.signal / b->p.M, base = w * f * s * s / total;
       for (int k = 0; k < NOISE_COUNT; k++) acc[k] += base * pt.psd[k] / total;
     }
   gsl_integration_glfixed_table_free(t);
   for (int k = 0; k < NOISE_COUNT; k++) sum += acc[k];
+  if (sum == 0.0)
+    for (int k = 0; k < NOISE_COUNT; k++) sum += (acc[k] = lost[k]);
   for (int k = 0; k < NOISE_COUNT; k++) share[k] = sum > 0.0 ? acc[k] / sum : 0.0;
   return GSL_SUCCESS;
 }

@@ -25,18 +25,25 @@ double optics_transmission_centred(double a, double w) {
 /* eta = sum_k Poisson(k; y) P(k+1, x), y = 2 d^2/w^2, x = 2 a^2/w^2.  Each
  * bracket of the printed series, 1 - e^{-x} sum_{i<=k} x^i/i!, is the
  * regularised lower incomplete gamma P(k+1, x), which GSL evaluates
- * without the cancellation of the literal form.  The sum runs over the
- * Poisson mass around its mode until the tail is below 1e-17. */
+ * without the cancellation of the literal form.  The terms are log-concave
+ * in k (both factors are), so once their ratio t_{k+1}/t_k = y/(k+1)
+ * P(k+2,x)/P(k+1,x) is below 1/2 the rest sums to less than the last
+ * term: the sum stops there when that term is below 1e-17 of the sum, or
+ * when the Poisson tail is (the original rule).  A beam far off the
+ * aperture (y = 10^6 at 100 mrad) then costs a few terms, not 10^6. */
 double optics_transmission_offset(double a, double w, double d) {
   double x = 2.0 * a * a / (w * w), y = 2.0 * d * d / (w * w);
   if (y == 0.0) return optics_transmission_centred(a, w);
-  unsigned kmax = (unsigned)(y + 12.0 * sqrt(y) + 40.0);
-  double sum = 0.0, mass = 0.0;
+  unsigned kmax = (unsigned)fmin(y + 12.0 * sqrt(y) + 40.0, 4e9);
+  double sum = 0.0, mass = 0.0, pnext = gsl_sf_gamma_inc_P(1.0, x);
   for (unsigned k = 0; k <= kmax; k++) {
-    double pk = gsl_ran_poisson_pdf(k, y);
+    double pk = gsl_ran_poisson_pdf(k, y), pinc = pnext, t = pk * pinc;
+    pnext = gsl_sf_gamma_inc_P(k + 2.0, x);
     mass += pk;
-    if (pk > 0.0) sum += pk * gsl_sf_gamma_inc_P(k + 1.0, x);
+    sum += t;
     if (k > y && 1.0 - mass < 1e-17) break;
+    double ratio = pinc > 0.0 ? y / (k + 1.0) * pnext / pinc : 0.0;
+    if (ratio < 0.5 && t <= 1e-17 * sum) break;
   }
   return sum;
 }

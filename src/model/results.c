@@ -20,20 +20,37 @@ static int dominant_of(const double share[NOISE_COUNT]) {
   return best;
 }
 
+/* Why the MDM is infinite: no light (the beam misses the aperture, so the
+ * quantum noise is infinite), or no signal left in the band. */
+static const char *undetectable(const engine_formation *f,
+                                const georeport_params *p, double mdm) {
+  optics_link o;
+  if (isfinite(mdm)) return NULL;
+  optics_link_eval(p->L12, f->def.squeezed, p, &o);
+  if (!(o.received_power > 0.0))
+    return "undetectable: no light received (0 W), the beam misses the aperture";
+  return "undetectable: no signal in the band";
+}
+
 static int formation_row(const engine_formation *f, const georeport_params *p,
                          unsigned what, results_formation *r) {
   engine_bound b;
   memset(r, 0, sizeof *r);
   snprintf(r->id, sizeof r->id, "%s", f->def.id);
   r->optimum.L = r->optimum.mdm = r->req.xT = r->req.a0 = GR_NAN;
+  r->mdm = r->snr = GR_NAN;
+  r->mdm_why = r->optimum.why = r->req.xT_why = r->req.a0_why = ANALYSIS_WHY_FAILED;
   int status = engine_bind(f, p, &b);
   if (status != GSL_SUCCESS) return status;
-  status = mdm_minimum_mass(&b, ANALYSIS_TOL, &r->mdm);
+  status = mdm_minimum_mass_acc(&b, ANALYSIS_TOL, &r->mdm, &r->mdm_rel_err);
   if (status == GSL_SUCCESS) status = mdm_noise_budget(&b, r->share);
   engine_bound_free(&b);
   if (status != GSL_SUCCESS) return status;
   r->snr = 3.0 * p->M / r->mdm;
   r->dominant = dominant_of(r->share);
+  r->mdm_why = undetectable(f, p, r->mdm);
+  if (!(what & RESULTS_OPTIMUM)) r->optimum.why = "not computed";
+  if (!(what & RESULTS_REQUIREMENTS)) r->req.xT_why = r->req.a0_why = "not computed";
   if (what & RESULTS_OPTIMUM)
     status = analysis_optimal_separation(f, p, ANALYSIS_L_MIN, ANALYSIS_L_MAX,
                                          &r->optimum);
@@ -97,17 +114,19 @@ int results_compute(const georeport_params *p, const engine_formation *forms,
                     int n, unsigned what, results_set *out) {
   engine_formation *builtins = NULL;
   char err[160];
-  int status = GSL_SUCCESS;
+  int status = GSL_SUCCESS, nbuilt = 0;
   memset(out, 0, sizeof *out);
   if (!forms) {
     n = formation_builtin_count();
     builtins = calloc((size_t)n, sizeof *builtins);
     if (!builtins) return GSL_ENOMEM;
+    nbuilt = n;
     for (int i = 0; i < n && status == GSL_SUCCESS; i++)
       status = engine_compile(formation_builtin(i), &builtins[i], err, sizeof err);
     forms = builtins;
   }
-  if (n > RESULTS_MAX_FORMATIONS) n = RESULTS_MAX_FORMATIONS;
+  if (n > RESULTS_MAX_FORMATIONS) status = GSL_EBADLEN;
+  if (status != GSL_SUCCESS) n = 0;
   out->n = n;
   row_job job = {p, forms, what, out};
   if (status == GSL_SUCCESS) parallel_for((size_t)n, 0, row_worker, &job, NULL, NULL);
@@ -115,7 +134,7 @@ int results_compute(const georeport_params *p, const engine_formation *forms,
   optics_link_eval(p->L12, 0, p, &out->link_coherent);
   if (status == GSL_SUCCESS) status = headline(p, forms, n, out);
   if (builtins) {
-    for (int i = 0; i < n; i++) engine_formation_free(&builtins[i]);
+    for (int i = 0; i < nbuilt; i++) engine_formation_free(&builtins[i]);
     free(builtins);
   }
   return status;

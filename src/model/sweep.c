@@ -55,20 +55,22 @@ static int optimum(const sweep_spec *s, const engine_formation *f,
 
 static int gain(const sweep_spec *s, const georeport_params *p, int at_opt,
                 double *out) {
-  double a, b;
+  double a = GR_NAN, b = GR_NAN;
   int status;
   if (!s->ref) return GSL_EINVAL;
   if (at_opt) {
     analysis_optimum oa, ob;
     status = optimum(s, s->ref, p, &oa);
     if (status == GSL_SUCCESS) status = optimum(s, s->f, p, &ob);
-    a = oa.mdm;
-    b = ob.mdm;
+    if (status == GSL_SUCCESS) {
+      a = oa.mdm;
+      b = ob.mdm;
+    }
   } else {
     status = analysis_mdm(s->ref, p, ANALYSIS_TOL, &a);
     if (status == GSL_SUCCESS) status = analysis_mdm(s->f, p, ANALYSIS_TOL, &b);
   }
-  *out = a / b;
+  *out = status == GSL_SUCCESS ? a / b : GR_NAN;
   return status;
 }
 
@@ -77,6 +79,8 @@ static int requirement(const sweep_spec *s, const georeport_params *p, int q,
   analysis_requirements r;
   int status = analysis_qn_requirements(s->f, p, &r);
   double now = p->lpn_model == LPN_REQUIREMENT ? p->xc : p->xT;
+  *out = GR_NAN; /* r is unset when the search could not start */
+  if (status != GSL_SUCCESS) return status;
   switch (q) {
     case QUANTITY_REQ_XT: *out = r.xT; break;
     case QUANTITY_REQ_A0: *out = r.a0; break;
@@ -110,7 +114,8 @@ int sweep_point(const sweep_spec *s, const georeport_params *p, double *out) {
     case QUANTITY_MDM_OPT:
     case QUANTITY_L_OPT:
       status = optimum(s, s->f, p, &o);
-      *out = s->quantity == QUANTITY_MDM_OPT ? o.mdm : o.L;
+      if (status == GSL_SUCCESS)
+        *out = s->quantity == QUANTITY_MDM_OPT ? o.mdm : o.L;
       return status;
     case QUANTITY_TDI_GAIN:
     case QUANTITY_TDI_GAIN_OPT:

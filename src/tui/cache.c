@@ -77,9 +77,10 @@ static void merge(tui_cache *c, const results_set *full) {
   *s = c->quick;
   for (int i = 0; i < s->n; i++) {
     s->f[i].optimum = full && i < full->n ? full->f[i].optimum
-                                          : (analysis_optimum){(double)NAN, (double)NAN, 0};
+                                          : (analysis_optimum){(double)NAN, (double)NAN, 0, "computing"};
     s->f[i].req = full && i < full->n ? full->f[i].req
-                                      : (analysis_requirements){(double)NAN, (double)NAN};
+                                      : (analysis_requirements){(double)NAN, (double)NAN, "computing",
+                                                                "computing", 0, 0};
   }
 }
 

@@ -60,6 +60,10 @@ static void row(const tui_view *v, int y, int i) {
   const char *dom = f->dominant >= 0 && f->dominant < NOISE_COUNT
                         ? engine_noise_name(f->dominant) : "-";
   tui_put(y, x + 4 * COL_W, 6, (int)A_NORMAL, dom);
+  /* an infinite MDM says why (no light, no signal) */
+  if (f->mdm_why && v->lay.table.w - w > 4 * COL_W + 8)
+    tui_putf(y, x + 4 * COL_W + 6, v->lay.table.w - w - 4 * COL_W - 6,
+             tui_attr(TUI_ROLE_ERROR), "%s", f->mdm_why);
 }
 
 void tui_draw_results(const tui_view *v) {
