@@ -6,3 +6,6 @@ EXTRA_DIST += tests/test_cli.sh tests/testlib.sh
 # execute bit surviving a checkout or a tarball.
 TEST_EXTENSIONS = .sh
 SH_LOG_COMPILER = $(SHELL)
+# Issue 9: every registry value answers --print within the time limit.
+TESTS += tests/test_registry_walk.sh
+EXTRA_DIST += tests/test_registry_walk.sh

@@ -106,29 +106,50 @@ static int confirm_fixed(const engine_bound *b, const double *u, int n,
 /* Resolving every oscillation costs ~20 evaluations each; beyond this
  * many (h = 1 km with L = 100 000 km has 10^6, a formation delay of 1e9 s
  * 10^8) the windowed rule below takes over, at a bounded cost. */
-#define WAVE_BUDGET 5.0e3
-#define WAVE_BUDGET_QUICK 2.0e3
-/* Below f T = SWITCH_WAVES the oscillations are resolved one by one; above,
- * a window of a few of them is narrow (< 2 %) against f. */
-#define SWITCH_WAVES 500.0
+#define WAVE_BUDGET 1.0e3
+#define WAVE_BUDGET_QUICK 5.0e2
+/* Below f T = window_rule.below the oscillations are resolved one by one;
+ * above, a window of a few of them is narrow (< 4 %) against f. */
 #define PANEL_LOG_WIDTH 0.25 /* in ln f, for the smooth mean */
 
 typedef struct {
-  size_t points;  /* Gauss-Legendre points per oscillation          */
+  size_t points;  /* quick: Gauss-Legendre points per oscillation;
+                     0: GSL's adaptive qag on each (the precise rule) */
   size_t nodes;   /* per ln-f panel of the mean                     */
   int waves;      /* oscillations per window (multiple of 1, 2, 4)  */
+  double below;   /* f T up to which oscillations go one by one     */
 } window_rule;
 
-static const window_rule precise_rule = {24, 12, 8};
-static const window_rule quick_rule = {12, 6, 4};
+/* The DM formations' integrand has narrow peaks within an oscillation
+ * (noise nulls): a fixed rule of even 32 points misses them by 1e-4,
+ * so the precise rule adapts within each oscillation. */
+static const window_rule precise_rule = {0, 8, 4, 1000.0};
+static const window_rule quick_rule = {12, 6, 4, 100.0};
+#define WAVE_LIMIT 64 /* qag subintervals per oscillation */
+
+typedef struct {
+  gsl_function *fn;
+  gsl_integration_glfixed_table *t; /* quick                      */
+  gsl_integration_workspace *ws;    /* precise                    */
+  double tol, abs_tol;              /* per oscillation            */
+  double err;                       /* sum of qag's error bars    */
+} wave_rule;
+
+/* int F df over [e^ua, e^ub], about one oscillation. */
+static double one_wave(wave_rule *w, double ua, double ub) {
+  if (!w->ws) return gsl_integration_glfixed(w->fn, ua, ub, w->t);
+  double v, e;
+  gsl_integration_qag(w->fn, ua, ub, w->abs_tol, w->tol, WAVE_LIMIT,
+                      GSL_INTEG_GAUSS21, w->ws, &v, &e);
+  w->err += e; /* a failed subdivision still bounds its error here */
+  return v;
+}
 
 /* Mean of the integrand (in f) over `waves` oscillations centred on f. */
-static double window_mean(gsl_function *fn, double f, double period, int waves,
-                          const gsl_integration_glfixed_table *t) {
+static double window_mean(wave_rule *w, double f, double period, int waves) {
   double a = f - 0.5 * waves * period, sum = 0.0;
   for (int k = 0; k < waves; k++)
-    sum += gsl_integration_glfixed(fn, log(a + k * period),
-                                   log(a + (k + 1) * period), t);
+    sum += one_wave(w, log(a + k * period), log(a + (k + 1) * period));
   return sum / (waves * period);
 }
 
@@ -138,38 +159,65 @@ static double window_mean(gsl_function *fn, double f, double period, int waves,
  * telescopes to O(window^2 F') at the ends (Euler-Maclaurin).  With
  * `waves` and half as many: est gets their difference, the accuracy the
  * window reached (delays that are not multiples of one another beat). */
-static double windowed(gsl_function *fn, double ua, double ub, double period,
-                       const window_rule *r, const gsl_integration_glfixed_table *pt,
+static double windowed(wave_rule *w, double ua, double ub, double period,
+                       const window_rule *r,
                        const gsl_integration_glfixed_table *nt, double *est) {
   int panels = (int)ceil((ub - ua) / PANEL_LOG_WIDTH);
-  double h = (ub - ua) / panels, sum = 0.0, half = 0.0;
+  double h = (ub - ua) / panels, sum = 0.0, half = 0.0, bars = 0.0;
   for (int k = 0; k < panels; k++)
     for (size_t j = 0; j < r->nodes; j++) {
-      double x, w;
-      gsl_integration_glfixed_point(ua + k * h, ua + (k + 1) * h, j, &x, &w, nt);
-      double f = exp(x);
-      sum += w * f * window_mean(fn, f, period, r->waves, pt);
-      if (est) half += w * f * window_mean(fn, f, period, r->waves / 2, pt);
+      double x, wt;
+      gsl_integration_glfixed_point(ua + k * h, ua + (k + 1) * h, j, &x, &wt, nt);
+      double f = exp(x), e0 = w->err;
+      sum += wt * f * window_mean(w, f, period, r->waves);
+      bars += wt * f * (w->err - e0) / (r->waves * period);
+      if (est) half += wt * f * window_mean(w, f, period, r->waves / 2);
     }
-  if (est) *est += fabs(sum - half);
+  if (est) *est += fabs(sum - half) + bars;
   return sum;
 }
 
-/* The bounded-cost rule: oscillations one by one up to f T =
- * SWITCH_WAVES (break interval by break interval), the windowed mean on
- * ln-f panels above (the break points there are capped, not nulls). */
+/* The integrand repeats in f with 1 / (transit part of the signal's delay
+ * span): light times only modulate it slowly, and a window of the full
+ * span's period would leave a fraction L/(c T) of a period over (2e-5 of
+ * the integral for T3-DM, h = 1 km, L = 3000 km).  A span made mostly of
+ * the small part (a formation file's constant delay) sets it itself. */
+static double oscillation_delay(const engine_bound *b) {
+  double lo = 0.0, hi = 0.0;
+  for (int k = 0; k < b->sig.nterms; k++) {
+    lo = fmin(lo, b->sig.big[k]);
+    hi = fmax(hi, b->sig.big[k]);
+  }
+  return hi - lo > 0.5 * b->longest_delay ? hi - lo : b->longest_delay;
+}
+
+static void wave_rule_free(wave_rule *w) {
+  if (w->t) gsl_integration_glfixed_table_free(w->t);
+  if (w->ws) gsl_integration_workspace_free(w->ws);
+}
+
+/* The bounded-cost rule: oscillations one by one up to f T = r->below
+ * (break interval by break interval), the windowed mean on ln-f panels
+ * above (the break points there are capped, not nulls). */
 static int integrate_windowed(const engine_bound *b, const double *u, int n,
                               gsl_function *fn, const window_rule *r,
-                              double *out, double *est) {
-  gsl_integration_glfixed_table *pt = gsl_integration_glfixed_table_alloc(r->points);
+                              double rel_tol, double scale, double *out,
+                              double *est) {
+  /* scale: the integral roughly (the quick rule's); the oscillations in
+   * K0's tail, 1e-30 of it, then need no digits of their own */
+  double count = r->below + ceil((u[n - 1] - u[0]) / PANEL_LOG_WIDTH) *
+                                (double)r->nodes * 1.5 * r->waves;
+  wave_rule w = {fn, NULL, NULL, 0.1 * rel_tol, 1e-3 * rel_tol * fabs(scale) / count, 0.0};
+  if (r->points) w.t = gsl_integration_glfixed_table_alloc(r->points);
+  else w.ws = gsl_integration_workspace_alloc(WAVE_LIMIT);
   gsl_integration_glfixed_table *nt = gsl_integration_glfixed_table_alloc(r->nodes);
-  if (!pt || !nt) {
-    if (pt) gsl_integration_glfixed_table_free(pt);
+  if (!(w.t || w.ws) || !nt) {
+    wave_rule_free(&w);
     if (nt) gsl_integration_glfixed_table_free(nt);
     return GSL_ENOMEM;
   }
-  double period = 1.0 / b->longest_delay;
-  double us = fmin(u[n - 1], fmax(u[0], log(SWITCH_WAVES * period)));
+  double period = 1.0 / oscillation_delay(b);
+  double us = fmin(u[n - 1], fmax(u[0], log(r->below * period)));
   double sum = 0.0;
   if (est) *est = 0.0;
   for (int i = 0; i + 1 < n && u[i] < us; i++) {
@@ -177,11 +225,11 @@ static int integrate_windowed(const engine_bound *b, const double *u, int n,
     double waves = (exp(c) - exp(a)) * b->longest_delay;
     int panels = waves > 1.0 ? (int)ceil(waves) : 1;
     for (int k = 0; k < panels; k++)
-      sum += gsl_integration_glfixed(fn, a + k * (c - a) / panels,
-                                     a + (k + 1) * (c - a) / panels, pt);
+      sum += one_wave(&w, a + k * (c - a) / panels, a + (k + 1) * (c - a) / panels);
   }
-  if (u[n - 1] > us) sum += windowed(fn, us, u[n - 1], period, r, pt, nt, est);
-  gsl_integration_glfixed_table_free(pt);
+  if (est) *est += w.err;
+  if (u[n - 1] > us) sum += windowed(&w, us, u[n - 1], period, r, nt, est);
+  wave_rule_free(&w);
   gsl_integration_glfixed_table_free(nt);
   *out = sum;
   return GSL_SUCCESS;
@@ -199,13 +247,22 @@ static int integrate(const engine_bound *b, int kind, double rel_tol,
   double u[MDM_MAX_POINTS], err = 0.0;
   int n = break_points(b, u);
   *rel_err = 0.0;
+  if (n == 0 && b->p.fmin >= mdm_band_top(&b->p)) { /* an empty band */
+    *out = 0.0;
+    return GSL_SUCCESS;
+  }
   if (n < 2) return GSL_EINVAL;
   integrand_ctx ctx = {b, kind};
   gsl_function fn = {snr_integrand, &ctx};
   int quick = rel_tol >= MDM_QUICK_TOL;
   if (total_waves(b, u, n) > (quick ? WAVE_BUDGET_QUICK : WAVE_BUDGET)) {
-    int status = integrate_windowed(b, u, n, &fn, quick ? &quick_rule : &precise_rule,
-                                    out, quick ? NULL : &err);
+    double scale = 0.0;
+    int status = integrate_windowed(b, u, n, &fn, &quick_rule, rel_tol, 0.0,
+                                    &scale, NULL);
+    if (status == GSL_SUCCESS && !quick)
+      status = integrate_windowed(b, u, n, &fn, &precise_rule, rel_tol, scale,
+                                  out, &err);
+    if (quick) *out = scale;
     *rel_err = quick || *out == 0.0 ? 0.0 : err / fabs(*out);
     return status;
   }
@@ -277,6 +334,10 @@ int mdm_noise_budget(const engine_bound *b, double share[NOISE_COUNT]) {
   double u[MDM_MAX_POINTS], acc[NOISE_COUNT] = {0}, lost[NOISE_COUNT] = {0};
   double sum = 0.0;
   int n = break_points(b, u);
+  if (n == 0 && b->p.fmin >= mdm_band_top(&b->p)) { /* an empty band */
+    for (int k = 0; k < NOISE_COUNT; k++) share[k] = 0.0;
+    return GSL_SUCCESS;
+  }
   gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(BUDGET_NODES);
   if (n < 2 || !t) {
     if (t) gsl_integration_glfixed_table_free(t);

@@ -29,7 +29,7 @@ static const char *undetectable(const engine_formation *f,
   optics_link_eval(p->L12, f->def.squeezed, p, &o);
   if (!(o.received_power > 0.0))
     return "undetectable: no light received (0 W), the beam misses the aperture";
-  return "undetectable: no signal in the band";
+  return "undetectable: no signal in the band (fmin to fmax)";
 }
 
 static int formation_row(const engine_formation *f, const georeport_params *p,
