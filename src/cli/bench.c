@@ -19,6 +19,7 @@
 #include "cli.h"
 #include "georeport/tui.h"
 #include "georeport/mdm.h"
+#include "georeport/registry.h"
 #include "georeport/spectra.h"
 
 #define BENCH_BATCHES 7
@@ -73,16 +74,32 @@ static int run_results(bench_ctx *c) {
   return rc;
 }
 
+/* Issue 9's slowest corner: the lowest orbit with the longest arms, the
+ * registry's h minimum and L maximum (every oscillation of the band
+ * resolved one by one took over 400 s). */
+static int run_corner(bench_ctx *c) {
+  static results_set r;
+  georeport_params q = *c->p;
+  q.h = registry_find("h")->min;
+  q.L12 = q.L23 = registry_find("L")->max;
+  int rc = results_compute(&q, NULL, 0, RESULTS_ALL, &r);
+  c->sink += r.tdi_gain;
+  return rc;
+}
+
 static int cmp_double(const void *a, const void *b) {
   double x = *(const double *)a, y = *(const double *)b;
   return (x > y) - (x < y);
 }
 
-/* Seconds per call, or a negative value when a call failed. */
-static double measure(bench_fn fn, bench_ctx *c) {
+/* Seconds per call, or a negative value when a call failed.  once: a call
+ * of a second or more is timed once (its own length beats the timer). */
+static double measure(bench_fn fn, bench_ctx *c, int once) {
   double t[BENCH_BATCHES];
   long reps = 1;
+  double start = cli_bench_now();
   if (fn(c)) return -1.0; /* warm-up, and the one error check */
+  if (once) return cli_bench_now() - start;
   for (;;) {              /* calibrate the batch length */
     double t0 = cli_bench_now();
     for (long i = 0; i < reps; i++) fn(c);
@@ -136,20 +153,23 @@ typedef struct {
   double scale;     /* seconds to the printed unit, per point for eval */
   const char *unit; /* two columns wide on screen                     */
   const char *target;
+  int once;         /* time one call only (a slow one)              */
 } bench_item;
 
 static const bench_item items[] = {
-    {"O2 MDM, rel. accuracy 1e-8", run_mdm, 0, 1e6, "µs", "well under 100 µs"},
-    {"T3 MDM, rel. accuracy 1e-8", run_mdm, 1, 1e6, "µs", "well under 100 µs"},
+    {"O2 MDM, rel. accuracy 1e-8", run_mdm, 0, 1e6, "µs", "well under 100 µs", 0},
+    {"T3 MDM, rel. accuracy 1e-8", run_mdm, 1, 1e6, "µs", "well under 100 µs", 0},
     {"T6-DM MDM, rel. accuracy 1e-8", run_mdm, 2, 1e6, "µs",
-     "well under 100 µs"},
+     "well under 100 µs", 0},
     {"engine_eval per frequency, O2", run_eval, 0, 1e9 / BENCH_EVAL_POINTS,
-     "ns", ""},
+     "ns", "", 0},
     {"engine_eval per frequency, T6-DM", run_eval, 2, 1e9 / BENCH_EVAL_POINTS,
-     "ns", ""},
-    {"O2 optimal separation", run_optimum, 0, 1e3, "ms", ""},
+     "ns", "", 0},
+    {"O2 optimal separation", run_optimum, 0, 1e3, "ms", "", 0},
     {"complete --print result set", run_results, 0, 1e3, "ms",
-     "well under 20 ms"},
+     "well under 20 ms", 0},
+    {"--print, h = 1 km, L = 100 000 km", run_corner, 0, 1e3, "ms",
+     "under 2 s", 1},
 };
 
 static int bench_table(FILE *out, bench_ctx *c) {
@@ -161,7 +181,7 @@ static int bench_table(FILE *out, bench_ctx *c) {
   fprintf(out, "%-34s %12s  %s\n", "measurement", "time", "target");
   for (size_t i = 0; i < n; i++) {
     c->which = items[i].which;
-    double s = measure(items[i].fn, c);
+    double s = measure(items[i].fn, c, items[i].once);
     if (s < 0) {
       cli_error("--bench: %s failed", items[i].what);
       return -1;
