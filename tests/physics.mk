@@ -33,3 +33,11 @@ TESTS += tests/test_sweep
 tests_test_sweep_SOURCES = tests/test_sweep.c
 tests_test_sweep_CFLAGS = $(TEST_CFLAGS)
 tests_test_sweep_LDADD = $(TEST_LDADD)
+
+# Issue 9: the bounded-cost integral, the band cap, the aperture series,
+# the reasons of missing figures.
+check_PROGRAMS += tests/test_missing
+TESTS += tests/test_missing
+tests_test_missing_SOURCES = tests/test_missing.c
+tests_test_missing_CFLAGS = $(TEST_CFLAGS)
+tests_test_missing_LDADD = $(TEST_LDADD)

@@ -124,7 +124,7 @@ typedef struct {
  * (noise nulls): a fixed rule of even 32 points misses them by 1e-4,
  * so the precise rule adapts within each oscillation. */
 static const window_rule precise_rule = {0, 8, 4, 1000.0};
-static const window_rule quick_rule = {12, 6, 4, 100.0};
+static const window_rule quick_rule = {8, 4, 2, 100.0};
 #define WAVE_LIMIT 64 /* qag subintervals per oscillation */
 
 typedef struct {
