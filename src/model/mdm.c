@@ -2,6 +2,7 @@
 #include "georeport/mdm.h"
 
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_math.h>
 #include <gsl/gsl_integration.h>
 #include <math.h>
 
@@ -16,6 +17,15 @@
 #define QUICK_NODES 12
 #define QUICK_WAVES 4.0 /* oscillations per 12-point panel */
 
+/* The band's top: fmax, but never above the K0 cutoff: beyond it the
+ * signal is below 1e-21 of its peak (GR_K0_CUTOFF), so integrating on
+ * would add nothing but oscillations to resolve (fmax = 1 kHz took
+ * minutes). */
+double mdm_band_top(const georeport_params *p) {
+  double cutoff = GR_K0_CUTOFF * p->v0 / (2.0 * M_PI * p->h);
+  return fmin(spectra_band_fmax(p), cutoff);
+}
+
 /* Break points in ln f: a few wide intervals below the first signal null,
  * where the integrand is smooth in ln f and rises steeply, then every
  * multiple of 1/T, T the longest delay of the signal combination, so that
@@ -23,7 +33,7 @@
  * at fmin (1e-12 Hz), not at 1e-4 Hz. */
 static int break_points(const engine_bound *b, double *u) {
   static const double below[] = {1e-4, 0.03, 0.3};
-  double lo = b->p.fmin, hi = spectra_band_fmax(&b->p);
+  double lo = b->p.fmin, hi = mdm_band_top(&b->p);
   double spacing = b->longest_delay > 0.0 ? 1.0 / b->longest_delay : hi;
   int n = 0;
   if (!(lo > 0.0) || !(hi > lo)) return 0;
@@ -79,52 +89,225 @@ static int integrate_fixed(const engine_bound *b, const double *u, int n,
 
 /* Thousands of oscillations (a 10 000 km formation in a 50 km orbit) can
  * defeat qagp's bisection.  A 24-point rule on every single oscillation
- * then decides: its value stands when it lies within qagp's error bar. */
+ * then decides: its value stands, good to qagp's error bar when the two
+ * agree, else to their difference, which rel_err reports. */
 static int confirm_fixed(const engine_bound *b, const double *u, int n,
                          gsl_function *fn, double adaptive, double err,
-                         double *out) {
+                         double *out, double *rel_err) {
   double fine;
   int status = integrate_fixed(b, u, n, fn, 24, 1.0, &fine);
   if (status != GSL_SUCCESS) return status;
   if (!(fabs(fine - adaptive) <= 1e-6 * fabs(fine) + 2.0 * err))
-    return GSL_EROUND;
+    *rel_err = fine != 0.0 ? fabs(fine - adaptive) / fabs(fine) : HUGE_VAL;
   *out = fine;
   return GSL_SUCCESS;
 }
 
+/* Resolving every oscillation costs ~20 evaluations each; beyond this
+ * many (h = 1 km with L = 100 000 km has 10^6, a formation delay of 1e9 s
+ * 10^8) the windowed rule below takes over, at a bounded cost. */
+#define WAVE_BUDGET 1.0e3
+#define WAVE_BUDGET_QUICK 5.0e2
+/* Below f T = window_rule.below the oscillations are resolved one by one;
+ * above, a window of a few of them is narrow (< 4 %) against f. */
+#define PANEL_LOG_WIDTH 0.25 /* in ln f, for the smooth mean */
+
+typedef struct {
+  size_t points;  /* quick: Gauss-Legendre points per oscillation;
+                     0: GSL's adaptive qag on each (the precise rule) */
+  size_t nodes;   /* per ln-f panel of the mean                     */
+  int waves;      /* oscillations per window (multiple of 1, 2, 4)  */
+  double below;   /* f T up to which oscillations go one by one     */
+} window_rule;
+
+/* The DM formations' integrand has narrow peaks within an oscillation
+ * (noise nulls): a fixed rule of even 32 points misses them by 1e-4,
+ * so the precise rule adapts within each oscillation. */
+static const window_rule precise_rule = {0, 8, 4, 1000.0};
+static const window_rule quick_rule = {8, 4, 2, 100.0};
+#define WAVE_LIMIT 64 /* qag subintervals per oscillation */
+
+typedef struct {
+  gsl_function *fn;
+  gsl_integration_glfixed_table *t; /* quick                      */
+  gsl_integration_workspace *ws;    /* precise                    */
+  double tol, abs_tol;              /* per oscillation            */
+  double err;                       /* sum of qag's error bars    */
+} wave_rule;
+
+/* int F df over [e^ua, e^ub], about one oscillation. */
+static double one_wave(wave_rule *w, double ua, double ub) {
+  if (!w->ws) return gsl_integration_glfixed(w->fn, ua, ub, w->t);
+  double v, e;
+  gsl_integration_qag(w->fn, ua, ub, w->abs_tol, w->tol, WAVE_LIMIT,
+                      GSL_INTEG_GAUSS21, w->ws, &v, &e);
+  w->err += e; /* a failed subdivision still bounds its error here */
+  return v;
+}
+
+/* Mean of the integrand (in f) over `waves` oscillations centred on f. */
+static double window_mean(wave_rule *w, double f, double period, int waves) {
+  double a = f - 0.5 * waves * period, sum = 0.0;
+  for (int k = 0; k < waves; k++)
+    sum += one_wave(w, log(a + k * period), log(a + (k + 1) * period));
+  return sum / (waves * period);
+}
+
+/* int_fa^fb F df as the integral of F's moving mean over a window of
+ * whole oscillations: the mean is smooth, so a few Gauss-Legendre nodes
+ * per ln-f panel take it, and the difference from the exact integral
+ * telescopes to O(window^2 F') at the ends (Euler-Maclaurin).  With
+ * `waves` and half as many: est gets their difference, the accuracy the
+ * window reached (delays that are not multiples of one another beat). */
+static double windowed(wave_rule *w, double ua, double ub, double period,
+                       const window_rule *r,
+                       const gsl_integration_glfixed_table *nt, double *est) {
+  int panels = (int)ceil((ub - ua) / PANEL_LOG_WIDTH);
+  double h = (ub - ua) / panels, sum = 0.0, half = 0.0, bars = 0.0;
+  for (int k = 0; k < panels; k++)
+    for (size_t j = 0; j < r->nodes; j++) {
+      double x, wt;
+      gsl_integration_glfixed_point(ua + k * h, ua + (k + 1) * h, j, &x, &wt, nt);
+      double f = exp(x), e0 = w->err;
+      sum += wt * f * window_mean(w, f, period, r->waves);
+      bars += wt * f * (w->err - e0) / (r->waves * period);
+      if (est) half += wt * f * window_mean(w, f, period, r->waves / 2);
+    }
+  if (est) *est += fabs(sum - half) + bars;
+  return sum;
+}
+
+/* The integrand repeats in f with 1 / (transit part of the signal's delay
+ * span): light times only modulate it slowly, and a window of the full
+ * span's period would leave a fraction L/(c T) of a period over (2e-5 of
+ * the integral for T3-DM, h = 1 km, L = 3000 km).  A span made mostly of
+ * the small part (a formation file's constant delay) sets it itself. */
+static double oscillation_delay(const engine_bound *b) {
+  double lo = 0.0, hi = 0.0;
+  for (int k = 0; k < b->sig.nterms; k++) {
+    lo = fmin(lo, b->sig.big[k]);
+    hi = fmax(hi, b->sig.big[k]);
+  }
+  return hi - lo > 0.5 * b->longest_delay ? hi - lo : b->longest_delay;
+}
+
+static void wave_rule_free(wave_rule *w) {
+  if (w->t) gsl_integration_glfixed_table_free(w->t);
+  if (w->ws) gsl_integration_workspace_free(w->ws);
+}
+
+/* The bounded-cost rule: oscillations one by one up to f T = r->below
+ * (break interval by break interval), the windowed mean on ln-f panels
+ * above (the break points there are capped, not nulls). */
+static int integrate_windowed(const engine_bound *b, const double *u, int n,
+                              gsl_function *fn, const window_rule *r,
+                              double rel_tol, double scale, double *out,
+                              double *est) {
+  /* scale: the integral roughly (the quick rule's); the oscillations in
+   * K0's tail, 1e-30 of it, then need no digits of their own */
+  double count = r->below + ceil((u[n - 1] - u[0]) / PANEL_LOG_WIDTH) *
+                                (double)r->nodes * 1.5 * r->waves;
+  wave_rule w = {fn, NULL, NULL, 0.1 * rel_tol, 1e-3 * rel_tol * fabs(scale) / count, 0.0};
+  if (r->points) w.t = gsl_integration_glfixed_table_alloc(r->points);
+  else w.ws = gsl_integration_workspace_alloc(WAVE_LIMIT);
+  gsl_integration_glfixed_table *nt = gsl_integration_glfixed_table_alloc(r->nodes);
+  if (!(w.t || w.ws) || !nt) {
+    wave_rule_free(&w);
+    if (nt) gsl_integration_glfixed_table_free(nt);
+    return GSL_ENOMEM;
+  }
+  double period = 1.0 / oscillation_delay(b);
+  double us = fmin(u[n - 1], fmax(u[0], log(r->below * period)));
+  double sum = 0.0;
+  if (est) *est = 0.0;
+  for (int i = 0; i + 1 < n && u[i] < us; i++) {
+    double a = u[i], c = fmin(u[i + 1], us);
+    double waves = (exp(c) - exp(a)) * b->longest_delay;
+    int panels = waves > 1.0 ? (int)ceil(waves) : 1;
+    for (int k = 0; k < panels; k++)
+      sum += one_wave(&w, a + k * (c - a) / panels, a + (k + 1) * (c - a) / panels);
+  }
+  if (est) *est += w.err;
+  if (u[n - 1] > us) sum += windowed(&w, us, u[n - 1], period, r, nt, est);
+  wave_rule_free(&w);
+  gsl_integration_glfixed_table_free(nt);
+  *out = sum;
+  return GSL_SUCCESS;
+}
+
+static double total_waves(const engine_bound *b, const double *u, int n) {
+  return (exp(u[n - 1]) - exp(u[0])) * b->longest_delay;
+}
+
+/* rel_err: the relative accuracy reached (an estimate).  qagp's goal is
+ * rel_tol; where rounding stops it short, or the windowed rule is used,
+ * the value stands with the accuracy it has, and the caller reports it. */
 static int integrate(const engine_bound *b, int kind, double rel_tol,
-                     double *out) {
-  double u[MDM_MAX_POINTS];
+                     double *out, double *rel_err) {
+  double u[MDM_MAX_POINTS], err = 0.0;
   int n = break_points(b, u);
+  *rel_err = 0.0;
+  if (n == 0 && b->p.fmin >= mdm_band_top(&b->p)) { /* an empty band */
+    *out = 0.0;
+    return GSL_SUCCESS;
+  }
   if (n < 2) return GSL_EINVAL;
   integrand_ctx ctx = {b, kind};
   gsl_function fn = {snr_integrand, &ctx};
-  if (rel_tol >= MDM_QUICK_TOL)
+  int quick = rel_tol >= MDM_QUICK_TOL;
+  if (total_waves(b, u, n) > (quick ? WAVE_BUDGET_QUICK : WAVE_BUDGET)) {
+    double scale = 0.0;
+    int status = integrate_windowed(b, u, n, &fn, &quick_rule, rel_tol, 0.0,
+                                    &scale, NULL);
+    if (status == GSL_SUCCESS && !quick)
+      status = integrate_windowed(b, u, n, &fn, &precise_rule, rel_tol, scale,
+                                  out, &err);
+    if (quick) *out = scale;
+    *rel_err = quick || *out == 0.0 ? 0.0 : err / fabs(*out);
+    return status;
+  }
+  if (quick)
     return integrate_fixed(b, u, n, &fn, QUICK_NODES, QUICK_WAVES, out);
   gsl_integration_workspace *ws = gsl_integration_workspace_alloc(MDM_LIMIT);
   if (!ws) return GSL_ENOMEM;
-  double err;
   int status = gsl_integration_qagp(&fn, u, (size_t)n, 0.0, rel_tol, MDM_LIMIT,
                                     ws, out, &err);
   gsl_integration_workspace_free(ws);
   /* Rounding stopped the bisection near the goal: the value is good to
-   * the error qagp reports, so keep it when that is within reach. */
-  if (status == GSL_EROUND && err <= 100.0 * rel_tol * fabs(*out))
+   * the error qagp reports; keep it when that is within 100 rel_tol and
+   * say how good it is. */
+  if (status == GSL_EROUND && err <= 100.0 * rel_tol * fabs(*out)) {
     status = GSL_SUCCESS;
+    if (err > rel_tol * fabs(*out)) *rel_err = err / fabs(*out);
+  }
   if (status == GSL_EROUND || status == GSL_EMAXITER)
-    status = confirm_fixed(b, u, n, &fn, *out, err, out);
+    status = confirm_fixed(b, u, n, &fn, *out, err, out, rel_err);
   return status;
+}
+
+int mdm_integral_acc(const engine_bound *b, double rel_tol, double *out,
+                     double *rel_err) {
+  return integrate(b, -1, rel_tol, out, rel_err);
 }
 
 int mdm_integral(const engine_bound *b, double rel_tol, double *out) {
-  return integrate(b, -1, rel_tol, out);
+  double rel_err;
+  return integrate(b, -1, rel_tol, out, &rel_err);
+}
+
+/* I = 0 (no signal in the band, or no light: infinite quantum noise)
+ * gives an infinite MDM: the mass is undetectable, not unknown. */
+int mdm_minimum_mass_acc(const engine_bound *b, double rel_tol, double *mdm,
+                         double *rel_err) {
+  double I;
+  int status = mdm_integral_acc(b, rel_tol, &I, rel_err);
+  *mdm = status == GSL_SUCCESS ? 3.0 / sqrt(4.0 * I) : GR_NAN;
+  return status;
 }
 
 int mdm_minimum_mass(const engine_bound *b, double rel_tol, double *mdm) {
-  double I;
-  int status = mdm_integral(b, rel_tol, &I);
-  *mdm = status == GSL_SUCCESS ? 3.0 / sqrt(4.0 * I) : GR_NAN;
-  return status;
+  double rel_err;
+  return mdm_minimum_mass_acc(b, rel_tol, mdm, &rel_err);
 }
 
 int mdm_snr(const engine_bound *b, double rel_tol, double *snr) {
@@ -136,8 +319,9 @@ int mdm_snr(const engine_bound *b, double rel_tol, double *snr) {
 
 int mdm_weighted_noise_tol(const engine_bound *b, int kind, double rel_tol,
                            double *out) {
+  double rel_err;
   if (kind < 0 || kind >= NOISE_COUNT) return GSL_EINVAL;
-  return integrate(b, kind, rel_tol, out);
+  return integrate(b, kind, rel_tol, out, &rel_err);
 }
 
 int mdm_weighted_noise(const engine_bound *b, int kind, double *out) {
@@ -147,8 +331,13 @@ int mdm_weighted_noise(const engine_bound *b, int kind, double *out) {
 /* A fixed Gauss-Legendre rule per break-point interval: the shares need
  * three digits, not the MDM's eight. */
 int mdm_noise_budget(const engine_bound *b, double share[NOISE_COUNT]) {
-  double u[MDM_MAX_POINTS], acc[NOISE_COUNT] = {0}, sum = 0.0;
+  double u[MDM_MAX_POINTS], acc[NOISE_COUNT] = {0}, lost[NOISE_COUNT] = {0};
+  double sum = 0.0;
   int n = break_points(b, u);
+  if (n == 0 && b->p.fmin >= mdm_band_top(&b->p)) { /* an empty band */
+    for (int k = 0; k < NOISE_COUNT; k++) share[k] = 0.0;
+    return GSL_SUCCESS;
+  }
   gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(BUDGET_NODES);
   if (n < 2 || !t) {
     if (t) gsl_integration_glfixed_table_free(t);
@@ -160,12 +349,16 @@ int mdm_noise_budget(const engine_bound *b, double share[NOISE_COUNT]) {
       engine_point pt;
       gsl_integration_glfixed_point(u[i], u[i + 1], j, &x, &w, t);
       double f = exp(x), total = engine_eval(b, f, &pt);
-      if (total <= 0.0 || pt.signal == 0.0) continue;
+      if (isinf(total)) /* an infinite noise takes the whole share there */
+        for (int k = 0; k < NOISE_COUNT; k++) lost[k] += isinf(pt.psd[k]) ? w : 0.0;
+      if (!isfinite(total) || total <= 0.0 || pt.signal == 0.0) continue;
       double s = pt.signal / b->p.M, base = w * f * s * s / total;
       for (int k = 0; k < NOISE_COUNT; k++) acc[k] += base * pt.psd[k] / total;
     }
   gsl_integration_glfixed_table_free(t);
   for (int k = 0; k < NOISE_COUNT; k++) sum += acc[k];
+  if (sum == 0.0)
+    for (int k = 0; k < NOISE_COUNT; k++) sum += (acc[k] = lost[k]);
   for (int k = 0; k < NOISE_COUNT; k++) share[k] = sum > 0.0 ? acc[k] / sum : 0.0;
   return GSL_SUCCESS;
 }
