@@ -15,7 +15,8 @@ need="timeout awk sed"
 [ -x /usr/bin/time ] || { echo "SKIP: no /usr/bin/time"; exit 77; }
 cpu_limit=5.0
 
-# walk DESCRIPTION ARGS...: --print ARGS, exit 0 within the CPU limit
+# walk DESCRIPTION ARGS...: --print ARGS, exit 0 within the CPU limit, or
+# exit 2 with one line naming the --set that breaks a constraint
 walk() {
   what=$1; shift
   /usr/bin/time -f "%U %S" -o "$tmp/cpu" \
@@ -23,6 +24,11 @@ walk() {
   got=$?
   cpu=$(awk '{ print $1 + $2 }' "$tmp/cpu" | tail -1)
   if [ "$got" -eq 124 ]; then fail "$what: still running after ${WALK_TIMEOUT:-30} s"
+  elif [ "$got" -eq 2 ] && [ "$(wc -l <"$err")" -eq 1 ] &&
+    grep -q '^georeport: --set [a-z_0-9]*=.*: [a-z_0-9]*: ' "$err"; then
+    # an answer too: a constraint between parameters (fmin = 1 Hz above
+    # the band's automatic upper limit) refused, naming the setting
+    pass "$what: refused, $(cat "$err")"
   elif [ "$got" -ne 0 ]; then fail "$what: exit $got"
   elif awk -v c="$cpu" -v l="$cpu_limit" 'BEGIN { exit !(c > l) }'; then
     fail "$what: $cpu s of CPU, over $cpu_limit s"

@@ -58,9 +58,11 @@ static int slot_ng_stat(const binder *bd) {
 
 static void push(binder *bd, term_list *t, double coef, double big,
                  double small) {
-  /* An expression such as "1/drift1" with drift1 = 0: no result. */
+  /* An expression such as "1/drift1" with drift1 = 0: no result.  A
+   * noise level may be infinite (no light received: the quantum noise of
+   * a beam that misses the aperture), never NaN. */
   if (!isfinite(coef) || !isfinite(big) || !isfinite(small) ||
-      !isfinite(t->level)) {
+      isnan(t->level)) {
     bd->failed = GSL_EDOM;
     return;
   }
