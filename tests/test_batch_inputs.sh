@@ -19,10 +19,16 @@ refused() {
   name=$1; shift
   line=3
   case $1 in [0-9]*) line=$1; shift ;; esac
-  setting=$1; pattern=$2
   report "$name.cfg" "$3"
+  refused_file "$name" "$line" "$1" "$2"
+}
+
+# refused_file NAME LINE SETTING PATTERN [OPTION...]: the same for the
+# report $tmp/NAME.cfg as written, run with the options.
+refused_file() {
+  name=$1; line=$2; setting=$3; pattern=$4; shift 4
   rm -rf "$tmp/o"
-  run 2 "$name" --batch -r "$tmp/$name.cfg" -o "$tmp/o" || return
+  run 2 "$name" --batch -r "$tmp/$name.cfg" -o "$tmp/o" "$@" || return
   if [ "$(wc -l <"$err")" -ne 1 ] ||
      ! grep -q -- "^georeport: $tmp/$name.cfg:$line: $setting: .*$pattern" "$err"; then
     fail "$name: want '$name.cfg:$line: $setting: ...$pattern'"; return
@@ -77,6 +83,59 @@ refused axis_to_inf x.to "need from < to\|not a finite number" \
 refused id_newline id "'a\\\\nb': use letters, digits" 'id = "a\nb"; type = "spectrum"; formation = "O2";'
 refused id_slash id "use letters, digits" 'id = "../x"; type = "spectrum"; formation = "O2";'
 refused id_control id "'a\\\\x01b'" 'id = "a\x01b"; type = "spectrum"; formation = "O2";'
+
+# --- missions the figures compute: the registry's constraints ------------
+# (fmin below fmax, or below 45 v0/(2 pi h) with fmax = 0) for the report's
+# mission, each figure/panel/curve/row/line override on top, and both ends
+# of a swept parameter; was: exit 1 after the output directory was made.
+band="fmin = 10 mHz is not below fmax = 1 mHz"
+printf 'version = 1;\nmission = { fmin = 1e-2; fmax = 1e-3; };\nfigures = (\n  { %s %s }\n);\n' \
+  "$sweep" "$logx" >"$tmp/band_mission.cfg"
+refused_file band_mission 2 "set fmax=0.001" "$band"
+refused band_figure "set fmax=1e-3" "$band" "$sweep $logx set = [ \"fmin=1e-2\", \"fmax=1e-3\" ];"
+refused band_curve 5 "set fmin=1e-2" "$band" "$sweep $logx set = [ \"fmax=1e-3\" ];
+   curves = ( { label = \"a\"; },
+     { label = \"b\"; set = [ \"fmin=1e-2\" ]; } );"
+refused band_sweep 4 x.to "fmin swept to 1 Hz: fmin = 1 Hz is not below the band's upper limit" \
+  "$sweep
+   x = { param = \"fmin\"; from = 1e-4; to = 1; points = 5; scale = \"log\"; };"
+refused band_map 5 y.to "h swept to 100000 km: fmin = 10 mHz is not below the band's upper limit" \
+  "id = \"m\"; type = \"map\"; quantity = \"mdm\"; formation = \"O2\"; set = [ \"fmin=1e-2\" ];
+   x = { param = \"a0\"; from = 1e-16; to = 1e-10; points = 3; };
+   y = { param = \"h\"; from = \"300 km\"; to = \"100000 km\"; points = 3; };"
+refused band_table 5 "set fmin=1e-2" "$band" \
+  'id = "t"; type = "table"; set = [ "fmax=1e-3" ];
+   rows = ( { label = "a"; quantity = "mdm"; formation = "O2"; },
+     { label = "b"; quantity = "mdm"; formation = "O2"; set = [ "fmin=1e-2" ]; } );'
+refused band_vline 5 "set fmin=1e-2" "$band" \
+  "$sweep set = [ \"fmax=1e-3\" ];
+   x = { param = \"L\"; from = \"50 km\"; to = \"500 km\"; points = 3; };
+   vlines = ( { quantity = \"l_opt\"; formation = \"O2\"; set = [ \"fmin=1e-2\" ]; } );"
+# the command line's mission under the report's overrides
+report band_cli.cfg "$sweep $logx set = [ \"fmin=1e-2\" ];"
+refused_file band_cli 3 "set fmin=1e-2" "$band" --set fmax=1e-3
+rm -rf "$tmp/o"
+run 0 "band_cli with a valid band" --batch -r "$tmp/band_cli.cfg" -o "$tmp/o" \
+  --format png --dpi 30 --set fmax=1 && pass "band_cli with --set fmax=1 renders"
+
+# --- a schematic whose formation does not evaluate (was: exit 1 when drawn)
+{
+  echo 'version = 1; id = "DIV"; symbol = "D"; name = "divides by drift1";'
+  echo 'tdi = false; squeezed = false;'
+  echo 'satellites = ( { id = "S1"; position = 0; laser = "C1"; accelerometer = true; },'
+  echo '  { id = "S2"; position = "L12 + 1/drift1"; laser = ""; accelerometer = true; } );'
+  echo 'measurements = ( { id = "phi12"; kind = "round-trip"; at = "S1"; from = "S2"; } );'
+  echo 'combination = ( { coef = 1; meas = "phi12"; } );'
+} >"$tmp/div.cfg"
+for d in 0 2; do
+  printf 'version = 1;\nformation_files = [ "div.cfg" ];\nfigures = (\n  { %s }\n);\n' \
+    "id = \"s\"; type = \"schematic\"; kind = \"formation\"; formation = \"DIV\"; set = [ \"drift1=$d\" ];" \
+    >"$tmp/schematic_div$d.cfg"
+done
+refused_file schematic_div0 4 formation "figure s: schematic: formation DIV: satellite S2: position = inf"
+rm -rf "$tmp/o"
+run 0 "schematic_div2" --batch -r "$tmp/schematic_div2.cfg" -o "$tmp/o" --format png --dpi 30 &&
+  pass "the same schematic with drift1=2 draws"
 
 # --- points the model cannot compute: drawn with gaps, named, exit 1 ------
 rm -rf "$tmp/o"

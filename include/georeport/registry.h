@@ -66,6 +66,9 @@ int registry_check(const georeport_params *p,
 /* Whether the parameter name (an alias such as L included) is among
  * names, as registry_check fills them. */
 int registry_involves(const char *const *names, const char *name);
+/* The same for the name of a "name=value" assignment (--set syntax). */
+int registry_assignment_involves(const char *const *names,
+                                 const char *assignment);
 /* Applies each "name=value" of sets in order, then registry_check;
  * "--set NAME=VALUE: NAME: problem" names the last assignment that takes
  * part in a broken constraint.  0 or -1. */

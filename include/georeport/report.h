@@ -223,6 +223,15 @@ int report_find_default(const char *file, char *path, size_t len);
 /* Applies overrides to p; REPORT_EINVAL with "FILE:LINE: ..." in err. */
 int report_apply_sets(const report *r, const report_sets *s,
                       georeport_params *p, char *err, size_t errlen);
+/* Whether f can be computed over base: every mission it computes keeps
+ * registry_check (swept parameters at both ends of their axes) and its
+ * schematics lay out.  0, or REPORT_EINVAL with "FILE:LINE: SETTING:
+ * problem" naming the override, axis or panel to blame.  report_load
+ * checks every figure over the report's own mission; the batch checks
+ * the figures it renders over the mission of the command line. */
+int report_check_figure(const report *r, const report_figure *f,
+                        const georeport_params *base, char *err,
+                        size_t errlen);
 /* The parameters of curve c of panel pn of figure f over base. */
 int report_curve_params(const report *r, const report_figure *f,
                         const report_panel *pn, const report_curve *c,

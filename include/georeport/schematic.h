@@ -77,6 +77,12 @@ int schematic_formation_layout(const formation_def *f,
 int schematic_draw(cairo_t *cr, const theme *t, const char *kind,
                    const schematic_args *a, double x, double y, double w,
                    double h, char *err, size_t errlen);
+/* What schematic_draw would evaluate, without drawing: the layouts of
+ * the formations kind shows, for a->p.  0, or PLOT_EINVAL with the same
+ * message schematic_draw would give, so that a caller can refuse a bad
+ * formation before it writes anything. */
+int schematic_check(const char *kind, const schematic_args *a, char *err,
+                    size_t errlen);
 /* 1 if kind is one of the names above. */
 int schematic_kind_valid(const char *kind);
 /* Kinds by index (0 .. count-1), and a one-line description. */

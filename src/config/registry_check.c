@@ -51,6 +51,23 @@ int registry_involves(const char *const *names, const char *name) {
   return 0;
 }
 
+/* The trimmed name of a "name=value" assignment. */
+static const char *assignment_name(const char *assignment, char *name,
+                                   size_t len) {
+  size_t n = strcspn(assignment, "=");
+  snprintf(name, len, "%.*s", (int)n, assignment);
+  char *end = name + strlen(name);
+  while (end > name && end[-1] == ' ') *--end = '\0';
+  return name + strspn(name, " ");
+}
+
+int registry_assignment_involves(const char *const *names,
+                                 const char *assignment) {
+  char name[64];
+  return registry_involves(names,
+                           assignment_name(assignment, name, sizeof name));
+}
+
 int registry_apply_overrides(georeport_params *p, const char *const *sets,
                              int n, char *err, size_t errlen) {
   char why[256];
@@ -64,11 +81,7 @@ int registry_apply_overrides(georeport_params *p, const char *const *sets,
   /* The last --set that touches the constraint is the one to blame. */
   for (int i = n - 1; i >= 0; i--) {
     char name[64];
-    size_t len = strcspn(sets[i], "=");
-    snprintf(name, sizeof name, "%.*s", (int)len, sets[i]);
-    char *end = name + strlen(name);
-    while (end > name && end[-1] == ' ') *--end = '\0';
-    const char *start = name + strspn(name, " ");
+    const char *start = assignment_name(sets[i], name, sizeof name);
     if (registry_involves(names, start)) {
       snprintf(err, errlen, "--set %s: %s: %s", sets[i], start, why);
       return -1;

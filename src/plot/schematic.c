@@ -73,25 +73,48 @@ unsigned schematic_removed_noises(const formation_def *f) {
   return r;
 }
 
-int schematic_draw(cairo_t *cr, const theme *t, const char *kind,
-                   const schematic_args *a, double x, double y, double w,
-                   double h, char *err, size_t errlen) {
+static const schematic_args no_args = {NULL, NULL, 0};
+
+/* The kind, if known and given what it needs (else NULL, message). */
+static const kind_def *kind_of(const char *kind, const schematic_args *a,
+                               char *err, size_t errlen) {
   const kind_def *k = find(kind);
   if (!k) {
     plot_seterr(err, errlen, "unknown schematic \"%s\" (formation "
                 "multscheme geometry measurement-chain tdi-paths "
                 "optical-loss six-sat-drift)", kind ? kind : "(null)");
-    return PLOT_EINVAL;
+    return NULL;
   }
+  if (strcmp(k->name, "formation") == 0 && !a->formation) {
+    plot_seterr(err, errlen, "schematic formation: no formation given");
+    return NULL;
+  }
+  return k;
+}
+
+int schematic_check(const char *kind, const schematic_args *a, char *err,
+                    size_t errlen) {
+  if (!a) a = &no_args;
+  const kind_def *k = kind_of(kind, a, err, errlen);
+  if (!k) return PLOT_EINVAL;
+  schematic_layout L;
+  if (strcmp(k->name, "formation") == 0)
+    return schematic_formation_layout(a->formation, a->p, a->flags, 0, 0,
+                                      k->W, k->H, &L, err, errlen);
+  if (strcmp(k->name, "multscheme") == 0)
+    return sch_multscheme_check(a->p, err, errlen);
+  return PLOT_OK; /* fixed diagrams: nothing is evaluated */
+}
+
+int schematic_draw(cairo_t *cr, const theme *t, const char *kind,
+                   const schematic_args *a, double x, double y, double w,
+                   double h, char *err, size_t errlen) {
+  if (!a) a = &no_args;
+  const kind_def *k = kind_of(kind, a, err, errlen);
+  if (!k) return PLOT_EINVAL;
   if (!cr || !t || !(w > 0) || !(h > 0)) {
     plot_seterr(err, errlen, "schematic %s: no context or empty rectangle",
                 k->name);
-    return PLOT_EINVAL;
-  }
-  static const schematic_args none = {NULL, NULL, 0};
-  if (!a) a = &none;
-  if (strcmp(k->name, "formation") == 0 && !a->formation) {
-    plot_seterr(err, errlen, "schematic formation: no formation given");
     return PLOT_EINVAL;
   }
   sch_ctx c = {cr, t, a, k->W, k->H};

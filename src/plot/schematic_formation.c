@@ -196,8 +196,30 @@ static void key(const sch_ctx *c, double x, double y) {
   sch_text(c, x + 266, y, "one-way link", fs, t->foreground, PLOT_ANCHOR_W);
 }
 
-int sch_multscheme(const sch_ctx *c, char *err, size_t errlen) {
+/* The rows of fig:multscheme. */
+static const formation_def *multscheme_row(int r, char *err, size_t errlen) {
   static const char *const ids[] = {"O2", "T3", "T3-DM", "T6-DM", "S2"};
+  const formation_def *f = formation_builtin_find(ids[r]);
+  if (!f)
+    plot_seterr(err, errlen, "multscheme: built-in formation %s missing",
+                ids[r]);
+  return f;
+}
+
+int sch_multscheme_check(const georeport_params *p, char *err,
+                         size_t errlen) {
+  for (int r = 0; r < 5; r++) {
+    const formation_def *f = multscheme_row(r, err, errlen);
+    schematic_layout L;
+    if (!f) return PLOT_EINVAL;
+    int st = schematic_formation_layout(f, p, SCHEMATIC_NO_GROUND, 0, 0, 300,
+                                        100, &L, err, errlen);
+    if (st) return st;
+  }
+  return PLOT_OK;
+}
+
+int sch_multscheme(const sch_ctx *c, char *err, size_t errlen) {
   static const char *const heads[] = {
       "\xce\x94\xcf\x86", "a<sub>0</sub>", "a<sub>s</sub><sup>ng</sup>",
       "a<sub>ns</sub><sup>ng</sup>", "\xce\xb4<sub>QN</sub>"};
@@ -211,15 +233,11 @@ int sch_multscheme(const sch_ctx *c, char *err, size_t errlen) {
            PLOT_ANCHOR_SW);
   sch_line(c, 2, top - 2, c->W - 2, top - 2, t->foreground, 0.6, 0);
   for (int r = 0; r < 5; r++) {
-    const formation_def *f = formation_builtin_find(ids[r]);
+    const formation_def *f = multscheme_row(r, err, errlen);
     double y0 = top + r * rowh;
     if (r > 0)
       sch_line(c, 2, y0, c->W - 2, y0, t->grid, 0.5, 0);
-    if (!f) {
-      plot_seterr(err, errlen, "multscheme: built-in formation %s missing",
-                  ids[r]);
-      return PLOT_EINVAL;
-    }
+    if (!f) return PLOT_EINVAL;
     char tag[16];
     snprintf(tag, sizeof tag, "<b>%c)</b>", 'a' + r);
     sch_text(c, 4, y0 + 4, tag, t->font_label, t->foreground, PLOT_ANCHOR_NW);

@@ -55,6 +55,9 @@ int sch_formation(const sch_ctx *c, const formation_def *f, double x,
                   double y, double w, double h, unsigned flags, char *err,
                   size_t errlen);
 int sch_multscheme(const sch_ctx *c, char *err, size_t errlen);
+/* The layouts sch_multscheme draws, for p (schematic_check). */
+int sch_multscheme_check(const georeport_params *p, char *err,
+                         size_t errlen);
 int sch_geometry(const sch_ctx *c);
 int sch_measurement_chain(const sch_ctx *c);
 int sch_tdi_paths(const sch_ctx *c);

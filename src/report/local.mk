@@ -27,6 +27,7 @@ libgrreport_a_SOURCES = \
 	src/report/report_pages.c \
 	src/report/report_render.c \
 	src/report/report_find.c \
-	src/report/report_batch.c
+	src/report/report_batch.c \
+	src/report/report_check.c
 CLI_BATCH_SOURCES = src/cli/batch.c
 dist_reports_DATA += reports/paper.cfg reports/sim3d.cfg reports/mission.cfg

@@ -289,6 +289,8 @@ int report_batch(const report_batch_options *o, char *err, size_t errlen) {
   rc = select_figures(&b, err, errlen);
   if (!rc) rc = load_theme(&b, err, errlen);
   if (!rc) rc = build_mission(&b, err, errlen);
+  for (int k = 0; !rc && k < b.n; k++)
+    rc = report_check_figure(&b.r, &b.r.fig[b.which[k]], &b.m.p, err, errlen);
   if (!rc) rc = prepare_dirs(&b, err, errlen);
   if (!rc) rc = run_figures(&b, err, errlen);
   if (!rc) rc = write_pdf_and_mission(&b, err, errlen);

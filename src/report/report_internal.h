@@ -65,6 +65,10 @@ int rl_sim3d_curves(rl_ctx *c, const config_setting_t *g, report_panel *pn);
 int rl_panel(rl_ctx *c, const config_setting_t *g, int type,
              const char *const *extra, report_panel *pn);
 
+/* The report's mission over the defaults, then every figure over it
+ * (report_check_figure). */
+int report_check_own(const report *r, char *err, size_t errlen);
+
 /* ---- quantities of frequency panels ---- */
 typedef enum {
   REPORT_FQ_SNR_RATIO = 0,     /* analysis_snr_ratio(f, ref)       */

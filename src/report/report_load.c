@@ -281,6 +281,7 @@ int report_load_with(const char *path, const char *const *formation_files,
   if (!rc) rc = read_mission(&c, root, out);
   if (!rc) rc = read_figures(&c, root, out);
   cfg_doc_close(&d);
+  if (!rc) rc = report_check_own(out, err, errlen);
   if (rc) {
     report_free(out);
     return REPORT_EINVAL;
