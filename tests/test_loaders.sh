@@ -58,6 +58,13 @@ refused "$missions/empty_band.cfg:5: fmin: fmin = 10 mHz is not below fmax = 1 m
   "fmin > fmax in a mission file" --print -c "$missions/empty_band.cfg"
 refused "$missions/empty_band_auto.cfg:5: h: " \
   "fmax = 0 (automatic) below fmin" --print -c "$missions/empty_band_auto.cfg"
+# --spectrum starts at 10 uHz: an upper limit below names what sets it
+# (was: "the band's upper limit (2e-06 Hz) is not above 1e-05 Hz")
+refused "--spectrum: fmax = 2 µHz is not above 10 µHz, where the spectrum starts: raise fmax" \
+  "--spectrum with fmax below its grid" --spectrum O2 --set fmax=2e-6
+refused "--spectrum: fmax = 0: the band's upper limit 45 v0/(2 pi h) = 71.6197 nHz (h = 100000 km, v0 = 1 m/s) is not above 10 µHz" \
+  "--spectrum with an automatic limit below its grid" \
+  --spectrum O2 --set "h=100000 km" --set v0=1
 run 0 "a band set in either order" --print --set fmin=1e-2 --set fmax=1 &&
   pass "--set fmin=1e-2 --set fmax=1 is a valid band"
 

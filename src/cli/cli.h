@@ -153,6 +153,12 @@ int cli_print_json(FILE *out, const georeport_params *p,
 /* points log-spaced frequencies from fmin to fmax inclusive. */
 int cli_print_spectrum(FILE *out, const char *id, const engine_bound *b,
                        double fmin, double fmax, long points, int csv);
+/* The top of the --spectrum grid: the band's upper limit
+ * (spectra_band_fmax).  0, or -1 with a message naming the parameters
+ * that set it (fmax, or h and v0 with fmax = 0) when it is not above
+ * CLI_SPECTRUM_FMIN, where the grid starts. */
+int cli_spectrum_top(const georeport_params *p, double *top, char *err,
+                     size_t errlen);
 int cli_print_params(FILE *out);
 /* print_sim3d.c (issue 5): one case as text or JSON; sweep points as CSV
  * (index first, so that shards can be merged). */

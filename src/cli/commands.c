@@ -9,7 +9,6 @@
 #include <gsl/gsl_errno.h>
 
 #include "cli.h"
-#include "georeport/spectra.h"
 
 static int render_results(const cli_options *o, const georeport_params *p,
                           const results_set *r) {
@@ -45,10 +44,10 @@ int cli_cmd_print(const cli_options *o) {
 
 static int render_spectrum(const cli_options *o, const char *id,
                            const engine_bound *b) {
-  double fmax = spectra_band_fmax(&b->p);
-  if (!(fmax > CLI_SPECTRUM_FMIN)) {
-    cli_error("--spectrum: the band's upper limit (%g Hz) is not above %g Hz",
-              fmax, CLI_SPECTRUM_FMIN);
+  double fmax;
+  char why[400];
+  if (cli_spectrum_top(&b->p, &fmax, why, sizeof why)) {
+    cli_error("--spectrum: %s", why);
     return CLI_EXIT_USAGE;
   }
   cli_output out;

@@ -7,6 +7,8 @@
 #include <stdio.h>
 
 #include "cli.h"
+#include "georeport/registry.h"
+#include "georeport/spectra.h"
 
 #define NCOLS (2 + NOISE_COUNT + 1) /* f, signal, noises, total */
 
@@ -62,4 +64,28 @@ int cli_print_spectrum(FILE *out, const char *id, const engine_bound *b,
     print_row(out, v, csv);
   }
   return ferror(out) ? -1 : 0;
+}
+
+static void format_param(const char *name, double v, char *buf, size_t len) {
+  registry_format(registry_find(name), v, buf, len);
+}
+
+int cli_spectrum_top(const georeport_params *p, double *top, char *err,
+                     size_t errlen) {
+  *top = spectra_band_fmax(p);
+  if (*top > CLI_SPECTRUM_FMIN) return 0;
+  char lo[48], hi[48], h[48], v0[48];
+  format_param("fmax", CLI_SPECTRUM_FMIN, lo, sizeof lo);
+  format_param("fmax", *top, hi, sizeof hi);
+  if (p->fmax > 0.0) {
+    snprintf(err, errlen, "fmax = %s is not above %s, where the spectrum "
+             "starts: raise fmax", hi, lo);
+    return -1;
+  }
+  format_param("h", p->h, h, sizeof h);
+  format_param("v0", p->v0, v0, sizeof v0);
+  snprintf(err, errlen, "fmax = 0: the band's upper limit 45 v0/(2 pi h) = "
+           "%s (h = %s, v0 = %s) is not above %s, where the spectrum "
+           "starts: lower h, raise v0 or set fmax", hi, h, v0, lo);
+  return -1;
 }
