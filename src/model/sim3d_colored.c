@@ -209,7 +209,7 @@ int sim3d_colored_add(const sim3d_solution *s, const georeport_params *p,
 double sim3d_colored_psd(const sim3d_solution *s, const georeport_params *p,
                          const sim3d_config *c, double f, int nyquist) {
   double d[2], g[SIM3D_MAX_SAT], psd = 0.0;
-  if (!flies(c)) return NAN;
+  if (!flies(c)) return (double)NAN;
   link_delays(s, d);
   if (c->accel_noise) {
     double a = sim3d_accel_range_asd(f, p), sum = 0.0;

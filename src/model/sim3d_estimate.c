@@ -173,7 +173,7 @@ static int solve_case(case_ctx *x, sim3d_solution *s) {
     sim3d_lsq_free(&x->lsq);
     return status;
   }
-  if (!status && x->c->linearised) s->estimate = NAN;
+  if (!status && x->c->linearised) s->estimate = (double)NAN;
   else if (!status) status = iterate(x, s);
   sim3d_lsq_free(&x->lsq);
   return status;

@@ -14,7 +14,7 @@
  * (or, when too many, decade) values, else evenly spaced. */
 static size_t contour_levels(const report_panel *pn, const double *z,
                              size_t n, double *levels) {
-  double lo = INFINITY, hi = -INFINITY;
+  double lo = (double)INFINITY, hi = -(double)INFINITY;
   int lg = pn->z.log;
   for (size_t i = 0; i < n; i++)
     if (isfinite(z[i]) && (!lg || z[i] > 0)) {

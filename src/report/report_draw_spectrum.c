@@ -126,7 +126,7 @@ static void style_of(plot_axes *ax, const report *r, const report_panel *pn,
  * the floor.  NaN without a total noise. */
 #define REPORT_SPECTRUM_DEPTH 1e12
 static double noise_floor(const report_panel_data *d) {
-  double lo_noise = INFINITY, lo_total = INFINITY;
+  double lo_noise = (double)INFINITY, lo_total = (double)INFINITY;
   for (int k = 0; k < d->ncols; k++) {
     const report_column *c = &d->col[k];
     if (c->role != REPORT_COL_Y || c->kind == REPORT_KIND_SIGNAL ||

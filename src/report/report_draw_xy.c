@@ -16,8 +16,8 @@ void report_data_range(const report_panel_data *d, int role, double factor,
 void report_side_range(const report_panel_data *d, const report_panel *pn,
                        int right, int role, double factor, int log_scale,
                        double *lo, double *hi) {
-  *lo = INFINITY;
-  *hi = -INFINITY;
+  *lo = (double)INFINITY;
+  *hi = -(double)INFINITY;
   for (int k = 0; k < d->ncols; k++) {
     const report_column *c = &d->col[k];
     if (c->role != role || !c->v) continue;

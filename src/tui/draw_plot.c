@@ -28,7 +28,7 @@ static void put_wide(int y, int x, unsigned code, int attr) {
 
 /* The decades the curves span, at most MAX_DECADES below the top. */
 static int y_range(const tui_spectrum *s, int *drawn, double *lo, double *hi) {
-  double mn = INFINITY, mx = -INFINITY;
+  double mn = (double)INFINITY, mx = -(double)INFINITY;
   for (int k = 0; k < TUI_CURVES; k++) {
     drawn[k] = 0;
     for (int i = 0; i < s->n; i++)
