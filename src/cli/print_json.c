@@ -76,7 +76,7 @@ static void reasons(json_writer *w, const results_formation *f) {
  * carries nulls and the reason. */
 static void formation(json_writer *w, const results_formation *f) {
   int ok = f->status == GSL_SUCCESS;
-  const double nan = NAN;
+  const double nan = (double)NAN;
   json_begin_object(w, f->id);
   json_number(w, "mdm_kg", ok ? f->mdm : nan);
   json_number(w, "snr", ok ? f->snr : nan);
