@@ -45,7 +45,9 @@ START_TEST(every_kind_draws) {
       ck_assert_ptr_nonnull(schematic_kind_title(i));
       double asp = schematic_kind_aspect(k);
       ck_assert(asp > 0.3 && asp < 5);
-      schematic_args a = {formation_builtin_find("T3"), &p, SCHEMATIC_NOISES};
+      /* six-sat-drift draws the pairs of T6-DM (T3 has none: refused) */
+      const char *fid = strcmp(k, "six-sat-drift") == 0 ? "T6-DM" : "T3";
+      schematic_args a = {formation_builtin_find(fid), &p, SCHEMATIC_NOISES};
       double h = 240, w = h * asp;
       /* most of the rectangle is drawn on, with parameters and without */
       ck_assert_msg(ink(k, &a, &t, w, h) > 0.5 * w * h, "%s", k);
@@ -146,6 +148,31 @@ START_TEST(layout_six_satellites) {
 }
 END_TEST
 
+/* fig:sixsatdrift: pair 1 is the leading pair (the paper; multscheme's
+ * layout): on the right, the direction of flight, then pairs 2 and 3,
+ * spaced as L12 and L23.  A formation without pairs is refused. */
+START_TEST(drift_pairs_leader_first) {
+  georeport_params p = arms(200e3, 50e3);
+  const formation_def *f = formation_builtin_find("T6-DM");
+  double x[3];
+  int n = 0;
+  char err[256] = "";
+  ck_assert_int_eq(schematic_drift_pairs(f, &p, 70, 430, x, &n, err,
+                                         sizeof err), 0);
+  ck_assert_int_eq(n, 3);
+  ck_assert_double_eq_tol(x[0], 430, 1e-9);
+  ck_assert_double_eq_tol(x[2], 70, 1e-9);
+  ck_assert_double_eq_tol((x[0] - x[1]) / (x[1] - x[2]), 4.0, 1e-12);
+  /* the same order as the formation drawing of multscheme */
+  schematic_layout L = layout_of(f, &p, SCHEMATIC_NO_GROUND);
+  ck_assert(L.x[0] > L.x[2] && L.x[2] > L.x[4]);
+  ck_assert_int_eq(schematic_drift_pairs(formation_builtin_find("T3"), &p, 70,
+                                         430, x, &n, err, sizeof err),
+                   PLOT_EINVAL);
+  ck_assert_msg(strstr(err, "T3") != NULL, "%s", err);
+}
+END_TEST
+
 /* Positions may use every name formation expressions know: each registry
  * parameter (the old schematic table stopped at 256) and the derived
  * light, transit and drift times. */
@@ -240,6 +267,7 @@ static Suite *suite(void) {
   tcase_add_test(tc, every_kind_draws);
   tcase_add_test(tc, layout_three_satellites);
   tcase_add_test(tc, layout_six_satellites);
+  tcase_add_test(tc, drift_pairs_leader_first);
   tcase_add_test(tc, layout_symbols);
   tcase_add_test(tc, errors);
   tcase_add_test(tc, removed_noises);

@@ -71,6 +71,17 @@ int schematic_formation_layout(const formation_def *f,
                                schematic_layout *out, char *err,
                                size_t errlen);
 
+/* Where the "six-sat-drift" drawing puts the close pairs of f (the
+ * satellites "A<j>" / "B<j>" of T6-DM): x[j-1] is the along-track centre
+ * of pair j in [left, right] [design units], from
+ * schematic_formation_layout, so pair 1 (the leader) is on the right, the
+ * direction of flight, as in "multscheme"; *npairs of them (1..3).
+ * Returns 0, or PLOT_EINVAL with a message in err when f has no pair
+ * "A1" or its layout fails. */
+int schematic_drift_pairs(const formation_def *f, const georeport_params *p,
+                          double left, double right, double x[3],
+                          int *npairs, char *err, size_t errlen);
+
 /* Draws kind into the rectangle (x, y, w, h) [pt].  Returns 0, or
  * PLOT_EINVAL (2) for an unknown kind, a missing formation or a
  * formation whose layout fails (above), with a message in err. */

@@ -116,7 +116,7 @@ int schematic_draw(cairo_t *cr, const theme *t, const char *kind,
   else if (strcmp(k->name, "optical-loss") == 0)
     st = sch_optical_loss(&c);
   else
-    st = sch_six_sat_drift(&c);
+    st = sch_six_sat_drift(&c, err, errlen);
   cairo_restore(cr);
   return st;
 }

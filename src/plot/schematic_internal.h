@@ -59,6 +59,6 @@ int sch_geometry(const sch_ctx *c);
 int sch_measurement_chain(const sch_ctx *c);
 int sch_tdi_paths(const sch_ctx *c);
 int sch_optical_loss(const sch_ctx *c);
-int sch_six_sat_drift(const sch_ctx *c);
+int sch_six_sat_drift(const sch_ctx *c, char *err, size_t errlen);
 
 #endif

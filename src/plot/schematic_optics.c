@@ -110,20 +110,53 @@ int sch_optical_loss(const sch_ctx *c) {
   return PLOT_OK;
 }
 
-int sch_six_sat_drift(const sch_ctx *c) {
+int schematic_drift_pairs(const formation_def *f, const georeport_params *p,
+                          double left, double right, double x[3],
+                          int *npairs, char *err, size_t errlen) {
+  schematic_layout L;
+  *npairs = 0;
+  int st = schematic_formation_layout(f, p, SCHEMATIC_NO_GROUND |
+                                      SCHEMATIC_NO_LABELS, 0, 0, 420, 150,
+                                      &L, err, errlen);
+  if (st) return st;
+  double span = L.right - L.left;
+  for (int i = 0; i < L.nsats; i++) {
+    const char *id = f->sats[i].id;
+    int j = id[0] == 'A' && id[1] >= '1' && id[1] <= '3' && !id[2]
+                ? id[1] - '1' : -1;
+    if (j < 0) continue;
+    x[j] = left + (L.x[i] - L.left) / (span > 0 ? span : 1) * (right - left);
+    if (j + 1 > *npairs) *npairs = j + 1;
+  }
+  if (*npairs == 0) {
+    plot_seterr(err, errlen, "schematic six-sat-drift: formation %s has no "
+                "pair A1/B1", f->id);
+    return PLOT_EINVAL;
+  }
+  return PLOT_OK;
+}
+
+int sch_six_sat_drift(const sch_ctx *c, char *err, size_t errlen) {
   const theme *t = c->t;
   theme_color fg = t->foreground;
   theme_color body = {0.82, 0.82, 0.80, 1}, heavy = {0.62, 0.62, 0.60, 1};
-  const double xa[3] = {70, 250, 430}, dl[3] = {16, 22, 12};
-  double ya = 78, yb = 126;
+  /* illustrative drifts of the B satellites, not to scale */
+  const double dl[3] = {16, 22, 12};
+  double xa[3], ya = 78, yb = 126;
+  int np;
+  const formation_def *f = c->a->formation ? c->a->formation
+                                           : formation_builtin_find("T6-DM");
+  int st = schematic_drift_pairs(f, c->a->p, 70, 430, xa, &np, err, errlen);
+  if (st) return st;
   theme_color la = theme_palette(t, 0), lb = theme_palette(t, 3);
-  /* links A-A and B-B */
-  for (int j = 0; j < 2; j++) {
-    sch_arrow(c, xa[j] + 24, ya, xa[j + 1] - 24, ya, la, 0.9, 1, 1);
-    sch_arrow(c, xa[j] + dl[j] + 28, yb, xa[j + 1] + dl[j + 1] - 28, yb, lb,
-              0.9, 1, 1);
+  /* links A-A and B-B, between neighbouring pairs */
+  for (int j = 0; j + 1 < np; j++) {
+    double s = xa[j + 1] > xa[j] ? 1 : -1;
+    sch_arrow(c, xa[j] + s * 24, ya, xa[j + 1] - s * 24, ya, la, 0.9, 1, 1);
+    sch_arrow(c, xa[j] + dl[j] + s * 28, yb, xa[j + 1] + dl[j + 1] - s * 28,
+              yb, lb, 0.9, 1, 1);
   }
-  for (int j = 0; j < 3; j++) {
+  for (int j = 0; j < np; j++) {
     char l[48];
     sch_line(c, xa[j], ya - 14, xa[j], yb + 26, sch_mix(fg, t->background,
                                                        0.5), 0.5,
@@ -150,8 +183,8 @@ int sch_six_sat_drift(const sch_ctx *c) {
     sch_value(v, sizeof v, c->a->p->L23, 1e3, "km");
     snprintf(s2, sizeof s2, "L<sub>23</sub> = %s", v);
   }
-  sch_dimension(c, xa[0], 34, xa[1], 34, s1, PLOT_ANCHOR_S);
-  sch_dimension(c, xa[1], 34, xa[2], 34, s2, PLOT_ANCHOR_S);
+  if (np > 1) sch_dimension(c, xa[1], 34, xa[0], 34, s1, PLOT_ANCHOR_S);
+  if (np > 2) sch_dimension(c, xa[2], 34, xa[1], 34, s2, PLOT_ANCHOR_S);
   sch_text(c, 4, c->H - 4,
            "A<sub>j</sub>: mass m;  B<sub>j</sub>: mass r m;  pair j "
            "drifts by \xce\x94<sub>j</sub> along track",
