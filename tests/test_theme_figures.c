@@ -7,7 +7,8 @@
  * included) differs by more than 0.15 of full scale (38/255): closer
  * than that, a reader cannot tell them apart beside each other.  The
  * sweeps are thinned (points x 0.2, sim3d arcs x 0.05): the styles do
- * not depend on the number of points. */
+ * not depend on the number of points.  Also: a map draws every contour
+ * level it asks for. */
 #include <cairo.h>
 #include <dirent.h>
 #include <math.h>
@@ -202,6 +203,58 @@ START_TEST(spectrum_window) {
 }
 END_TEST
 
+static void count_segment(double x0, double y0, double x1, double y1,
+                          void *ctx) {
+  (void)x0, (void)y0, (void)x1, (void)y1;
+  ++*(size_t *)ctx;
+}
+
+/* diff_sat_length asked for 6 contours and drew 3 (a 1-2-5 ladder over
+ * three decades fell back to decades): now 6 levels, each inside the
+ * data and crossing the map (marching squares finds segments), on the
+ * 80 x 80 grid of the report. */
+START_TEST(map_draws_every_contour) {
+  char err[1024] = "";
+  report r;
+  mission m;
+  load_report("paper", NULL, &r, &m);
+  const report_figure *f = report_find_figure(&r, "diff_sat_length");
+  ck_assert_ptr_nonnull(f);
+  const report_panel *pn = &f->panels[0];
+  ck_assert_int_eq(pn->contours, 6);
+  report_formations *fs = report_formations_new(&r);
+  report_figure_data d;
+  ck_assert_int_eq(report_compute_scaled(&r, f, &m.p, fs, 1, 1, &d, err,
+                                         sizeof err), 0);
+  const report_panel_data *pd = &d.p[0];
+  ck_assert_int_eq(pd->nx, 80);
+  ck_assert_int_eq(pd->ny, 80);
+  size_t n = pd->nx * pd->ny;
+  double lv[REPORT_MAP_MAX_LEVELS], x[80], y[80];
+  for (size_t i = 0; i < 80; i++) {
+    x[i] = pd->col[0].v[i];
+    y[i] = pd->col[1].v[i * 80];
+  }
+  size_t m6 = report_map_levels(1, pn->contours, pd->col[2].v, n, lv);
+  ck_assert_int_eq(m6, 6);
+  plot_grid g = {80, 80, x, y, pd->col[2].v, 1, 1, 1};
+  for (size_t k = 0; k < m6; k++) {
+    size_t segs = 0;
+    if (k) ck_assert(lv[k] > lv[k - 1]);
+    plot_marching_squares(&g, lv[k], count_segment, &segs);
+    ck_assert_msg(segs >= 10, "level %g: %zu segments", lv[k], segs);
+  }
+  /* linear scale too, and no range gives none */
+  double z[4] = {1, 2, 3, 4};
+  ck_assert_int_eq(report_map_levels(0, 3, z, 4, lv), 3);
+  ck_assert_double_eq_tol(lv[1], 2.5, 1e-12);
+  ck_assert_int_eq(report_map_levels(1, 6, z, 1, lv), 0);
+  report_figure_data_free(&d);
+  report_formations_free(fs);
+  report_free(&r);
+}
+END_TEST
+
 START_TEST(legend_lines_apart_in_every_theme) {
   theme th[16];
   int nth = load_themes(th, 16);
@@ -219,6 +272,7 @@ static Suite *suite(void) {
   TCase *tc = tcase_create("core");
   tcase_set_timeout(tc, 600);
   tcase_add_test(tc, spectrum_window);
+  tcase_add_test(tc, map_draws_every_contour);
   tcase_add_test(tc, legend_lines_apart_in_every_theme);
   suite_add_tcase(s, tc);
   return s;

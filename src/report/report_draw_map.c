@@ -8,36 +8,33 @@
 #include "report_internal.h"
 #include "georeport/sweep.h"
 
-#define MAX_LEVELS 40
+/* Rounds v to two significant digits, for levels that label well. */
+static double two_digits(double v) {
+  if (!(fabs(v) > 0)) return v;
+  double e = pow(10.0, floor(log10(fabs(v))) - 1);
+  return round(v / e) * e;
+}
 
-/* Up to pn->contours levels inside the data: on a log scale the 1-2-5
- * (or, when too many, decade) values, else evenly spaced. */
-static size_t contour_levels(const report_panel *pn, const double *z,
-                             size_t n, double *levels) {
+size_t report_map_levels(int lg, int want, const double *z, size_t n,
+                         double *levels) {
   double lo = INFINITY, hi = -INFINITY;
-  int lg = pn->z.log;
   for (size_t i = 0; i < n; i++)
     if (isfinite(z[i]) && (!lg || z[i] > 0)) {
       lo = fmin(lo, z[i]);
       hi = fmax(hi, z[i]);
     }
-  size_t want = (size_t)(pn->contours < MAX_LEVELS ? pn->contours : MAX_LEVELS);
-  if (!isfinite(lo) || hi <= lo || want == 0) return 0;
-  if (!lg) {
-    for (size_t k = 0; k < want; k++)
-      levels[k] = lo + (hi - lo) * (double)(k + 1) / (double)(want + 1);
-    return want;
-  }
-  static const double steps[2][3] = {{1, 2, 5}, {1, 0, 0}};
+  if (want > REPORT_MAP_MAX_LEVELS) want = REPORT_MAP_MAX_LEVELS;
+  if (!isfinite(lo) || hi <= lo || want <= 0) return 0;
+  /* every requested level, evenly spaced inside the data (in log z on a
+   * log scale: a fixed 1-2-5 ladder gave 3 of 6 over three decades) */
+  double a = lg ? log10(lo) : lo, b = lg ? log10(hi) : hi;
   size_t m = 0;
-  for (int pass = 0; pass < 2; pass++) {
-    m = 0;
-    for (double d = floor(log10(lo)); d <= ceil(log10(hi)); d++)
-      for (int s = 0; s < 3; s++) {
-        double v = steps[pass][s] * pow(10.0, d);
-        if (v > lo && v < hi && m < MAX_LEVELS) levels[m++] = v;
-      }
-    if (m <= want) break;
+  for (int k = 0; k < want; k++) {
+    double t = a + (b - a) * (k + 1) / (want + 1);
+    double v = two_digits(lg ? pow(10.0, t) : t);
+    if (!(v > lo && v < hi) || (m && v <= levels[m - 1]))
+      v = lg ? pow(10.0, t) : t; /* rounding left the range: keep exact */
+    levels[m++] = v;
   }
   return m;
 }
@@ -77,8 +74,9 @@ static int draw_data(const report_draw_ctx *c, const report_panel *pn,
                                         : report_quantity_label(q),
                          unit, NULL};
   if (plot_heatmap(ax, &g, &o, why, wlen)) return REPORT_EFAIL;
-  double levels[MAX_LEVELS];
-  size_t m = contour_levels(pn, a->z, d->nx * d->ny, levels);
+  double levels[REPORT_MAP_MAX_LEVELS];
+  size_t m = report_map_levels(pn->z.log, pn->contours, a->z, d->nx * d->ny,
+                               levels);
   plot_style s = plot_style_palette(c->t, 0, NULL);
   s.color = c->t->foreground;
   s.width = 0.6;

@@ -165,6 +165,13 @@ int report_draw_xy(const report_draw_ctx *c, const report_panel *pn,
 int report_draw_spectrum(const report_draw_ctx *c, const report_panel *pn,
                          const report_panel_data *d, double x, double y,
                          double w, double h, char *err, size_t errlen);
+/* The contour levels of a map: want of them (at most
+ * REPORT_MAP_MAX_LEVELS), evenly spaced strictly inside the finite data
+ * (in log z when lg, positive data only), rounded to two digits.
+ * Returns the count (0 when the data have no range). */
+#define REPORT_MAP_MAX_LEVELS 40
+size_t report_map_levels(int lg, int want, const double *z, size_t n,
+                         double *levels);
 int report_draw_map(const report_draw_ctx *c, const report_panel *pn,
                     const report_panel_data *d, double x, double y, double w,
                     double h, char *err, size_t errlen);
