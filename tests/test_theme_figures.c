@@ -255,6 +255,63 @@ START_TEST(map_draws_every_contour) {
 }
 END_TEST
 
+/* The headline table's agreement column: a mark per convention, ✗ with
+ * the ratio where georeport's value neither rounds nor cuts to the
+ * paper's printed figure (T3 under the derivation, the published SNR
+ * ratio 0.707 against sqrt 2, the a0 at the quantum-noise limit with the
+ * 1/f corner), ✓ elsewhere (the same a0 with white noise). */
+START_TEST(headline_agreement) {
+  ck_assert_int_eq(report_paper_digits("3e11"), 1);
+  ck_assert_int_eq(report_paper_digits("1.414"), 4);
+  ck_assert_int_eq(report_paper_digits("0.050"), 2);
+  ck_assert_int_eq(report_paper_digits("3 kg"), 0);
+  ck_assert_int_eq(report_paper_digits("-1"), 0);
+  ck_assert(report_paper_agrees("3e11", 3.33e11));
+  ck_assert(report_paper_agrees("9e7", 9.74e7));  /* cut, not rounded */
+  ck_assert(!report_paper_agrees("9e7", 4.87e7));
+  ck_assert(!report_paper_agrees("9e7", 1.0e8));
+  ck_assert(report_paper_agrees("1.414", 1.41421));
+  ck_assert(!report_paper_agrees("1.414", 0.70711));
+  char err[1024] = "";
+  report r;
+  mission m;
+  load_report("paper", NULL, &r, &m);
+  const report_figure *f = report_find_figure(&r, "headline");
+  ck_assert_ptr_nonnull(f);
+  report_formations *fs = report_formations_new(&r);
+  report_figure_data d;
+  ck_assert_int_eq(report_compute_scaled(&r, f, &m.p, fs, 1, 1, &d, err,
+                                         sizeof err), 0);
+  const report_panel *pn = &f->panels[0];
+  const report_column *a = NULL;
+  for (int k = 0; k < d.p[0].ncols; k++)
+    if (strcmp(d.p[0].col[k].name, "agreement") == 0) a = &d.p[0].col[k];
+  ck_assert_ptr_nonnull(a);
+  static const struct {
+    const char *label_start, *marks;
+  } want[] = {
+      {"MDM of α<sup>O</sup><sub>2</sub> (GRACE", "\u2713 / \u2713"},
+      {"MDM of α<sup>T</sup><sub>3</sub>", "\u2717 \u00d70.54 / \u2713"},
+      {"Maximum SNR ratio", "\u2713 / \u2717 \u00d70.5"},
+      {"a<sub>0</sub> at the quantum-noise limit", "\u2717 \u00d70.47 / "
+                                                   "\u2717 \u00d70.47"},
+      {"the same, white", "\u2713 / \u2713"}};
+  for (size_t w = 0; w < sizeof want / sizeof *want; w++) {
+    int found = 0;
+    for (int i = 0; i < pn->nrows; i++)
+      if (strncmp(pn->rows[i].label, want[w].label_start,
+                  strlen(want[w].label_start)) == 0) {
+        found = 1;
+        ck_assert_str_eq(a->text[i], want[w].marks);
+      }
+    ck_assert_msg(found, "%s", want[w].label_start);
+  }
+  report_figure_data_free(&d);
+  report_formations_free(fs);
+  report_free(&r);
+}
+END_TEST
+
 START_TEST(legend_lines_apart_in_every_theme) {
   theme th[16];
   int nth = load_themes(th, 16);
@@ -273,6 +330,7 @@ static Suite *suite(void) {
   tcase_set_timeout(tc, 600);
   tcase_add_test(tc, spectrum_window);
   tcase_add_test(tc, map_draws_every_contour);
+  tcase_add_test(tc, headline_agreement);
   tcase_add_test(tc, legend_lines_apart_in_every_theme);
   suite_add_tcase(s, tc);
   return s;

@@ -130,6 +130,10 @@ typedef struct {
 typedef struct {
   char label[REPORT_STR];
   char paper[64];             /* the paper's value, as printed         */
+  char paper_value[32];       /* the same as a number in the display
+                                 unit ("3e11"), its digits the paper's
+                                 rounding; "" = not compared           */
+  char note[REPORT_STR];      /* markup beside the agreement marks     */
   char formation[FORMATION_ID_LEN];
   char ref[FORMATION_ID_LEN];
   int quantity;

@@ -165,6 +165,12 @@ int report_draw_xy(const report_draw_ctx *c, const report_panel *pn,
 int report_draw_spectrum(const report_draw_ctx *c, const report_panel *pn,
                          const report_panel_data *d, double x, double y,
                          double w, double h, char *err, size_t errlen);
+/* Significant digits of a paper's number as printed ("3e11": 1,
+ * "1.414": 4), 0 when it is not a finite positive number. */
+int report_paper_digits(const char *printed);
+/* 1 when v rounds or cuts to the printed number at its digits (the
+ * paper does both), else 0. */
+int report_paper_agrees(const char *printed, double v);
 /* The contour levels of a map: want of them (at most
  * REPORT_MAP_MAX_LEVELS), evenly spaced strictly inside the finite data
  * (in log z when lg, positive data only), rounded to two digits.

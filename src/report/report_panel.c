@@ -22,7 +22,8 @@ static const char *const vline_keys[] = {"at",       "label",     "style",
                                          "color",    "quantity",  "formation",
                                          "set",      NULL};
 static const char *const hatch_keys[] = {"from", "to", "label", NULL};
-static const char *const row_keys[] = {"label", "paper", "formation", "ref",
+static const char *const row_keys[] = {"label", "paper", "paper_value",
+                                       "note", "formation", "ref",
                                        "quantity", "freq", "set", "unit",
                                        NULL};
 
@@ -183,6 +184,10 @@ static int read_row(rl_ctx *c, const config_setting_t *e, int i, void *ctx) {
   r->line = config_setting_source_line(e);
   int rc = rl_string(c, e, "label", r->label, sizeof r->label);
   if (!rc) rc = rl_string(c, e, "paper", r->paper, sizeof r->paper);
+  if (!rc)
+    rc = rl_string(c, e, "paper_value", r->paper_value,
+                   sizeof r->paper_value);
+  if (!rc) rc = rl_string(c, e, "note", r->note, sizeof r->note);
   if (!rc) rc = rl_formation(c, e, "formation", r->formation);
   if (!rc) rc = rl_formation(c, e, "ref", r->ref);
   if (!rc) rc = rl_quantity(c, e, "quantity", 0, &r->quantity);
@@ -193,6 +198,10 @@ static int read_row(rl_ctx *c, const config_setting_t *e, int i, void *ctx) {
   if (r->quantity < 0 || !r->formation[0])
     return cfg_fail(c->d, e, "quantity", c->err, c->errlen,
                     "a row needs quantity and formation");
+  if (r->paper_value[0] && report_paper_digits(r->paper_value) < 1)
+    return cfg_fail(c->d, e, "paper_value", c->err, c->errlen,
+                    "'%s' is not a positive number (e.g. \"3e11\")",
+                    r->paper_value);
   if (r->unit[0]) {
     r->factor = report_unit_factor(sweep_quantity_unit(r->quantity), r->unit);
     if (!isfinite(r->factor) || r->factor <= 0)

@@ -15,6 +15,65 @@ static char *dup_text(const char *s) {
   return t;
 }
 
+int report_paper_digits(const char *printed) {
+  char *end;
+  double v = strtod(printed, &end);
+  if (end == printed || *end || !isfinite(v) || !(v > 0)) return 0;
+  int n = 0, lead = 1;
+  for (const char *q = printed; *q && *q != 'e' && *q != 'E'; q++) {
+    if (*q < '0' || *q > '9') continue;
+    if (*q != '0') lead = 0;
+    if (!lead) n++;
+  }
+  return n;
+}
+
+static int same_number(double a, double b) {
+  return fabs(a - b) <= 1e-9 * fabs(b);
+}
+
+int report_paper_agrees(const char *printed, double v) {
+  int digits = report_paper_digits(printed);
+  if (!digits || !isfinite(v) || !(v > 0)) return 0;
+  double pv = strtod(printed, NULL);
+  double unit = pow(10.0, floor(log10(v)) - (digits - 1));
+  return same_number(round(v / unit) * unit, pv) ||
+         same_number(floor(v / unit) * unit, pv);
+}
+
+/* "✓" or "✗ ×0.54" (georeport / paper) for each value column, joined by
+ * " / "; "" when the row quotes no number. */
+static char *agreement_text(const report_panel_data *d, const report_row *row,
+                            size_t i) {
+  char buf[REPORT_STR] = "";
+  size_t len = 0;
+  if (row->paper_value[0])
+    for (int k = 0; k < d->ncols; k++) {
+      if (d->col[k].role != REPORT_COL_Y) continue;
+      double v = d->col[k].v[i] / row->factor;
+      double ratio = v / strtod(row->paper_value, NULL);
+      int n = report_paper_agrees(row->paper_value, v)
+                  ? snprintf(buf + len, sizeof buf - len, "%s\u2713",
+                             len ? " / " : "")
+                  : snprintf(buf + len, sizeof buf - len,
+                             "%s\u2717 \u00d7%.2g", len ? " / " : "", ratio);
+      if (n > 0 && (size_t)n < sizeof buf - len) len += (size_t)n;
+    }
+  return dup_text(buf);
+}
+
+/* The agreement column, after the value columns it compares. */
+static int agreement_column(report_panel_data *d, const report_panel *pn) {
+  size_t n = (size_t)pn->nrows;
+  report_column *a = report_data_add(d, REPORT_COL_TEXT, -1, 0, "agreement",
+                                     "", n);
+  if (!a) return REPORT_EFAIL;
+  for (size_t i = 0; i < n; i++)
+    if (!(a->text[i] = agreement_text(d, &pn->rows[i], i)))
+      return REPORT_EFAIL;
+  return 0;
+}
+
 static int text_columns(report_panel_data *d, const report_panel *pn) {
   size_t n = (size_t)pn->nrows;
   report_column *label = report_data_add(d, REPORT_COL_TEXT, -1, 0, "case",
@@ -85,5 +144,8 @@ int report_compute_table(const report *r, const report_figure *f,
       if (rc) return rc;
     }
   }
+  if (agreement_column(d, pn))
+    return report_fail(r, pn->line, REPORT_EFAIL, err, errlen,
+                       "out of memory");
   return 0;
 }
