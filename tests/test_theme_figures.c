@@ -209,24 +209,41 @@ static void count_segment(double x0, double y0, double x1, double y1,
   ++*(size_t *)ctx;
 }
 
+/* A figure of the paper report computed in full. */
+typedef struct {
+  report r;
+  report_formations *fs;
+  report_figure_data d;
+  const report_figure *f;
+} computed;
+
+static void compute_paper_figure(const char *id, computed *c) {
+  char err[1024] = "";
+  mission m;
+  load_report("paper", NULL, &c->r, &m);
+  c->f = report_find_figure(&c->r, id);
+  ck_assert_ptr_nonnull(c->f);
+  c->fs = report_formations_new(&c->r);
+  ck_assert_int_eq(report_compute_scaled(&c->r, c->f, &m.p, c->fs, 1, 1,
+                                         &c->d, err, sizeof err), 0);
+}
+
+static void computed_free(computed *c) {
+  report_figure_data_free(&c->d);
+  report_formations_free(c->fs);
+  report_free(&c->r);
+}
+
 /* diff_sat_length asked for 6 contours and drew 3 (a 1-2-5 ladder over
  * three decades fell back to decades): now 6 levels, each inside the
  * data and crossing the map (marching squares finds segments), on the
  * 80 x 80 grid of the report. */
 START_TEST(map_draws_every_contour) {
-  char err[1024] = "";
-  report r;
-  mission m;
-  load_report("paper", NULL, &r, &m);
-  const report_figure *f = report_find_figure(&r, "diff_sat_length");
-  ck_assert_ptr_nonnull(f);
-  const report_panel *pn = &f->panels[0];
+  computed c;
+  compute_paper_figure("diff_sat_length", &c);
+  const report_panel *pn = &c.f->panels[0];
   ck_assert_int_eq(pn->contours, 6);
-  report_formations *fs = report_formations_new(&r);
-  report_figure_data d;
-  ck_assert_int_eq(report_compute_scaled(&r, f, &m.p, fs, 1, 1, &d, err,
-                                         sizeof err), 0);
-  const report_panel_data *pd = &d.p[0];
+  const report_panel_data *pd = &c.d.p[0];
   ck_assert_int_eq(pd->nx, 80);
   ck_assert_int_eq(pd->ny, 80);
   size_t n = pd->nx * pd->ny;
@@ -249,9 +266,7 @@ START_TEST(map_draws_every_contour) {
   ck_assert_int_eq(report_map_levels(0, 3, z, 4, lv), 3);
   ck_assert_double_eq_tol(lv[1], 2.5, 1e-12);
   ck_assert_int_eq(report_map_levels(1, 6, z, 1, lv), 0);
-  report_figure_data_free(&d);
-  report_formations_free(fs);
-  report_free(&r);
+  computed_free(&c);
 }
 END_TEST
 
@@ -272,20 +287,12 @@ START_TEST(headline_agreement) {
   ck_assert(!report_paper_agrees("9e7", 1.0e8));
   ck_assert(report_paper_agrees("1.414", 1.41421));
   ck_assert(!report_paper_agrees("1.414", 0.70711));
-  char err[1024] = "";
-  report r;
-  mission m;
-  load_report("paper", NULL, &r, &m);
-  const report_figure *f = report_find_figure(&r, "headline");
-  ck_assert_ptr_nonnull(f);
-  report_formations *fs = report_formations_new(&r);
-  report_figure_data d;
-  ck_assert_int_eq(report_compute_scaled(&r, f, &m.p, fs, 1, 1, &d, err,
-                                         sizeof err), 0);
-  const report_panel *pn = &f->panels[0];
+  computed c;
+  compute_paper_figure("headline", &c);
+  const report_panel *pn = &c.f->panels[0];
   const report_column *a = NULL;
-  for (int k = 0; k < d.p[0].ncols; k++)
-    if (strcmp(d.p[0].col[k].name, "agreement") == 0) a = &d.p[0].col[k];
+  for (int k = 0; k < c.d.p[0].ncols; k++)
+    if (strcmp(c.d.p[0].col[k].name, "agreement") == 0) a = &c.d.p[0].col[k];
   ck_assert_ptr_nonnull(a);
   static const struct {
     const char *label_start, *marks;
@@ -306,9 +313,7 @@ START_TEST(headline_agreement) {
       }
     ck_assert_msg(found, "%s", want[w].label_start);
   }
-  report_figure_data_free(&d);
-  report_formations_free(fs);
-  report_free(&r);
+  computed_free(&c);
 }
 END_TEST
 
