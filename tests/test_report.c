@@ -356,7 +356,8 @@ START_TEST(test_sim3d_csv) {
   georeport_params base, p;
   char why[256];
   compute_csv("tests/data/reports/sim3d.cfg", "s3", &r, &d, &c, &base);
-  ck_assert_int_eq(c.ncols, 12);
+  /* noise precisions carry two bar columns (1 / (rms -+ s.e.)) each */
+  ck_assert_int_eq(c.ncols, 20);
   ck_assert_int_eq(c.nrows, 3);
   p = base;
   const char *sets[] = {"P0=25 mW", "squeezing_db=7 dB", "h=500 km"};
@@ -377,19 +378,25 @@ START_TEST(test_sim3d_csv) {
     const sim3d_result *o25 = &two[(i * 2 + 1) * 2 + 0].r;
     const sim3d_result *s25 = &two[(i * 2 + 1) * 2 + 1].r;
     ck_assert_rel(c.v[1][i], 1.0 / o5->noise_relative_error, 1e-12);
-    ck_assert_rel(c.v[2][i], 1.0 / s25->noise_relative_error, 1e-12);
-    ck_assert_rel(c.v[3][i], 1.0 / o25->formal_relative_error, 1e-12);
-    ck_assert_rel(c.v[4][i], 1.0 / o25->relative_error, 1e-12);
-    ck_assert_rel(c.v[6][i], seps[i], 1e-15);
+    /* the spread: from the scatter of the 4 realisations, around the point */
+    double se = o5->noise_relative_error_se;
+    ck_assert(se > 0 && se < o5->noise_relative_error);
+    ck_assert_rel(c.v[2][i], 1.0 / (o5->noise_relative_error + se), 1e-12);
+    ck_assert_rel(c.v[3][i], 1.0 / (o5->noise_relative_error - se), 1e-12);
+    ck_assert(c.v[2][i] < c.v[1][i] && c.v[1][i] < c.v[3][i]);
+    ck_assert_rel(c.v[4][i], 1.0 / s25->noise_relative_error, 1e-12);
+    ck_assert_rel(c.v[7][i], 1.0 / o25->formal_relative_error, 1e-12);
+    ck_assert_rel(c.v[8][i], 1.0 / o25->relative_error, 1e-12);
+    ck_assert_rel(c.v[10][i], seps[i], 1e-15);
     double mse = o25->noise_relative_error * o25->noise_relative_error /
                  (s25->noise_relative_error * s25->noise_relative_error);
-    ck_assert_rel(c.v[7][i], mse, 1e-12);
-    ck_assert_rel(c.v[9][i], 1.0 / tdi[(i * 2 + 1) * 2].r.noise_relative_error,
+    ck_assert_rel(c.v[11][i], mse, 1e-12);
+    ck_assert_rel(c.v[13][i], 1.0 / tdi[(i * 2 + 1) * 2].r.noise_relative_error,
                   1e-12);
     /* states estimated: a larger fit, a larger error */
     const sim3d_result *l25 = &lin[(i * 2 + 1) * 2 + 0].r;
     ck_assert_int_eq(l25->parameters, 13);
-    ck_assert_rel(c.v[11][i], 1.0 / l25->noise_relative_error, 1e-12);
+    ck_assert_rel(c.v[17][i], 1.0 / l25->noise_relative_error, 1e-12);
     ck_assert(l25->formal_relative_error > o25->formal_relative_error);
   }
   /* the 1D model's line: one value, in the first row */
@@ -401,8 +408,8 @@ START_TEST(test_sim3d_csv) {
   for (int i = 0; i < 3; i++)
     ck_assert_int_eq(registry_apply_override(&q, qs[i], why, sizeof why), 0);
   ck_assert_int_eq(sweep_point(&sp, &q, &lopt), 0);
-  ck_assert_rel(c.v[5][0], lopt, 1e-12);
-  ck_assert(isnan(c.v[5][1]));
+  ck_assert_rel(c.v[9][0], lopt, 1e-12);
+  ck_assert(isnan(c.v[9][1]));
   engine_formation_free(&s2);
   csv_free(&c);
   report_figure_data_free(&d);

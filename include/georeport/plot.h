@@ -202,6 +202,13 @@ double plot_page_to_y(const plot_axes *ax, double py);
  * Returns 0 or PLOT_EINVAL (NULL arrays, no layout). */
 int plot_line(plot_axes *ax, const double *x, const double *y, size_t n,
               const plot_style *s);
+/* Points (x[i], y[i]) on the left axis, each with a vertical bar from
+ * lo[i] to hi[i] (a bar end off a log axis runs to the box edge), in s's
+ * colour, solid; s->label adds a legend entry.  Returns 0 or
+ * PLOT_EINVAL. */
+int plot_errorbars(plot_axes *ax, const double *x, const double *y,
+                   const double *lo, const double *hi, size_t n,
+                   const plot_style *s);
 /* Fills between y0[i] and y1[i] (y0 NULL: the bottom of the box); with
  * mask non-NULL only over runs of points where mask[i] != 0, each run
  * extended to the crossing points by linear interpolation of

@@ -249,7 +249,9 @@ typedef enum {
   REPORT_COL_MAP_Y,
   REPORT_COL_MAP_Z,
   REPORT_COL_TEXT,     /* table text column                        */
-  REPORT_COL_MARK      /* computed reference line (one value)      */
+  REPORT_COL_MARK,     /* computed reference line (one value)      */
+  REPORT_COL_BAR       /* error bar of curve's Y column: kind 0 the
+                          lower end, 1 the upper (sim3d spread)    */
 } report_col_role;
 
 /* Column roles of spectrum curves. */

@@ -278,6 +278,9 @@ typedef struct {
   double rms_relative_error;      /* sqrt(mean ((C - C^)/C)^2)         */
   double noise_relative_error;    /* rms of the noise part (C^ - C^0)/C:
                                      the total minus the noise-free floor */
+  double noise_relative_error_se; /* its standard error from the scatter
+                                     of the K realisations (delta method
+                                     on the mean square); NaN for K < 2 */
   double formal_relative_error;   /* sigma_C / |C| from the normal matrix */
   double noise_free_relative_error;
   double partial_rms;             /* rms of d obs / d(C/C_truth) [m]    */

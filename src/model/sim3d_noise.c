@@ -104,6 +104,15 @@ static void describe(const sim3d_solution *s, const georeport_params *p,
   if (c->obs == SIM3D_OBS_RANGE_RATE) r->obs_noise *= derivative_gain(s->n, c->step);
 }
 
+/* The standard error of sqrt(mean x) from the sums of x = dn^2 and x^2
+ * over K realisations: the sample variance of x over K gives that of the
+ * mean square, and d sqrt(m) = dm / (2 sqrt(m)). */
+static double spread_of_rms(double sx, double sx2, int k) {
+  if (k < 2 || !(sx > 0)) return (double)NAN;
+  double m = sx / k, var = (sx2 / k - m * m) * k / (k - 1.0);
+  return sqrt(fmax(var, 0.0) / k) / (2.0 * sqrt(m));
+}
+
 /* The noise realisations: noise has 3 s->n doubles (the series and two
  * scratch series for the coloured noise); w: FFT tables, with coloured
  * noise or the range rate. */
@@ -122,7 +131,7 @@ static int realise(const sim3d_solution *s, const georeport_params *p,
   if (crng) gsl_rng_set(crng, c->seed);
   /* Linearised: no noise-free estimate, the truth stands in for it. */
   double base = isnan(s->estimate) ? s->truth : s->estimate;
-  double sum = 0, sum2 = 0, sumn = 0;
+  double sum = 0, sum2 = 0, sumn = 0, sumn4 = 0;
   for (int k = 0; !status && k < c->realisations; k++) {
     draw_noise(s, c, amp, rng, noise);
     if (crng) status = sim3d_colored_add(s, p, c, w, crng, noise + s->n,
@@ -131,6 +140,7 @@ static int realise(const sim3d_solution *s, const georeport_params *p,
       status = sim3d_spectral_derivative(w, c->step, noise);
     double dn = fit_noise(s->n, gain, noise);
     sumn += dn * dn;
+    sumn4 += dn * dn * dn * dn;
     /* Not (est - truth) / truth: at 1e-16 relative, est cannot hold the
      * noise part (one ulp of C is 1.1e-16 of it). */
     double e = (base - s->truth) / s->truth + dn;
@@ -142,6 +152,7 @@ static int realise(const sim3d_solution *s, const georeport_params *p,
   r->relative_error = sum / c->realisations;
   r->rms_relative_error = sqrt(sum2 / c->realisations);
   r->noise_relative_error = sqrt(sumn / c->realisations);
+  r->noise_relative_error_se = spread_of_rms(sumn, sumn4, c->realisations);
   r->precision = 1.0 / r->relative_error;
   if (rng) gsl_rng_free(rng);
   if (crng) gsl_rng_free(crng);

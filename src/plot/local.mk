@@ -17,6 +17,7 @@ libgrplot_a_SOURCES = \
 	src/plot/plot_legend.c \
 	src/plot/plot_record.c \
 	src/plot/plot_data.c \
+	src/plot/plot_errorbar.c \
 	src/plot/plot_heatmap.c \
 	src/plot/plot_contour.c \
 	src/plot/plot_output.c \

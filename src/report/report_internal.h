@@ -165,6 +165,12 @@ int report_draw_xy(const report_draw_ctx *c, const report_panel *pn,
 int report_draw_spectrum(const report_draw_ctx *c, const report_panel *pn,
                          const report_panel_data *d, double x, double y,
                          double w, double h, char *err, size_t errlen);
+/* Draws Y column k of d as points with the Monte-Carlo spread of its
+ * REPORT_COL_BAR columns (sim3d noise precision) and returns 1, or
+ * returns 0 (no bars: the caller draws a line). */
+int report_draw_spread(plot_axes *ax, const report_panel *pn,
+                       const report_panel_data *d, int k, const double *x,
+                       const double *y, const plot_style *s);
 /* Significant digits of a paper's number as printed ("3e11": 1,
  * "1.414": 4), 0 when it is not a finite positive number. */
 int report_paper_digits(const char *printed);

@@ -218,7 +218,49 @@ static int fill_curve(const report *r, const report_figure *f,
     const sim3d_sweep_point *p0 = &g->pts[(i * g->nap + iap) * 2];
     col->v[i] = value_of(q, fd->squeezed, p0, p0 + 1);
   }
+  if (q != REPORT_S3_NOISE_PRECISION) return 0;
+  /* the Monte-Carlo spread: 1 / (rms -+ its standard error) */
+  report_column *b[2];
+  for (int e = 0; e < 2; e++) {
+    char bn[2 * REPORT_STR + 24];
+    snprintf(bn, sizeof bn, "%s, %s", name, e ? "upper" : "lower");
+    b[e] = report_data_add(d, REPORT_COL_BAR, ci, e, bn, "", k.nsep);
+    if (!b[e])
+      return report_fail(r, cv->line, REPORT_EFAIL, err, errlen,
+                         "out of memory");
+  }
+  for (size_t i = 0; i < k.nsep; i++) {
+    const sim3d_sweep_point *p = &g->pts[(i * g->nap + iap) * 2] +
+                                 fd->squeezed;
+    double rms = p->r.noise_relative_error, se = p->r.noise_relative_error_se;
+    int ok = !p->status && isfinite(col->v[i]) && isfinite(se);
+    b[0]->v[i] = ok ? 1.0 / (rms + se) : (double)NAN;
+    b[1]->v[i] = ok && rms > se ? 1.0 / (rms - se)
+                 : ok ? (double)INFINITY : (double)NAN;
+  }
   return 0;
+}
+
+/* The bar column of curve ci, end e, or NULL. */
+static const report_column *bar_of(const report_panel_data *d, int ci, int e) {
+  for (int k = 0; k < d->ncols; k++)
+    if (d->col[k].role == REPORT_COL_BAR && d->col[k].curve == ci &&
+        d->col[k].kind == e)
+      return &d->col[k];
+  return NULL;
+}
+
+int report_draw_spread(plot_axes *ax, const report_panel *pn,
+                       const report_panel_data *d, int k, const double *x,
+                       const double *y, const plot_style *s) {
+  const report_column *c = &d->col[k];
+  const report_column *lo = bar_of(d, c->curve, 0), *hi = bar_of(d, c->curve, 1);
+  if (!lo || !hi || s->right) return 0;
+  double *l = report_scaled(lo, pn->y.factor), *h = report_scaled(hi, pn->y.factor);
+  int drawn = l && h && plot_errorbars(ax, x, y, l, h, c->n, s) == PLOT_OK;
+  free(l);
+  free(h);
+  return drawn;
 }
 
 int report_compute_sim3d(const report *r, const report_figure *f,
