@@ -165,10 +165,10 @@ int report_draw_xy(const report_draw_ctx *c, const report_panel *pn,
 int report_draw_spectrum(const report_draw_ctx *c, const report_panel *pn,
                          const report_panel_data *d, double x, double y,
                          double w, double h, char *err, size_t errlen);
-/* Draws Y column k of d as points with the Monte-Carlo spread of its
- * REPORT_COL_BAR columns (sim3d noise precision) and returns 1, or
- * returns 0 (no bars: the caller draws a line). */
-int report_draw_spread(plot_axes *ax, const report_panel *pn,
+/* Draws the points of Y column k of d with the Monte-Carlo spread of
+ * its REPORT_COL_BAR columns (sim3d noise precision) over its line, in
+ * its colour, no legend entry of their own; nothing without bars. */
+void report_draw_spread(plot_axes *ax, const report_panel *pn,
                        const report_panel_data *d, int k, const double *x,
                        const double *y, const plot_style *s);
 /* Significant digits of a paper's number as printed ("3e11": 1,
