@@ -30,7 +30,7 @@
 #define REPORT_MAX_PANELS 6
 #define REPORT_MAX_CURVES 12
 #define REPORT_MAX_MARKS 8
-#define REPORT_MAX_ROWS 16
+#define REPORT_MAX_ROWS 20
 #define REPORT_MAX_POINTS 2000
 #define REPORT_FORMAT_VERSION 1
 
@@ -95,11 +95,15 @@ typedef struct {
   int dash;                   /* plot_dash                             */
   int color;                  /* palette slot, -1 = the role's        */
   int role;                   /* theme_role (default: reference)       */
-  int quantity;               /* quantity_t, -1 = fixed `at`           */
+  int quantity;               /* quantity_t, -1 = fixed `at`, or
+                                 REPORT_VLINE_DESIGN                   */
   char formation[FORMATION_ID_LEN];
   report_sets set;
   int line;
 } report_vline;
+/* design = true: the line stands at the mission's value of the panel's
+ * x parameter (the design point), computed with the other marks. */
+#define REPORT_VLINE_DESIGN 1000
 
 /* Settings of a sim3d panel's simulation: the table's report rows
  * (sim3d_settings.h) over sim3d_config_default; the formation sets the
@@ -134,6 +138,9 @@ typedef struct {
                                  unit ("3e11"), its digits the paper's
                                  rounding; "" = not compared           */
   char note[REPORT_STR];      /* markup beside the agreement marks     */
+  int share;                  /* noise_kind_t: the row is that noise's
+                                 share of the SNR loss (mdm_noise_budget)
+                                 instead of quantity; -1 none          */
   char formation[FORMATION_ID_LEN];
   char ref[FORMATION_ID_LEN];
   int quantity;

@@ -165,6 +165,10 @@ int report_draw_xy(const report_draw_ctx *c, const report_panel *pn,
 int report_draw_spectrum(const report_draw_ctx *c, const report_panel *pn,
                          const report_panel_data *d, double x, double y,
                          double w, double h, char *err, size_t errlen);
+/* One "NAME=VALUE" override (registry syntax) or "NAME*=F": the current
+ * value times F > 0.  0, or non-zero with the reason in why. */
+int report_apply_set(georeport_params *p, const char *set, char *why,
+                     size_t wlen);
 /* Draws the points of Y column k of d with the Monte-Carlo spread of
  * its REPORT_COL_BAR columns (sim3d noise precision) over its line, in
  * its colour, no legend entry of their own; nothing without bars. */

@@ -2,12 +2,14 @@
  * e.g. the quantum-noise-limited optimal separation of the 1D model drawn
  * over the 3D simulation's curves: one sweep_point under the panel's and
  * the line's overrides, stored as a one-value column so that the CSV
- * carries it too. */
+ * carries it too.  A design line: the mission's value of the x
+ * parameter, under the same overrides. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "report_internal.h"
+#include "georeport/registry.h"
 #include "georeport/sweep.h"
 
 static int one_mark(const report *r, const report_figure *f,
@@ -20,6 +22,15 @@ static int one_mark(const report *r, const report_figure *f,
   int rc = report_curve_params(r, f, pn, NULL, base, &p, err, errlen);
   if (!rc) rc = report_apply_sets(r, &v->set, &p, err, errlen);
   if (rc) return rc;
+  if (v->quantity == REPORT_VLINE_DESIGN) {
+    report_column *c = report_data_add(d, REPORT_COL_MARK, i, 0,
+                                       "design point", pn->x.unit_si, 1);
+    if (!c)
+      return report_fail(r, v->line, REPORT_EFAIL, err, errlen,
+                         "out of memory");
+    c->v[0] = registry_get(&p, pn->x.param);
+    return 0;
+  }
   sweep_spec s;
   memset(&s, 0, sizeof s);
   s.quantity = v->quantity;

@@ -20,10 +20,10 @@ static const char *const curve_keys[] = {"label", "formation", "ref",
                                          "style", "tdi_rescale", "axis", NULL};
 static const char *const vline_keys[] = {"at",       "label",     "style",
                                          "color",    "quantity",  "formation",
-                                         "set",      NULL};
+                                         "set",      "design",    NULL};
 static const char *const hatch_keys[] = {"from", "to", "label", NULL};
 static const char *const row_keys[] = {"label", "paper", "paper_value",
-                                       "note", "formation", "ref",
+                                       "note", "share", "formation", "ref",
                                        "quantity", "freq", "set", "unit",
                                        NULL};
 
@@ -126,6 +126,16 @@ static int read_vline(rl_ctx *c, const config_setting_t *e, int i,
                       sweep_quantity_unit(v->quantity), pn->x.unit_si);
     v->at = 0.0; /* computed; marks the line as given */
   }
+  int design = 0;
+  if (!rc) rc = rl_bool(c, e, "design", &design);
+  if (!rc && design) {
+    if (v->quantity >= 0 || isfinite(v->at) || !pn->x.param)
+      return cfg_fail(c->d, e, "design", c->err, c->errlen,
+                      "design = true needs a parameter on the x axis, "
+                      "and no at or quantity");
+    v->quantity = REPORT_VLINE_DESIGN;
+    v->at = 0.0; /* computed */
+  }
   if (!rc) rc = rl_string(c, e, "label", v->label, sizeof v->label);
   if (!rc) rc = rl_dash(c, e, "style", &v->dash);
   v->color = -1;
@@ -176,6 +186,25 @@ static int read_freq(rl_ctx *c, const config_setting_t *g, double *out) {
   return rc;
 }
 
+/* share = "AN" | "LPN" | "QN" | "NG": a noise's share of the SNR loss,
+ * in %. */
+static int read_share(rl_ctx *c, const config_setting_t *e, report_row *r) {
+  static const char *const kinds[NOISE_COUNT] = {"AN", "LPN", "QN", "NG"};
+  char word[8] = "";
+  r->share = -1;
+  if (rl_string(c, e, "share", word, sizeof word)) return 2;
+  if (!word[0]) return 0;
+  for (int k = 0; k < NOISE_COUNT; k++)
+    if (strcmp(word, kinds[k]) == 0) {
+      r->share = k;
+      snprintf(r->unit, sizeof r->unit, "%%");
+      r->factor = 0.01;
+      return 0;
+    }
+  return cfg_fail(c->d, e, "share", c->err, c->errlen,
+                  "'%s' is not a noise (AN, LPN, QN or NG)", word);
+}
+
 static int read_row(rl_ctx *c, const config_setting_t *e, int i, void *ctx) {
   report_panel *pn = ctx;
   report_row *r = &pn->rows[i];
@@ -188,6 +217,7 @@ static int read_row(rl_ctx *c, const config_setting_t *e, int i, void *ctx) {
     rc = rl_string(c, e, "paper_value", r->paper_value,
                    sizeof r->paper_value);
   if (!rc) rc = rl_string(c, e, "note", r->note, sizeof r->note);
+  if (!rc) rc = read_share(c, e, r);
   if (!rc) rc = rl_formation(c, e, "formation", r->formation);
   if (!rc) rc = rl_formation(c, e, "ref", r->ref);
   if (!rc) rc = rl_quantity(c, e, "quantity", 0, &r->quantity);
@@ -195,6 +225,7 @@ static int read_row(rl_ctx *c, const config_setting_t *e, int i, void *ctx) {
   if (!rc) rc = rl_sets(c, e, "set", &r->set);
   if (!rc) rc = rl_string(c, e, "unit", r->unit, sizeof r->unit);
   if (rc) return rc;
+  if (r->share >= 0 && r->quantity < 0) r->quantity = QUANTITY_SNR;
   if (r->quantity < 0 || !r->formation[0])
     return cfg_fail(c->d, e, "quantity", c->err, c->errlen,
                     "a row needs quantity and formation");
@@ -202,7 +233,7 @@ static int read_row(rl_ctx *c, const config_setting_t *e, int i, void *ctx) {
     return cfg_fail(c->d, e, "paper_value", c->err, c->errlen,
                     "'%s' is not a positive number (e.g. \"3e11\")",
                     r->paper_value);
-  if (r->unit[0]) {
+  if (r->unit[0] && r->share < 0) {
     r->factor = report_unit_factor(sweep_quantity_unit(r->quantity), r->unit);
     if (!isfinite(r->factor) || r->factor <= 0)
       return cfg_fail(c->d, e, "unit", c->err, c->errlen,

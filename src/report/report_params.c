@@ -1,5 +1,6 @@
 /* The parameters behind every curve: mission, then figure, panel and
  * curve overrides; and the formations they are computed for. */
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -21,11 +22,33 @@ int report_fail(const report *r, int line, int status, char *err,
   return status;
 }
 
+int report_apply_set(georeport_params *p, const char *set, char *why,
+                     size_t wlen) {
+  const char *star = strstr(set, "*=");
+  if (!star) return registry_apply_override(p, set, why, wlen);
+  /* "NAME*=F": NAME times F, relative to the mission (design reports) */
+  char name[REPORT_SET_LEN];
+  size_t n = (size_t)(star - set);
+  while (n && set[n - 1] == ' ') n--;
+  snprintf(name, sizeof name, "%.*s", (int)n, set);
+  const registry_param *rp = registry_find(name);
+  char *end;
+  double f = strtod(star + 2, &end);
+  while (*end == ' ') end++;
+  if (!rp || *end || !isfinite(f) || !(f > 0)) {
+    snprintf(why, wlen, "'%s': %s", set,
+             rp ? "NAME*=F needs a positive number F"
+                : "unknown parameter before *=");
+    return -1;
+  }
+  return registry_set(p, rp, registry_get(p, rp) * f, why, wlen);
+}
+
 int report_apply_sets(const report *r, const report_sets *s,
                       georeport_params *p, char *err, size_t errlen) {
   for (int i = 0; i < s->n; i++) {
     char why[256];
-    if (registry_apply_override(p, s->s[i], why, sizeof why))
+    if (report_apply_set(p, s->s[i], why, sizeof why))
       return report_fail(r, s->line[i], REPORT_EINVAL, err, errlen, "set: %s",
                          why);
   }

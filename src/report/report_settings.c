@@ -84,7 +84,7 @@ int rl_sets(rl_ctx *c, const config_setting_t *g, const char *name,
     georeport_params p;
     char why[256];
     registry_defaults(&p);
-    if (registry_apply_override(&p, out->s[i], why, sizeof why))
+    if (report_apply_set(&p, out->s[i], why, sizeof why))
       return cfg_fail(c->d, e, name, c->err, c->errlen, "%s", why);
     out->line[i] = config_setting_source_line(e);
   }

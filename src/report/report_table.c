@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "report_internal.h"
+#include "georeport/mdm.h"
 #include "georeport/sweep.h"
 
 static char *dup_text(const char *s) {
@@ -88,11 +89,26 @@ static int text_columns(report_panel_data *d, const report_panel *pn) {
     report_markup_plain(pn->rows[i].label, plain, sizeof plain);
     label->text[i] = dup_text(plain);
     paper->text[i] = dup_text(pn->rows[i].paper);
-    unit->text[i] = dup_text(sweep_quantity_unit(pn->rows[i].quantity));
+    unit->text[i] = dup_text(pn->rows[i].share >= 0
+                                 ? "1"
+                                 : sweep_quantity_unit(pn->rows[i].quantity));
     if (!label->text[i] || !paper->text[i] || !unit->text[i])
       return REPORT_EFAIL;
   }
   return 0;
+}
+
+/* A noise's share of the SNR loss of f for p (mdm_noise_budget). */
+static int noise_share(const engine_formation *f, const georeport_params *p,
+                       int kind, double *out) {
+  engine_bound b;
+  double share[NOISE_COUNT];
+  int st = engine_bind(f, p, &b);
+  if (st) return st;
+  st = mdm_noise_budget(&b, share);
+  engine_bound_free(&b);
+  *out = st ? (double)NAN : share[kind];
+  return st;
 }
 
 static int one_value(const report *r, const report_figure *f,
@@ -115,7 +131,8 @@ static int one_value(const report *r, const report_figure *f,
     s.ref = report_formations_get(fs, row->ref, why, sizeof why);
   if (!s.f || (row->ref[0] && !s.ref))
     return report_fail(r, row->line, REPORT_EFAIL, err, errlen, "%s", why);
-  int st = sweep_point(&s, &p, out);
+  int st = row->share >= 0 ? noise_share(s.f, &p, row->share, out)
+                           : sweep_point(&s, &p, out);
   if (st) *out = (double)NAN;
   if (!*status) *status = st;
   return 0;
