@@ -78,6 +78,19 @@ refused id_newline id "'a\\\\nb': use letters, digits" 'id = "a\nb"; type = "spe
 refused id_slash id "use letters, digits" 'id = "../x"; type = "spectrum"; formation = "O2";'
 refused id_control id "'a\\\\x01b'" 'id = "a\x01b"; type = "spectrum"; formation = "O2";'
 
+# --- the settings of issue 12's content: design lines, tables, NAME*=F ----
+table='id = "t"; type = "table"; formation = "O2";'
+refused design_on_frequency design "needs a parameter on the x axis" \
+  "$spec vlines = ( { design = true; } );"
+refused design_with_at design "no at or quantity" \
+  "$sweep $logx vlines = ( { design = true; at = 1e-12; } );"
+refused share_unknown share "not a noise" \
+  "$table rows = ( { share = \"XX\"; formation = \"O2\"; } );"
+refused paper_value_text paper_value "not a positive number" \
+  "$table rows = ( { quantity = \"mdm\"; paper_value = \"3 kg\"; formation = \"O2\"; } );"
+refused relative_set_negative set "needs a positive number" \
+  "$sweep $logx set = [ \"P0*=-2\" ];"
+
 # --- points the model cannot compute: drawn with gaps, named, exit 1 ------
 rm -rf "$tmp/o"
 if run 1 "failed points" --batch -r "$srcdir/tests/data/reports/failed_points.cfg" \

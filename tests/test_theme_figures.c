@@ -17,6 +17,7 @@
 
 #include "../src/report/report_internal.h"
 #include "georeport/mission.h"
+#include "georeport/registry.h"
 #include "testutil.h"
 
 #define SAME_COLOUR 0.15
@@ -317,6 +318,81 @@ START_TEST(headline_agreement) {
 }
 END_TEST
 
+/* The mission report marks the design point on every sweep panel: a
+ * design line whose computed column is the mission's value of the x
+ * parameter (here at the grace-next preset, so not a default); the
+ * TDI-gain figure has its 10x power curve (P0*=10) and the numbers table
+ * the noise budget, shares summing to 1. */
+START_TEST(mission_design_point) {
+  char err[1024] = "", why[256];
+  report r;
+  mission m;
+  load_report("mission", "grace-next", &r, &m);
+  report_formations *fs = report_formations_new(&r);
+  int sweeps = 0;
+  for (int i = 0; i < r.nfig; i++) {
+    const report_figure *f = &r.fig[i];
+    report_figure_data d;
+    ck_assert_int_eq(report_compute_scaled(&r, f, &m.p, fs, 0.2, 0.05, &d,
+                                           err, sizeof err), 0);
+    for (int k = 0; k < f->npanels; k++) {
+      const report_panel *pn = &f->panels[k];
+      if (!pn->x.param) continue;
+      sweeps++;
+      georeport_params p;
+      ck_assert_int_eq(report_curve_params(&r, f, pn, NULL, &m.p, &p, err,
+                                           sizeof err), 0);
+      int marked = 0;
+      for (int c = 0; c < d.p[k].ncols; c++) {
+        const report_column *col = &d.p[k].col[c];
+        if (col->role != REPORT_COL_MARK ||
+            pn->vlines[col->curve].quantity != REPORT_VLINE_DESIGN)
+          continue;
+        ck_assert_double_eq_tol(col->v[0], registry_get(&p, pn->x.param),
+                                1e-12 * fabs(col->v[0]));
+        marked++;
+      }
+      ck_assert_msg(marked == 1, "%s panel %d: %d design lines", f->id, k,
+                    marked);
+    }
+    if (strcmp(f->id, "design_tdi_gain") == 0) {
+      ck_assert_int_eq(f->panels[0].ncurves, 2);
+      georeport_params a = m.p, b = m.p;
+      ck_assert_int_eq(report_apply_sets(&r, &f->panels[0].curves[1].set, &b,
+                                         err, sizeof err), 0);
+      ck_assert_double_eq_tol(b.P0, 10 * a.P0, 1e-12 * b.P0);
+    }
+    if (strcmp(f->id, "design_numbers") == 0) {
+      double sum = 0;
+      int n = 0;
+      const report_panel *pn = &f->panels[0];
+      for (int c = 0; c < d.p[0].ncols; c++)
+        if (d.p[0].col[c].role == REPORT_COL_Y)
+          for (int row = 0; row < pn->nrows; row++)
+            if (pn->rows[row].share >= 0) {
+              sum += d.p[0].col[c].v[row];
+              n++;
+            }
+      ck_assert_int_eq(n, NOISE_COUNT);
+      ck_assert_double_eq_tol(sum, 1.0, 1e-9);
+    }
+    report_figure_data_free(&d);
+  }
+  ck_assert_int_ge(sweeps, 6);
+  /* NAME*=F: relative to the current value, refused when malformed */
+  georeport_params q;
+  registry_defaults(&q);
+  double p0 = q.P0;
+  ck_assert_int_eq(report_apply_set(&q, "P0*=10", why, sizeof why), 0);
+  ck_assert_double_eq_tol(q.P0, 10 * p0, 1e-12 * q.P0);
+  ck_assert_int_ne(report_apply_set(&q, "P0*=-1", why, sizeof why), 0);
+  ck_assert_int_ne(report_apply_set(&q, "P0*=x", why, sizeof why), 0);
+  ck_assert_int_ne(report_apply_set(&q, "Pz*=2", why, sizeof why), 0);
+  report_formations_free(fs);
+  report_free(&r);
+}
+END_TEST
+
 START_TEST(legend_lines_apart_in_every_theme) {
   theme th[16];
   int nth = load_themes(th, 16);
@@ -336,6 +412,7 @@ static Suite *suite(void) {
   tcase_add_test(tc, spectrum_window);
   tcase_add_test(tc, map_draws_every_contour);
   tcase_add_test(tc, headline_agreement);
+  tcase_add_test(tc, mission_design_point);
   tcase_add_test(tc, legend_lines_apart_in_every_theme);
   suite_add_tcase(s, tc);
   return s;
