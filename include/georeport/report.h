@@ -204,6 +204,8 @@ typedef struct {
   char title[REPORT_STR];
   char subtitle[REPORT_STR];
   report_sets mission;        /* applied over the defaults             */
+  char mission_source[4200];  /* where the mission came from (markup,
+                                 set by the batch; "" = the report's)  */
   int nfig;
   report_figure *fig;         /* nfig figures                          */
   formation_def *user;        /* formation files: the report's

@@ -100,6 +100,26 @@ static int select_figures(batch *b, char *err, size_t errlen) {
   return 0;
 }
 
+/* "preset grace-next, file m.cfg and 2 --set overrides", for the title
+ * page: a reader sees which mission the figures are of. */
+static void describe_mission(batch *b) {
+  char *s = b->r.mission_source, esc[4200];
+  size_t len = sizeof b->r.mission_source, n = 0;
+  s[0] = '\0';
+  if (b->o->preset) {
+    plot_markup_escape(b->o->preset, esc, sizeof esc);
+    n += (size_t)snprintf(s + n, len - n, "the preset <tt>%s</tt>", esc);
+  }
+  if (b->o->config && n < len) {
+    plot_markup_escape(b->o->config, esc, sizeof esc);
+    n += (size_t)snprintf(s + n, len - n, "%sthe file <tt>%s</tt>",
+                          n ? ", " : "", esc);
+  }
+  if (b->o->nsets && n < len)
+    snprintf(s + n, len - n, "%s%d --set override%s", n ? ", " : "",
+             b->o->nsets, b->o->nsets > 1 ? "s" : "");
+}
+
 static int build_mission(batch *b, char *err, size_t errlen) {
   mission_defaults(&b->m);
   int rc = report_apply_sets(&b->r, &b->r.mission, &b->m.p, err, errlen);
@@ -111,6 +131,7 @@ static int build_mission(batch *b, char *err, size_t errlen) {
   if (!rc && registry_apply_overrides(&b->m.p, b->o->sets, b->o->nsets, err,
                                       errlen))
     rc = REPORT_EINVAL;
+  if (!rc) describe_mission(b);
   return rc;
 }
 

@@ -45,7 +45,7 @@ int report_page_title(cairo_t *cr, const theme *t, const report *r,
                       const mission *m, double w, double h) {
   (void)h;
   double y = MARGIN, tw = w - 2 * MARGIN, col = (tw - 24) / 2;
-  char line[REPORT_STR * 2];
+  char line[REPORT_STR * 2 + 4500];
   text(cr, t, MARGIN, y, r->title, t->font_title * 1.8, tw);
   y += t->font_title * 3.2;
   if (r->subtitle[0]) {
@@ -55,9 +55,11 @@ int report_page_title(cairo_t *cr, const theme *t, const report *r,
   char name[REPORT_ID_LEN * 2];
   plot_markup_escape(r->name, name, sizeof name);
   snprintf(line, sizeof line,
-           "Rendered by georeport %s from the report <tt>%s</tt>; the exact "
-           "parameters are in <tt>mission.cfg</tt>.",
-           PACKAGE_VERSION, name);
+           "Rendered by georeport %s from the report <tt>%s</tt>; the "
+           "mission: %s; the exact parameters are in <tt>mission.cfg</tt>.",
+           PACKAGE_VERSION, name,
+           r->mission_source[0] ? r->mission_source
+                                : "the report's own settings");
   text(cr, t, MARGIN, y, line, t->font_caption, tw);
   y += t->font_caption * 3;
   text(cr, t, MARGIN, y, "<b>Mission</b> (before each figure's overrides)",
