@@ -7,7 +7,8 @@
  * included) differs by more than 0.15 of full scale (38/255): closer
  * than that, a reader cannot tell them apart beside each other.  The
  * sweeps are thinned (points x 0.2, sim3d arcs x 0.05): the styles do
- * not depend on the number of points. */
+ * not depend on the number of points.  Also: a map draws every contour
+ * level it asks for. */
 #include <cairo.h>
 #include <dirent.h>
 #include <math.h>
@@ -16,6 +17,7 @@
 
 #include "../src/report/report_internal.h"
 #include "georeport/mission.h"
+#include "georeport/registry.h"
 #include "testutil.h"
 
 #define SAME_COLOUR 0.15
@@ -202,6 +204,195 @@ START_TEST(spectrum_window) {
 }
 END_TEST
 
+static void count_segment(double x0, double y0, double x1, double y1,
+                          void *ctx) {
+  (void)x0, (void)y0, (void)x1, (void)y1;
+  ++*(size_t *)ctx;
+}
+
+/* A figure of the paper report computed in full. */
+typedef struct {
+  report r;
+  report_formations *fs;
+  report_figure_data d;
+  const report_figure *f;
+} computed;
+
+static void compute_paper_figure(const char *id, computed *c) {
+  char err[1024] = "";
+  mission m;
+  load_report("paper", NULL, &c->r, &m);
+  c->f = report_find_figure(&c->r, id);
+  ck_assert_ptr_nonnull(c->f);
+  c->fs = report_formations_new(&c->r);
+  ck_assert_int_eq(report_compute_scaled(&c->r, c->f, &m.p, c->fs, 1, 1,
+                                         &c->d, err, sizeof err), 0);
+}
+
+static void computed_free(computed *c) {
+  report_figure_data_free(&c->d);
+  report_formations_free(c->fs);
+  report_free(&c->r);
+}
+
+/* diff_sat_length asked for 6 contours and drew 3 (a 1-2-5 ladder over
+ * three decades fell back to decades): now 6 levels, each inside the
+ * data and crossing the map (marching squares finds segments), on the
+ * 80 x 80 grid of the report. */
+START_TEST(map_draws_every_contour) {
+  computed c;
+  compute_paper_figure("diff_sat_length", &c);
+  const report_panel *pn = &c.f->panels[0];
+  ck_assert_int_eq(pn->contours, 6);
+  const report_panel_data *pd = &c.d.p[0];
+  ck_assert_int_eq(pd->nx, 80);
+  ck_assert_int_eq(pd->ny, 80);
+  size_t n = pd->nx * pd->ny;
+  double lv[REPORT_MAP_MAX_LEVELS], x[80], y[80];
+  for (size_t i = 0; i < 80; i++) {
+    x[i] = pd->col[0].v[i];
+    y[i] = pd->col[1].v[i * 80];
+  }
+  size_t m6 = report_map_levels(1, pn->contours, pd->col[2].v, n, lv);
+  ck_assert_int_eq(m6, 6);
+  plot_grid g = {80, 80, x, y, pd->col[2].v, 1, 1, 1};
+  for (size_t k = 0; k < m6; k++) {
+    size_t segs = 0;
+    if (k) ck_assert(lv[k] > lv[k - 1]);
+    plot_marching_squares(&g, lv[k], count_segment, &segs);
+    ck_assert_msg(segs >= 10, "level %g: %zu segments", lv[k], segs);
+  }
+  /* linear scale too, and no range gives none */
+  double z[4] = {1, 2, 3, 4};
+  ck_assert_int_eq(report_map_levels(0, 3, z, 4, lv), 3);
+  ck_assert_double_eq_tol(lv[1], 2.5, 1e-12);
+  ck_assert_int_eq(report_map_levels(1, 6, z, 1, lv), 0);
+  computed_free(&c);
+}
+END_TEST
+
+/* The headline table's agreement column: a mark per convention, ✗ with
+ * the ratio where georeport's value neither rounds nor cuts to the
+ * paper's printed figure (T3 under the derivation, the published SNR
+ * ratio 0.707 against sqrt 2, the a0 at the quantum-noise limit with the
+ * 1/f corner), ✓ elsewhere (the same a0 with white noise). */
+START_TEST(headline_agreement) {
+  ck_assert_int_eq(report_paper_digits("3e11"), 1);
+  ck_assert_int_eq(report_paper_digits("1.414"), 4);
+  ck_assert_int_eq(report_paper_digits("0.050"), 2);
+  ck_assert_int_eq(report_paper_digits("3 kg"), 0);
+  ck_assert_int_eq(report_paper_digits("-1"), 0);
+  ck_assert(report_paper_agrees("3e11", 3.33e11));
+  ck_assert(report_paper_agrees("9e7", 9.74e7));  /* cut, not rounded */
+  ck_assert(!report_paper_agrees("9e7", 4.87e7));
+  ck_assert(!report_paper_agrees("9e7", 1.0e8));
+  ck_assert(report_paper_agrees("1.414", 1.41421));
+  ck_assert(!report_paper_agrees("1.414", 0.70711));
+  computed c;
+  compute_paper_figure("headline", &c);
+  const report_panel *pn = &c.f->panels[0];
+  const report_column *a = NULL;
+  for (int k = 0; k < c.d.p[0].ncols; k++)
+    if (strcmp(c.d.p[0].col[k].name, "agreement") == 0) a = &c.d.p[0].col[k];
+  ck_assert_ptr_nonnull(a);
+  static const struct {
+    const char *label_start, *marks;
+  } want[] = {
+      {"MDM of α<sup>O</sup><sub>2</sub> (GRACE", "\u2713 / \u2713"},
+      {"MDM of α<sup>T</sup><sub>3</sub>", "\u2717 \u00d70.54 / \u2713"},
+      {"Maximum SNR ratio", "\u2713 / \u2717 \u00d70.5"},
+      {"a<sub>0</sub> at the quantum-noise limit", "\u2717 \u00d70.47 / "
+                                                   "\u2717 \u00d70.47"},
+      {"the same, white", "\u2713 / \u2713"}};
+  for (size_t w = 0; w < sizeof want / sizeof *want; w++) {
+    int found = 0;
+    for (int i = 0; i < pn->nrows; i++)
+      if (strncmp(pn->rows[i].label, want[w].label_start,
+                  strlen(want[w].label_start)) == 0) {
+        found = 1;
+        ck_assert_str_eq(a->text[i], want[w].marks);
+      }
+    ck_assert_msg(found, "%s", want[w].label_start);
+  }
+  computed_free(&c);
+}
+END_TEST
+
+/* The mission report marks the design point on every sweep panel: a
+ * design line whose computed column is the mission's value of the x
+ * parameter (here at the grace-next preset, so not a default); the
+ * TDI-gain figure has its 10x power curve (P0*=10) and the numbers table
+ * the noise budget, shares summing to 1. */
+START_TEST(mission_design_point) {
+  char err[1024] = "", why[256];
+  report r;
+  mission m;
+  load_report("mission", "grace-next", &r, &m);
+  report_formations *fs = report_formations_new(&r);
+  int sweeps = 0;
+  for (int i = 0; i < r.nfig; i++) {
+    const report_figure *f = &r.fig[i];
+    report_figure_data d;
+    ck_assert_int_eq(report_compute_scaled(&r, f, &m.p, fs, 0.2, 0.05, &d,
+                                           err, sizeof err), 0);
+    for (int k = 0; k < f->npanels; k++) {
+      const report_panel *pn = &f->panels[k];
+      if (!pn->x.param) continue;
+      sweeps++;
+      georeport_params p;
+      ck_assert_int_eq(report_curve_params(&r, f, pn, NULL, &m.p, &p, err,
+                                           sizeof err), 0);
+      int marked = 0;
+      for (int c = 0; c < d.p[k].ncols; c++) {
+        const report_column *col = &d.p[k].col[c];
+        if (col->role != REPORT_COL_MARK ||
+            pn->vlines[col->curve].quantity != REPORT_VLINE_DESIGN)
+          continue;
+        ck_assert_double_eq_tol(col->v[0], registry_get(&p, pn->x.param),
+                                1e-12 * fabs(col->v[0]));
+        marked++;
+      }
+      ck_assert_msg(marked == 1, "%s panel %d: %d design lines", f->id, k,
+                    marked);
+    }
+    if (strcmp(f->id, "design_tdi_gain") == 0) {
+      ck_assert_int_eq(f->panels[0].ncurves, 2);
+      georeport_params a = m.p, b = m.p;
+      ck_assert_int_eq(report_apply_sets(&r, &f->panels[0].curves[1].set, &b,
+                                         err, sizeof err), 0);
+      ck_assert_double_eq_tol(b.P0, 10 * a.P0, 1e-12 * b.P0);
+    }
+    if (strcmp(f->id, "design_numbers") == 0) {
+      double sum = 0;
+      int n = 0;
+      const report_panel *pn = &f->panels[0];
+      for (int c = 0; c < d.p[0].ncols; c++)
+        if (d.p[0].col[c].role == REPORT_COL_Y)
+          for (int row = 0; row < pn->nrows; row++)
+            if (pn->rows[row].share >= 0) {
+              sum += d.p[0].col[c].v[row];
+              n++;
+            }
+      ck_assert_int_eq(n, NOISE_COUNT);
+      ck_assert_double_eq_tol(sum, 1.0, 1e-9);
+    }
+    report_figure_data_free(&d);
+  }
+  ck_assert_int_ge(sweeps, 6);
+  /* NAME*=F: relative to the current value, refused when malformed */
+  georeport_params q;
+  registry_defaults(&q);
+  double p0 = q.P0;
+  ck_assert_int_eq(report_apply_set(&q, "P0*=10", why, sizeof why), 0);
+  ck_assert_double_eq_tol(q.P0, 10 * p0, 1e-12 * q.P0);
+  ck_assert_int_ne(report_apply_set(&q, "P0*=-1", why, sizeof why), 0);
+  ck_assert_int_ne(report_apply_set(&q, "P0*=x", why, sizeof why), 0);
+  ck_assert_int_ne(report_apply_set(&q, "Pz*=2", why, sizeof why), 0);
+  report_formations_free(fs);
+  report_free(&r);
+}
+END_TEST
+
 START_TEST(legend_lines_apart_in_every_theme) {
   theme th[16];
   int nth = load_themes(th, 16);
@@ -219,6 +410,9 @@ static Suite *suite(void) {
   TCase *tc = tcase_create("core");
   tcase_set_timeout(tc, 600);
   tcase_add_test(tc, spectrum_window);
+  tcase_add_test(tc, map_draws_every_contour);
+  tcase_add_test(tc, headline_agreement);
+  tcase_add_test(tc, mission_design_point);
   tcase_add_test(tc, legend_lines_apart_in_every_theme);
   suite_add_tcase(s, tc);
   return s;

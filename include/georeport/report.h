@@ -30,7 +30,7 @@
 #define REPORT_MAX_PANELS 6
 #define REPORT_MAX_CURVES 12
 #define REPORT_MAX_MARKS 8
-#define REPORT_MAX_ROWS 16
+#define REPORT_MAX_ROWS 20
 #define REPORT_MAX_POINTS 2000
 #define REPORT_FORMAT_VERSION 1
 
@@ -95,11 +95,15 @@ typedef struct {
   int dash;                   /* plot_dash                             */
   int color;                  /* palette slot, -1 = the role's        */
   int role;                   /* theme_role (default: reference)       */
-  int quantity;               /* quantity_t, -1 = fixed `at`           */
+  int quantity;               /* quantity_t, -1 = fixed `at`, or
+                                 REPORT_VLINE_DESIGN                   */
   char formation[FORMATION_ID_LEN];
   report_sets set;
   int line;
 } report_vline;
+/* design = true: the line stands at the mission's value of the panel's
+ * x parameter (the design point), computed with the other marks. */
+#define REPORT_VLINE_DESIGN 1000
 
 /* Settings of a sim3d panel's simulation: the table's report rows
  * (sim3d_settings.h) over sim3d_config_default; the formation sets the
@@ -130,6 +134,13 @@ typedef struct {
 typedef struct {
   char label[REPORT_STR];
   char paper[64];             /* the paper's value, as printed         */
+  char paper_value[32];       /* the same as a number in the display
+                                 unit ("3e11"), its digits the paper's
+                                 rounding; "" = not compared           */
+  char note[REPORT_STR];      /* markup beside the agreement marks     */
+  int share;                  /* noise_kind_t: the row is that noise's
+                                 share of the SNR loss (mdm_noise_budget)
+                                 instead of quantity; -1 none          */
   char formation[FORMATION_ID_LEN];
   char ref[FORMATION_ID_LEN];
   int quantity;
@@ -193,6 +204,8 @@ typedef struct {
   char title[REPORT_STR];
   char subtitle[REPORT_STR];
   report_sets mission;        /* applied over the defaults             */
+  char mission_source[4200];  /* where the mission came from (markup,
+                                 set by the batch; "" = the report's)  */
   int nfig;
   report_figure *fig;         /* nfig figures                          */
   formation_def *user;        /* formation files: the report's
@@ -254,7 +267,9 @@ typedef enum {
   REPORT_COL_MAP_Y,
   REPORT_COL_MAP_Z,
   REPORT_COL_TEXT,     /* table text column                        */
-  REPORT_COL_MARK      /* computed reference line (one value)      */
+  REPORT_COL_MARK,     /* computed reference line (one value)      */
+  REPORT_COL_BAR       /* error bar of curve's Y column: kind 0 the
+                          lower end, 1 the upper (sim3d spread)    */
 } report_col_role;
 
 /* Column roles of spectrum curves. */

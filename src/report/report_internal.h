@@ -169,6 +169,29 @@ int report_draw_xy(const report_draw_ctx *c, const report_panel *pn,
 int report_draw_spectrum(const report_draw_ctx *c, const report_panel *pn,
                          const report_panel_data *d, double x, double y,
                          double w, double h, char *err, size_t errlen);
+/* One "NAME=VALUE" override (registry syntax) or "NAME*=F": the current
+ * value times F > 0.  0, or non-zero with the reason in why. */
+int report_apply_set(georeport_params *p, const char *set, char *why,
+                     size_t wlen);
+/* Draws the points of Y column k of d with the Monte-Carlo spread of
+ * its REPORT_COL_BAR columns (sim3d noise precision) over its line, in
+ * its colour, no legend entry of their own; nothing without bars. */
+void report_draw_spread(plot_axes *ax, const report_panel *pn,
+                       const report_panel_data *d, int k, const double *x,
+                       const double *y, const plot_style *s);
+/* Significant digits of a paper's number as printed ("3e11": 1,
+ * "1.414": 4), 0 when it is not a finite positive number. */
+int report_paper_digits(const char *printed);
+/* 1 when v rounds or cuts to the printed number at its digits (the
+ * paper does both), else 0. */
+int report_paper_agrees(const char *printed, double v);
+/* The contour levels of a map: want of them (at most
+ * REPORT_MAP_MAX_LEVELS), evenly spaced strictly inside the finite data
+ * (in log z when lg, positive data only), rounded to two digits.
+ * Returns the count (0 when the data have no range). */
+#define REPORT_MAP_MAX_LEVELS 40
+size_t report_map_levels(int lg, int want, const double *z, size_t n,
+                         double *levels);
 int report_draw_map(const report_draw_ctx *c, const report_panel *pn,
                     const report_panel_data *d, double x, double y, double w,
                     double h, char *err, size_t errlen);
