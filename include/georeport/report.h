@@ -183,6 +183,8 @@ typedef struct {
   char caption[REPORT_CAPTION_LEN];
   report_sets set;
   int columns;                /* panel grid columns, 0 = automatic     */
+  double width;               /* print width [pt]: its `width`, else the
+                                 report's; 0 = 400 pt a panel          */
   int npanels;
   report_panel panels[REPORT_MAX_PANELS];
 } report_figure;
@@ -192,6 +194,7 @@ typedef struct {
   char name[REPORT_ID_LEN];   /* file name without directory and .cfg */
   char title[REPORT_STR];
   char subtitle[REPORT_STR];
+  double width;               /* figures' print width [pt], 0 = none   */
   report_sets mission;        /* applied over the defaults             */
   int nfig;
   report_figure *fig;         /* nfig figures                          */

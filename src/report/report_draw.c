@@ -9,33 +9,64 @@
 
 #define CELL_W 400.0
 #define CELL_H 290.0
+#define ASPECT (CELL_H / CELL_W) /* a plot panel's height / width */
 #define TABLE_ROW_H 24.0
+/* At a print width, panels narrower than this stack instead: a two-panel
+ * figure in one column of a paper becomes two rows. */
+#define MIN_PANEL_W 150.0
+/* Text sizes at print size [pt]: axis labels, and the band all text of a
+ * figure keeps (ticks and legends at the bottom, titles at the top). */
+#define PRINT_LABEL_PT 8.0
+#define PRINT_MIN_PT 7.0
+#define PRINT_MAX_PT 9.0
 
 static int columns_of(const report_figure *f) {
-  if (f->columns > 0) return f->columns < f->npanels ? f->columns : f->npanels;
-  if (f->npanels <= 3) return f->npanels;
-  return f->npanels == 4 ? 2 : 3;
+  int n = f->npanels <= 3 ? f->npanels : f->npanels == 4 ? 2 : 3;
+  if (f->columns > 0) n = f->columns < f->npanels ? f->columns : f->npanels;
+  int fit = f->width > 0 ? (int)(f->width / MIN_PANEL_W) : n;
+  return n < fit ? n : fit > 1 ? fit : 1;
 }
 
-static double cell_height(const report_panel *pn) {
+static double cell_height(const report_panel *pn, double cw) {
   if (pn->type == REPORT_TABLE) return 70.0 + TABLE_ROW_H * pn->nrows;
   if (pn->type == REPORT_SCHEMATIC) {
     double a = schematic_kind_aspect(pn->kind);
-    double h = a > 0 ? CELL_W / a : CELL_H;
+    double h = a > 0 ? cw / a : cw * ASPECT;
     return h < 120 ? 120 : h > 2 * CELL_H ? 2 * CELL_H : h;
   }
-  return CELL_H;
+  return cw * ASPECT;
 }
 
 void report_figure_size(const report_figure *f, double *w, double *h) {
   int cols = columns_of(f), rows = (f->npanels + cols - 1) / cols;
-  double cw = CELL_W;
-  if (f->npanels == 1 && f->panels[0].type == REPORT_TABLE) cw = 2 * CELL_W;
+  double cw = f->width > 0 ? f->width / cols : CELL_W;
+  if (!(f->width > 0) && f->npanels == 1 && f->panels[0].type == REPORT_TABLE)
+    cw = 2 * CELL_W;
   double hmax = 0;
   for (int i = 0; i < f->npanels; i++)
-    if (cell_height(&f->panels[i]) > hmax) hmax = cell_height(&f->panels[i]);
+    hmax = fmax(hmax, cell_height(&f->panels[i], cw));
   *w = cw * cols;
   *h = hmax * rows;
+}
+
+static double clamp(double v, double lo, double hi) {
+  return v < lo ? lo : v > hi ? hi : v;
+}
+
+theme report_print_theme(const theme *t) {
+  theme p = *t;
+  double s = PRINT_LABEL_PT / t->font_label;
+  p.font_title = clamp(t->font_title * s, PRINT_MIN_PT, PRINT_MAX_PT);
+  p.font_label = PRINT_LABEL_PT;
+  p.font_tick = clamp(t->font_tick * s, PRINT_MIN_PT, PRINT_MAX_PT);
+  p.font_legend = clamp(t->font_legend * s, PRINT_MIN_PT, PRINT_MAX_PT);
+  p.font_caption = clamp(t->font_caption * s, PRINT_MIN_PT, PRINT_MAX_PT);
+  /* curves about 1 pt, frame and grid thinner in the theme's ratios */
+  double ls = clamp(t->line_data * s, 0.75, 1.0) / t->line_data;
+  p.line_data *= ls;
+  p.line_axis *= ls;
+  p.line_grid *= ls;
+  return p;
 }
 
 void report_setup_axis(plot_axis *pa, const report_axis *a,
@@ -132,10 +163,14 @@ int report_draw_figure(const report_draw_ctx *c, double x, double y,
                        double w, double h, char *err, size_t errlen) {
   int cols = columns_of(c->f), rows = (c->f->npanels + cols - 1) / cols;
   double cw = w / cols, ch = h / rows;
+  /* a figure with a print width is drawn at that size: print text sizes */
+  theme pt = c->f->width > 0 ? report_print_theme(c->t) : *c->t;
+  report_draw_ctx pc = *c;
+  pc.t = &pt;
   for (int i = 0; i < c->f->npanels; i++) {
     double cx = x + cw * (i % cols), cy = y + ch * (i / cols);
     cairo_save(c->cr);
-    int rc = draw_panel(c, i, cx, cy, cw, ch, err, errlen);
+    int rc = draw_panel(&pc, i, cx, cy, cw, ch, err, errlen);
     cairo_restore(c->cr);
     if (rc) return rc;
   }

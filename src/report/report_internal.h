@@ -25,6 +25,12 @@ int rl_bool(rl_ctx *c, const config_setting_t *g, const char *name,
 int rl_int(rl_ctx *c, const config_setting_t *g, const char *name, int lo,
            int hi, int *out);
 /* A number, or a string with a unit of the SI unit si ("200 km"). */
+/* A print width: "single-column" (3.39 in), "double-column" (7.0 in)
+ * or a length "3.5 in", "86 mm", "8.6 cm", "250 pt" (1 to 20 in), in pt. */
+#define REPORT_SINGLE_COLUMN (3.39 * 72.0)
+#define REPORT_DOUBLE_COLUMN (7.0 * 72.0)
+int rl_width(rl_ctx *c, const config_setting_t *g, const char *name,
+             double *out);
 int rl_value(rl_ctx *c, const config_setting_t *g, const char *name,
              const char *si, double *out);
 int rl_sets(rl_ctx *c, const config_setting_t *g, const char *name,
@@ -206,6 +212,9 @@ void report_setup_axis(plot_axis *pa, const report_axis *a,
                        const char *default_label, const char *si_unit);
 /* Natural size of a figure drawn alone [pt]. */
 void report_figure_size(const report_figure *f, double *w, double *h);
+/* The theme at print size: axis labels 8 pt, all text 7 to 9 pt in the
+ * theme's ratios, curves 0.75 to 1 pt (figures with a print width). */
+theme report_print_theme(const theme *t);
 
 /* ---- pages (report_pages.c) ---- */
 int report_page_title(cairo_t *cr, const theme *t, const report *r,

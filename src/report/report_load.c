@@ -17,9 +17,9 @@
 
 static const char *const top_keys[] = {"version", "title",   "subtitle",
                                        "mission", "figures", "formation_files",
-                                       NULL};
+                                       "width",   NULL};
 static const char *const figure_keys[] = {"id", "caption", "columns",
-                                          "panels", NULL};
+                                          "width", "panels", NULL};
 static const char *const type_names[REPORT_TYPE_COUNT] = {
     "spectrum", "sweep", "map", "frequency", "schematic", "table", "sim3d"};
 
@@ -65,8 +65,9 @@ static int read_panels(rl_ctx *c, const config_setting_t *g, int type,
     f->npanels = 1;
     return rl_panel(c, g, type, figure_keys, &f->panels[0]);
   }
-  static const char *const keys[] = {"id",   "caption", "columns", "panels",
-                                     "type", "title",   "set",     NULL};
+  static const char *const keys[] = {"id",    "caption", "columns",
+                                     "width", "panels",  "type",
+                                     "title", "set",     NULL};
   int rc0 = cfg_check_members(c->d, g, NULL, keys, c->err, c->errlen);
   if (rc0) return rc0;
   if (config_setting_type(list) != CONFIG_TYPE_LIST)
@@ -120,6 +121,8 @@ static int read_figure(rl_ctx *c, const config_setting_t *g, report *r,
     rc = read_type(c, g, &type);
   if (!rc) rc = rl_string(c, g, "caption", f->caption, sizeof f->caption);
   if (!rc) rc = rl_int(c, g, "columns", 0, REPORT_MAX_PANELS, &f->columns);
+  f->width = r->width;
+  if (!rc) rc = rl_width(c, g, "width", &f->width);
   if (!rc) rc = read_panels(c, g, type, f);
   if (!rc && config_setting_get_member(g, "panels")) {
     rc = rl_string(c, g, "title", f->title, sizeof f->title);
@@ -278,6 +281,7 @@ int report_load_with(const char *path, const char *const *formation_files,
   if (!rc) rc = rl_string(&c, root, "title", out->title, sizeof out->title);
   if (!rc)
     rc = rl_string(&c, root, "subtitle", out->subtitle, sizeof out->subtitle);
+  if (!rc) rc = rl_width(&c, root, "width", &out->width);
   if (!rc) rc = read_mission(&c, root, out);
   if (!rc) rc = read_figures(&c, root, out);
   cfg_doc_close(&d);

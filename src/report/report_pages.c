@@ -118,15 +118,27 @@ int report_page_figure(const report_draw_ctx *c, int number, double w,
   double top = MARGIN * 0.6 + c->t->font_title * 2.2;
   plot_text_size(c->cr, c->t, c->f->caption, c->t->font_caption, tw, &cw, &ch);
   double avail = h - top - ch - MARGIN * 0.9;
-  /* the panels fill the page (fonts keep their sizes); a figure whose
-   * natural height is smaller (tables, flat schematics) keeps it */
   report_figure_size(c->f, &fw, &fh);
   double dh = fmin(avail, fh * tw / fw);
-  for (int i = 0; i < c->f->npanels; i++)
-    if (c->f->panels[i].type != REPORT_SCHEMATIC &&
-        c->f->panels[i].type != REPORT_TABLE)
-      dh = avail; /* plots stretch */
-  int rc = report_draw_figure(c, MARGIN, top, tw, dh, err, errlen);
+  int rc;
+  if (c->f->width > 0) {
+    /* at its print size (shrunk only to fit the page), centred */
+    double s = fmin(1.0, fmin(tw / fw, avail / fh));
+    dh = fh * s;
+    cairo_save(c->cr);
+    cairo_translate(c->cr, MARGIN + (tw - fw * s) / 2, top);
+    cairo_scale(c->cr, s, s);
+    rc = report_draw_figure(c, 0, 0, fw, fh, err, errlen);
+    cairo_restore(c->cr);
+  } else {
+    /* the panels fill the page (fonts keep their sizes); a figure whose
+     * natural height is smaller (tables, flat schematics) keeps it */
+    for (int i = 0; i < c->f->npanels; i++)
+      if (c->f->panels[i].type != REPORT_SCHEMATIC &&
+          c->f->panels[i].type != REPORT_TABLE)
+        dh = avail; /* plots stretch */
+    rc = report_draw_figure(c, MARGIN, top, tw, dh, err, errlen);
+  }
   if (!rc)
     plot_caption(c->cr, c->t, MARGIN, top + dh + 8, tw, c->f->caption, NULL);
   return rc;

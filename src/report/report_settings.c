@@ -43,6 +43,47 @@ int rl_int(rl_ctx *c, const config_setting_t *g, const char *name, int lo,
   return 0;
 }
 
+/* Lengths of the print widths, in points. */
+static const struct {
+  const char *unit;
+  double pt;
+} width_units[] = {{"in", 72.0}, {"mm", 72.0 / 25.4}, {"cm", 72.0 / 2.54},
+                   {"pt", 1.0}};
+
+static int parse_width(const char *text, double *out) {
+  if (strcmp(text, "single-column") == 0) {
+    *out = REPORT_SINGLE_COLUMN;
+    return 0;
+  }
+  if (strcmp(text, "double-column") == 0) {
+    *out = REPORT_DOUBLE_COLUMN;
+    return 0;
+  }
+  char *end;
+  double v = cfg_strtod(text, &end);
+  while (*end == ' ') end++;
+  for (size_t i = 0; end != text && i < sizeof width_units / sizeof *width_units;
+       i++)
+    if (strcmp(end, width_units[i].unit) == 0) {
+      *out = v * width_units[i].pt;
+      return isfinite(*out) && *out >= 72.0 && *out <= 1440.0 ? 0 : 2;
+    }
+  return 2;
+}
+
+int rl_width(rl_ctx *c, const config_setting_t *g, const char *name,
+             double *out) {
+  const config_setting_t *s = member(g, name);
+  if (!s) return 0;
+  if (config_setting_type(s) == CONFIG_TYPE_STRING &&
+      parse_width(config_setting_get_string(s), out) == 0)
+    return 0;
+  return cfg_fail(c->d, s, name, c->err, c->errlen,
+                  "expected \"single-column\" (3.39 in), \"double-column\" "
+                  "(7.0 in) or a length from 1 to 20 in (\"3.5 in\", "
+                  "\"86 mm\", \"8.6 cm\", \"250 pt\")");
+}
+
 int rl_value(rl_ctx *c, const config_setting_t *g, const char *name,
              const char *si, double *out) {
   const config_setting_t *s = member(g, name);
