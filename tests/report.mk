@@ -3,6 +3,7 @@
 # georeport --batch from the outside (test_batch.sh, test_batch_pages.sh).
 check_PROGRAMS += tests/test_report
 TESTS += tests/test_report tests/test_batch.sh tests/test_batch_pages.sh \
+	tests/test_print_size.sh \
 	tests/test_batch_inputs.sh tests/test_batch_enospc.sh
 
 tests_test_report_SOURCES = tests/test_report.c
@@ -10,6 +11,7 @@ tests_test_report_CFLAGS = $(TEST_CFLAGS) $(CAIRO_CFLAGS)
 tests_test_report_LDADD = libgrreport.a libgrplot.a $(TEST_LDADD) $(CAIRO_LIBS)
 
 EXTRA_DIST += tests/test_batch.sh tests/test_batch_pages.sh tests/test_batch_inputs.sh \
+	tests/test_print_size.sh \
 	tests/test_batch_enospc.sh tests/data/reports/failed_points.cfg \
 	tests/data/reports/small.cfg \
 	tests/data/reports/bad_color.cfg tests/data/reports/bad_role.cfg \

@@ -75,16 +75,17 @@ fi
 
 # --- PNG size (IHDR) and content ------------------------------------------
 png_size() { od -An -tu1 -j16 -N8 "$1" | awk '{print $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8}'; }
-# one-panel figures are 400 x 290 pt, 72 dpi: as many pixels
-[ "$(png_size "$tmp/a/figures/fig4new.png")" = "400 290" ] &&
-  pass "fig4new.png is 400x290 at 72 dpi" ||
+# the paper's one-column figures are 3.39 in (244.08 pt) wide, a panel
+# 0.725 as high (176.96 pt), 72 dpi: as many pixels, rounded up
+[ "$(png_size "$tmp/a/figures/fig4new.png")" = "245 177" ] &&
+  pass "fig4new.png is 245x177 at 72 dpi" ||
   fail "fig4new.png size $(png_size "$tmp/a/figures/fig4new.png")"
-[ "$(png_size "$tmp/a/figures/fig5new.png")" = "800 290" ] &&
-  pass "fig5new.png (two panels) is 800x290" ||
+[ "$(png_size "$tmp/a/figures/fig5new.png")" = "245 354" ] &&
+  pass "fig5new.png (two panels, stacked in one column) is 245x354" ||
   fail "fig5new.png size $(png_size "$tmp/a/figures/fig5new.png")"
 if "$prog" --batch -r "$paper" -o "$tmp/dpi" --only fig4new --format png \
     --dpi 144 2>/dev/null &&
-   [ "$(png_size "$tmp/dpi/figures/fig4new.png")" = "800 580" ]; then
+   [ "$(png_size "$tmp/dpi/figures/fig4new.png")" = "489 354" ]; then
   pass "--dpi 144 doubles the pixels"
 else fail "--dpi 144: $(png_size "$tmp/dpi/figures/fig4new.png" 2>/dev/null)"; fi
 

@@ -288,6 +288,78 @@ START_TEST(legend_avoids_data) {
 }
 END_TEST
 
+/* The legend picker, on boxes and segments in page points. */
+static const plot_rect BOX = {0, 0, 200, 100};
+enum { LW = 50, LH = 30 };
+
+START_TEST(legend_pick_free_corner) {
+  plot_rect r;
+  /* nothing drawn: the asked-for corner, else NE */
+  ck_assert_int_eq(plot_legend_pick(&BOX, LW, LH, PLOT_LEGEND_SW, NULL, 0,
+                                    NULL, NULL, &r), PLOT_LEGEND_SW);
+  ck_assert_int_eq(plot_legend_pick(&BOX, LW, LH, PLOT_LEGEND_AUTO, NULL, 0,
+                                    NULL, NULL, &r), PLOT_LEGEND_NE);
+  ck_assert(r.x + r.w <= BOX.w && r.y >= 0 && r.w == LW && r.h == LH);
+  /* a curve crossing the top-right corner: the top-left one */
+  plot_seg ne = {120, 0, 200, 40};
+  ck_assert_int_eq(plot_legend_pick(&BOX, LW, LH, PLOT_LEGEND_AUTO, &ne, 1,
+                                    NULL, NULL, &r), PLOT_LEGEND_NW);
+  /* a vertical line through the asked-for SW corner: not there */
+  plot_seg v = {20, 0, 20, 100};
+  ck_assert_int_ne(plot_legend_pick(&BOX, LW, LH, PLOT_LEGEND_SW, &v, 1,
+                                    NULL, NULL, &r), PLOT_LEGEND_SW);
+  /* a curve passing 1 pt beside a corner's box still counts (margin) */
+  plot_legend_rect(&BOX, LW, LH, PLOT_LEGEND_NE, &r);
+  plot_seg near = {(float)(r.x - 1), 0, (float)(r.x - 1), 100};
+  ck_assert_int_ne(plot_legend_pick(&BOX, LW, LH, PLOT_LEGEND_NE, &near, 1,
+                                    NULL, NULL, &r), PLOT_LEGEND_NE);
+}
+END_TEST
+
+START_TEST(legend_pick_outside) {
+  plot_rect r;
+  /* two horizontal lines through the top and bottom bands, one through
+   * the middle: every corner and edge middle is covered */
+  plot_seg s[3] = {{0, 20, 200, 20}, {0, 80, 200, 80}, {0, 50, 200, 50}};
+  ck_assert_int_eq(plot_legend_pick(&BOX, LW, LH, PLOT_LEGEND_AUTO, s, 3,
+                                    NULL, NULL, &r), PLOT_LEGEND_OUTSIDE);
+  /* a legend bigger than the box never goes inside */
+  ck_assert_int_eq(plot_legend_pick(&BOX, 300, LH, PLOT_LEGEND_AUTO, NULL, 0,
+                                    NULL, NULL, &r), PLOT_LEGEND_OUTSIDE);
+}
+END_TEST
+
+START_TEST(cover_length_clips) {
+  plot_rect r = {10, 10, 20, 20};
+  plot_seg s[3] = {{0, 20, 100, 20},  /* 20 pt inside                */
+                   {0, 0, 40, 40},    /* diagonal: 20 sqrt 2 inside   */
+                   {50, 50, 60, 60}}; /* outside                      */
+  ck_assert_double_eq_tol(plot_cover_length(&r, s, 3), 20 + 20 * sqrt(2),
+                          1e-4);
+}
+END_TEST
+
+/* A reference line on the right edge (x = max) or beyond it is drawn as
+ * a marker inside the box, not hidden under the frame. */
+START_TEST(reference_line_on_edge_marked) {
+  for (int k = 0; k < 2; k++) {
+    canvas c;
+    canvas_open(&c, 0, 0);
+    plot_style s = plot_style_palette(&c.t, 1, NULL);
+    ck_assert_int_eq(plot_vline(&c.ax, k ? 10.0 : 25.0, &s, NULL), 0);
+    int coloured = 0;
+    for (double dx = 2; dx < 8; dx += 0.5)
+      for (double dy = 1; dy < 10; dy += 0.5)
+        if (same(pixel(&c, c.ax.px + c.ax.pw - dx, c.ax.py + dy), s.color,
+                 0.2))
+          coloured++;
+    ck_assert_msg(coloured > 5, "no marker for a line at %s", k ? "x = max"
+                                                                : "x > max");
+    canvas_close(&c);
+  }
+}
+END_TEST
+
 /* A figure with text, markup, lines, fills, a heat map and a legend. */
 static void draw_figure(cairo_t *cr, const theme *t, double w, double h) {
   plot_set_color(cr, t->background);
@@ -504,6 +576,10 @@ static Suite *suite(void) {
   tcase_add_test(tc, hatch_and_reference_lines);
   tcase_add_test(tc, heatmap_cells);
   tcase_add_test(tc, legend_avoids_data);
+  tcase_add_test(tc, legend_pick_free_corner);
+  tcase_add_test(tc, legend_pick_outside);
+  tcase_add_test(tc, cover_length_clips);
+  tcase_add_test(tc, reference_line_on_edge_marked);
   tcase_add_test(tc, deterministic_pdf_svg);
   tcase_add_test(tc, png_size_and_pages);
   tcase_add_test(tc, output_errors);

@@ -111,11 +111,14 @@ double plot_axis_value(const plot_axis *a, double frac);
 void plot_axis_set_label(plot_axis *a, const char *label_markup,
                          const char *unit_markup);
 
+/* A corner or edge middle is where the legend goes if it covers no curve
+ * there; else it goes where AUTO puts it. */
 typedef enum {
-  PLOT_LEGEND_AUTO = 0,   /* emptiest candidate corner/edge              */
+  PLOT_LEGEND_AUTO = 0,   /* a free corner/edge, else outside (pick)     */
   PLOT_LEGEND_NE, PLOT_LEGEND_NW, PLOT_LEGEND_SE, PLOT_LEGEND_SW,
   PLOT_LEGEND_N, PLOT_LEGEND_S,
-  PLOT_LEGEND_OUTSIDE,    /* to the right of the axes box                */
+  PLOT_LEGEND_OUTSIDE,    /* right of the box, or below it when the
+                             room asked for is wide (legend_room_w)     */
   PLOT_LEGEND_NONE,
   PLOT_LEGEND_W, PLOT_LEGEND_E /* middle of the left / right edge */
 } plot_legend_pos;
@@ -138,7 +141,31 @@ typedef struct {
 /* Style of the i-th curve: palette colour, theme dash, data width. */
 plot_style plot_style_palette(const theme *t, int i, const char *label);
 
+/* ---- legend placement (pure functions) ------------------------------ */
+typedef struct { double x, y, w, h; } plot_rect;
+typedef struct { float x0, y0, x1, y1; } plot_seg;  /* page points */
+
+/* Total length of the segments inside r (each clipped to it). */
+double plot_cover_length(const plot_rect *r, const plot_seg *s, size_t n);
+/* The rectangle of a w x h legend at pos (a corner or edge middle,
+ * PLOT_LEGEND_NE .. PLOT_LEGEND_S, W, E) inside box, inset from its edges.
+ * Returns 0, or PLOT_EINVAL for another pos. */
+int plot_legend_rect(const plot_rect *box, double w, double h, int pos,
+                     plot_rect *out);
+/* Where a w x h legend covers no drawn segment: the first free one of
+ * pref (if it is a corner or edge middle), NE, NW, SW, SE, N, S, where a
+ * candidate is free when its rectangle grown by PLOT_LEGEND_MARGIN holds
+ * none of the segments; among free candidates the least fill(rect, ctx)
+ * (fill NULL: the first).  Returns the position and its rectangle in
+ * *out, or PLOT_LEGEND_OUTSIDE when every candidate covers a curve. */
+#define PLOT_LEGEND_MARGIN 2.0
+typedef double (*plot_fill_fn)(const plot_rect *r, void *ctx);
+int plot_legend_pick(const plot_rect *box, double w, double h, int pref,
+                     const plot_seg *s, size_t n, plot_fill_fn fill,
+                     void *ctx, plot_rect *out);
+
 #define PLOT_MAX_LEGEND 24
+#define PLOT_MAX_SEGS 4096
 #define PLOT_OCC_NX 32
 #define PLOT_OCC_NY 24
 typedef struct {
@@ -164,7 +191,19 @@ typedef struct {
   plot_ticks xt, yt, y2t;
   int nlegend;
   plot_legend_entry legend[PLOT_MAX_LEGEND];
-  unsigned short occ[PLOT_OCC_NY][PLOT_OCC_NX]; /* data occupancy        */
+  unsigned short occ[PLOT_OCC_NY][PLOT_OCC_NX]; /* filled areas' occupancy */
+  /* the drawn curves and reference lines (and their labels' boxes) in
+   * page points, that an AUTO legend must not cover; beyond
+   * PLOT_MAX_SEGS they go to occ */
+  size_t nseg;
+  plot_seg seg[PLOT_MAX_SEGS];
+  /* legend: room the caller reserves for an OUTSIDE legend (0: 28 % of
+   * w), and what plot_axes_finish chose: legend_at (a position, OUTSIDE
+   * when no spot inside was free) and its size legend_w x legend_h */
+  double legend_room_w, legend_room_h;
+  int legend_below;              /* OUTSIDE goes below (set by layout)    */
+  int legend_at;
+  double legend_w, legend_h;
   /* linear axes with large or tiny values are labelled in units of
    * 10^exp, shown in the axis title ("[10<sup>5</sup> m]"); set by
    * layout, 0 = plain */
@@ -215,7 +254,11 @@ int plot_fill_between(plot_axes *ax, const double *x, const double *y0,
 int plot_hatch_region(plot_axes *ax, double x0, double x1, double y0,
                       double y1, const char *label);
 /* Vertical / horizontal reference line over the whole box, with optional
- * text (markup) written along it near the top / right. */
+ * text (markup) written along it near the top / right.  A line outside
+ * the box or within 1.5 pt of its frame is drawn as an arrowhead just
+ * inside the nearest edge (top for vertical lines, right for horizontal
+ * ones) pointing out, with the text beside it: never invisible.  Lines
+ * and their texts are kept clear of an AUTO legend. */
 int plot_vline(plot_axes *ax, double x, const plot_style *s,
                const char *text);
 int plot_hline(plot_axes *ax, double y, const plot_style *s,

@@ -1,5 +1,6 @@
 /* Axes: ranges, layout of the data box, ticks, grid, labels, transforms. */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "plot_internal.h"
@@ -92,11 +93,19 @@ static int check_axis(plot_axis *a, const char *which, char *err,
   return PLOT_OK;
 }
 
-static void axis_ticks(const plot_axis *a, plot_ticks *t) {
+/* Page length per labelled tick that an automatic count aims at [pt]:
+ * 6 labels on a 400 x 290 pt panel, fewer on a small print panel. */
+#define X_PER_TICK 53.0
+#define Y_PER_TICK 34.0
+
+/* Ticks for an axis of about len pt. */
+static void axis_ticks(const plot_axis *a, double len, double per,
+                       plot_ticks *t) {
+  int target = a->target_ticks > 0 ? a->target_ticks : (int)(len / per + 0.5);
   if (a->scale == PLOT_LOG)
-    plot_ticks_log(a->min, a->max, a->target_ticks, t);
+    plot_ticks_log(a->min, a->max, target, t);
   else
-    plot_ticks_linear(a->min, a->max, a->target_ticks, t);
+    plot_ticks_linear(a->min, a->max, target, t);
 }
 
 /* A common power of ten for the labels of a linear axis whose values are
@@ -143,6 +152,23 @@ static void axis_title(const plot_axis *a, int e, char *buf, size_t len) {
     snprintf(buf, len, "%s", a->label);
 }
 
+/* A vertical axis title, broken before its unit when one line would be
+ * longer than the panel is high. */
+static void y_title(const plot_axes *ax, const plot_axis *a, int e, char *buf,
+                    size_t len) {
+  double w;
+  axis_title(a, e, buf, len);
+  plot_text_size(ax->cr, ax->t, buf, ax->t->font_label, 0, &w, NULL);
+  if (!(w > 0.6 * ax->h)) return;
+  /* before the unit, else at the space nearest the middle */
+  char *cut = strstr(buf, " [");
+  long mid = (long)strlen(buf) / 2;
+  for (char *p = buf; !strstr(buf, " [") && *p; p++)
+    if (*p == ' ' && (!cut || labs(p - buf - mid) < labs(cut - buf - mid)))
+      cut = p;
+  if (cut) *cut = '\n';
+}
+
 int plot_axes_layout(plot_axes *ax, char *err, size_t errlen) {
   if (!ax->cr || !ax->t) {
     plot_seterr(err, errlen, "plot axes without a cairo context or theme");
@@ -153,8 +179,8 @@ int plot_axes_layout(plot_axes *ax, char *err, size_t errlen) {
   st = check_axis(&ax->ya, "y", err, errlen);
   if (st) return st;
   const theme *t = ax->t;
-  axis_ticks(&ax->xa, &ax->xt);
-  axis_ticks(&ax->ya, &ax->yt);
+  axis_ticks(&ax->xa, ax->w * 0.8, X_PER_TICK, &ax->xt);
+  axis_ticks(&ax->ya, ax->h * 0.7, Y_PER_TICK, &ax->yt);
   ax->xexp = common_exponent(&ax->xa, &ax->xt);
   ax->yexp = common_exponent(&ax->ya, &ax->yt);
   double ytw = 0, xth = 0, h;
@@ -173,7 +199,7 @@ int plot_axes_layout(plot_axes *ax, char *err, size_t errlen) {
   double xlh = 0, ylh = 0, th = 0;
   axis_title(&ax->xa, ax->xexp, lab, sizeof lab);
   if (lab[0]) plot_text_size(ax->cr, t, lab, t->font_label, 0, NULL, &xlh);
-  axis_title(&ax->ya, ax->yexp, lab, sizeof lab);
+  y_title(ax, &ax->ya, ax->yexp, lab, sizeof lab);
   if (lab[0]) plot_text_size(ax->cr, t, lab, t->font_label, 0, NULL, &ylh);
   if (ax->title[0] || ax->panel[0]) {
     double h1 = 0, h2 = 0;
@@ -191,16 +217,30 @@ int plot_axes_layout(plot_axes *ax, char *err, size_t errlen) {
   if (ax->y2_on) {
     st = check_axis(&ax->y2a, "right y", err, errlen);
     if (st) return st;
-    axis_ticks(&ax->y2a, &ax->y2t);
+    axis_ticks(&ax->y2a, ax->h * 0.7, Y_PER_TICK, &ax->y2t);
     ax->y2exp = common_exponent(&ax->y2a, &ax->y2t);
     double w2, h2, lh2 = 0;
     tick_extent(ax, &ax->y2t, &w2, &h2);
-    axis_title(&ax->y2a, ax->y2exp, lab, sizeof lab);
+    y_title(ax, &ax->y2a, ax->y2exp, lab, sizeof lab);
     if (lab[0]) plot_text_size(ax->cr, t, lab, t->font_label, 0, NULL, &lh2);
     right = fmax(right, 4 + w2 + GAP + 1 + (lh2 > 0 ? lh2 + GAP : 0));
   }
   if (ax->colorbar) right += plot_colorbar_width(ax);
-  if (ax->legend_pos == PLOT_LEGEND_OUTSIDE) right += ax->w * 0.28;
+  if (ax->legend_pos == PLOT_LEGEND_OUTSIDE) {
+    /* the room asked for: right of the box, or below it when that
+     * keeps a larger share of the box */
+    double rw = ax->legend_room_w > 0 ? ax->legend_room_w + 8 + GAP
+                                      : ax->w * 0.28;
+    double rh = ax->legend_room_h + GAP + 1;
+    double pw0 = ax->w - left - right, ph0 = ax->h - top - bottom;
+    ax->legend_below = ax->legend_room_w > 0 && rh / ph0 < rw / pw0;
+    /* below, the legend takes as many columns as fit (plot_legend.c) */
+    int cols = ax->legend_room_w > 0 ? (int)(ax->w / ax->legend_room_w) : 1;
+    if (ax->legend_below && cols > 1)
+      rh = ax->legend_room_h / cols + t->font_legend * 1.3 + GAP + 1;
+    if (ax->legend_below) bottom += rh;
+    else right += rw;
+  }
   ax->px = ax->x + left;
   ax->py = ax->y + top;
   ax->pw = ax->w - left - right;
@@ -233,7 +273,7 @@ static void draw_right_labels(plot_axes *ax) {
               k->label, t->font_tick, t->foreground, PLOT_ANCHOR_W, 0, 0);
   }
   char lab[3 * PLOT_LABEL_LEN];
-  axis_title(&ax->y2a, ax->y2exp, lab, sizeof lab);
+  y_title(ax, &ax->y2a, ax->y2exp, lab, sizeof lab);
   if (lab[0])
     plot_text(cr, t, ax->px + ax->pw + GAP + 1 + w2 + GAP, ax->py + ax->ph / 2,
               lab, t->font_label, t->foreground, PLOT_ANCHOR_S, -M_PI / 2, 0);
@@ -299,7 +339,7 @@ void plot_axes_draw(plot_axes *ax) {
               ax->py + ax->ph + GAP + xth + (ax->xa.hide ? 0 : GAP), lab,
               t->font_label, t->foreground, PLOT_ANCHOR_N, 0, 0);
   }
-  axis_title(&ax->ya, ax->yexp, lab, sizeof lab);
+  y_title(ax, &ax->ya, ax->yexp, lab, sizeof lab);
   if (lab[0])
     plot_text(cr, t, ax->px - GAP - 1 - ytw - GAP, ax->py + ax->ph / 2, lab,
               t->font_label, t->foreground, PLOT_ANCHOR_S, M_PI / 2, 0);

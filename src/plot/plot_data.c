@@ -7,6 +7,8 @@
 /* Page coordinates are kept within this distance of the box so that huge
  * values do not reach cairo's fixed-point limits. */
 #define FAR 2000.0
+/* Reference lines closer than this to the frame are drawn as markers. */
+#define EDGE 1.5
 
 static double clampf(double v, double lo, double hi) {
   return v < lo ? lo : v > hi ? hi : v;
@@ -28,6 +30,17 @@ static void clip_box(const plot_axes *ax) {
   cairo_clip(ax->cr);
 }
 
+/* Curves are recorded for the legend as chords of about this length:
+ * within the legend's margin of the drawn line. */
+#define CHORD 2.0
+
+/* Records the chord from the last recorded point (*rx, *ry) to (X, Y). */
+static void chord(plot_axes *ax, double *rx, double *ry, double X, double Y) {
+  if (X != *rx || Y != *ry) plot_seg_add(ax, *rx, *ry, X, Y);
+  *rx = X;
+  *ry = Y;
+}
+
 int plot_line(plot_axes *ax, const double *x, const double *y, size_t n,
               const plot_style *s) {
   if (!ax->laid_out || !x || !y || !s) return PLOT_EINVAL;
@@ -36,24 +49,28 @@ int plot_line(plot_axes *ax, const double *x, const double *y, size_t n,
   clip_box(ax);
   plot_apply_style(cr, ax->t, s);
   int open = 0;
-  double px = 0, py = 0;
+  double px = 0, py = 0, rx = 0, ry = 0;
   for (size_t i = 0; i < n; i++) {
     double X, Y;
     if (!page_point(ax, s->right, x[i], y[i], &X, &Y)) {
+      if (open) chord(ax, &rx, &ry, px, py);
       open = 0;
       continue;
     }
     if (open) {
       cairo_line_to(cr, X, Y);
-      plot_occ_segment(ax, px, py, X, Y, 1);
+      if (hypot(X - rx, Y - ry) >= CHORD) chord(ax, &rx, &ry, X, Y);
     } else {
       cairo_move_to(cr, X, Y);
-      plot_occ_point(ax, X, Y, 1);
+      rx = X;
+      ry = Y;
+      plot_seg_add(ax, X, Y, X, Y); /* a lone point is data too */
     }
     open = 1;
     px = X;
     py = Y;
   }
+  if (open) chord(ax, &rx, &ry, px, py);
   cairo_stroke(cr);
   cairo_restore(cr);
   plot_legend_add(ax, 0, s, s->label);
@@ -212,46 +229,89 @@ int plot_hatch_region(plot_axes *ax, double x0, double x1, double y0,
   return PLOT_OK;
 }
 
+/* The text of a reference line beside it, on the side that stays inside
+ * the box, recorded so that the legend leaves it readable. */
+static void ref_text(plot_axes *ax, int vertical, double f, double X0,
+                     double Y0, const plot_style *s, const char *text) {
+  cairo_t *cr = ax->cr;
+  double tw, th, fs = ax->t->font_legend;
+  plot_text_size(cr, ax->t, text, fs, 0, &tw, &th);
+  if (vertical) {
+    int left = f > 0.9;
+    plot_text(cr, ax->t, X0 + (left ? -2 : 2), ax->py + 4, text, fs, s->color,
+              left ? PLOT_ANCHOR_SE : PLOT_ANCHOR_NE, M_PI / 2, 0);
+    plot_seg_box(ax, left ? X0 - 2 - th : X0 + 2, ax->py + 4, th, tw);
+  } else {
+    int below = f > 0.9;
+    plot_text(cr, ax->t, ax->px + ax->pw - 4, Y0 + (below ? 1.5 : -1.5), text,
+              fs, s->color, below ? PLOT_ANCHOR_NE : PLOT_ANCHOR_SE, 0, 0);
+    plot_seg_box(ax, ax->px + ax->pw - 4 - tw, below ? Y0 + 1.5 : Y0 - 1.5 - th,
+                 tw, th);
+  }
+}
+
+/* A reference line beyond the box or on its frame: an arrowhead inside
+ * the edge pointing to where it lies (at the top for vertical lines, at
+ * the right for horizontal ones). */
+static void ref_marker(plot_axes *ax, int vertical, double f,
+                       const plot_style *s) {
+  cairo_t *cr = ax->cr;
+  double a = 4.0, dir = f > 0.5 ? 1 : -1;
+  cairo_save(cr);
+  plot_set_color(cr, s->color);
+  if (vertical) {
+    double X = f > 0.5 ? ax->px + ax->pw - 1 : ax->px + 1, Y = ax->py + a + 1;
+    cairo_move_to(cr, X, Y);
+    cairo_line_to(cr, X - dir * a * 1.5, Y - a);
+    cairo_line_to(cr, X - dir * a * 1.5, Y + a);
+  } else {
+    double Y = f > 0.5 ? ax->py + 1 : ax->py + ax->ph - 1;
+    double X = ax->px + ax->pw - a - 1;
+    cairo_move_to(cr, X, Y);
+    cairo_line_to(cr, X - a, Y + dir * a * 1.5);
+    cairo_line_to(cr, X + a, Y + dir * a * 1.5);
+  }
+  cairo_close_path(cr);
+  cairo_fill(cr);
+  cairo_restore(cr);
+}
+
 static int ref_line(plot_axes *ax, int vertical, double v, const plot_style *s,
                     const char *text) {
   if (!ax->laid_out || !s) return PLOT_EINVAL;
   double f = plot_axis_frac(vertical ? &ax->xa : &ax->ya, v);
   if (!isfinite(f)) return PLOT_EINVAL;
-  if (f < -1e-9 || f > 1 + 1e-9) return PLOT_OK; /* outside: nothing */
-  cairo_t *cr = ax->cr;
-  cairo_save(cr);
-  clip_box(ax);
-  plot_apply_style(cr, ax->t, s);
+  /* a line on the frame (within EDGE pt) hides under it: a marker too */
+  double len = vertical ? ax->pw : ax->ph;
+  int beyond = f * len < EDGE || (1 - f) * len < EDGE;
   double X0, Y0, X1, Y1;
   if (vertical) {
-    X0 = X1 = PX(ax, f);
+    X0 = X1 = beyond ? (f > 0.5 ? ax->px + ax->pw - 1 : ax->px + 1)
+                     : PX(ax, f);
     Y0 = ax->py;
     Y1 = ax->py + ax->ph;
   } else {
-    Y0 = Y1 = PY(ax, f);
+    Y0 = Y1 = beyond ? (f > 0.5 ? ax->py + 1 : ax->py + ax->ph - 1)
+                     : PY(ax, f);
     X0 = ax->px;
     X1 = ax->px + ax->pw;
   }
-  cairo_move_to(cr, X0, Y0);
-  cairo_line_to(cr, X1, Y1);
-  cairo_stroke(cr);
-  cairo_restore(cr);
-  plot_occ_segment(ax, X0, Y0, X1, Y1, 1);
-  if (text && *text) {
-    /* beside the line, on the side that stays inside the box */
-    if (vertical && f > 0.9)
-      plot_text(cr, ax->t, X0 - 2, ax->py + 4, text, ax->t->font_legend,
-                s->color, PLOT_ANCHOR_SE, M_PI / 2, 0);
-    else if (vertical)
-      plot_text(cr, ax->t, X0 + 2, ax->py + 4, text, ax->t->font_legend,
-                s->color, PLOT_ANCHOR_NE, M_PI / 2, 0);
-    else if (f > 0.9)
-      plot_text(cr, ax->t, ax->px + ax->pw - 4, Y0 + 1.5, text,
-                ax->t->font_legend, s->color, PLOT_ANCHOR_NE, 0, 0);
-    else
-      plot_text(cr, ax->t, ax->px + ax->pw - 4, Y0 - 1.5, text,
-                ax->t->font_legend, s->color, PLOT_ANCHOR_SE, 0, 0);
+  cairo_t *cr = ax->cr;
+  if (beyond) {
+    ref_marker(ax, vertical, f, s);
+  } else {
+    cairo_save(cr);
+    clip_box(ax);
+    plot_apply_style(cr, ax->t, s);
+    cairo_move_to(cr, X0, Y0);
+    cairo_line_to(cr, X1, Y1);
+    cairo_stroke(cr);
+    cairo_restore(cr);
+    plot_seg_add(ax, X0, Y0, X1, Y1);
   }
+  if (text && *text) /* beside the marker when beyond the box */
+    ref_text(ax, vertical, beyond ? (f > 0.5 ? 1 : 0) : f,
+             vertical && beyond ? X0 + (f > 0.5 ? -6 : 6) : X0, Y0, s, text);
   plot_legend_add(ax, 0, s, s->label);
   return PLOT_OK;
 }

@@ -22,6 +22,11 @@ void plot_occ_segment(plot_axes *ax, double x0, double y0, double x1,
 /* Marks the cells whose centres lie inside cr's current path (filled
  * areas weigh less than lines). */
 void plot_occ_path(plot_axes *ax, unsigned w);
+/* Records a drawn segment (page points) that a legend must not cover;
+ * a box (text) as its two diagonals. */
+void plot_seg_add(plot_axes *ax, double x0, double y0, double x1,
+                  double y1);
+void plot_seg_box(plot_axes *ax, double x, double y, double w, double h);
 /* Adds a legend entry (kind 0 line, 1 box, 2 hatch); ignores NULL/"". */
 void plot_legend_add(plot_axes *ax, int kind, const plot_style *s,
                      const char *label);

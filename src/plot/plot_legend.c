@@ -1,4 +1,4 @@
-/* Legend entries and their placement where the data is sparsest. */
+/* Legend entries and their placement where they cover no curve. */
 #include <math.h>
 #include <string.h>
 
@@ -45,6 +45,23 @@ void plot_occ_path(plot_axes *ax, unsigned w) {
     }
 }
 
+void plot_seg_add(plot_axes *ax, double x0, double y0, double x1,
+                  double y1) {
+  if (!isfinite(x0) || !isfinite(y0) || !isfinite(x1) || !isfinite(y1))
+    return;
+  if (ax->nseg >= PLOT_MAX_SEGS) {
+    plot_occ_segment(ax, x0, y0, x1, y1, 1);
+    return;
+  }
+  plot_seg g = {(float)x0, (float)y0, (float)x1, (float)y1};
+  ax->seg[ax->nseg++] = g;
+}
+
+void plot_seg_box(plot_axes *ax, double x, double y, double w, double h) {
+  plot_seg_add(ax, x, y, x + w, y + h);
+  plot_seg_add(ax, x, y + h, x + w, y);
+}
+
 void plot_legend_add(plot_axes *ax, int kind, const plot_style *s,
                      const char *label) {
   if (!label || !*label || ax->nlegend >= PLOT_MAX_LEGEND) return;
@@ -69,41 +86,112 @@ static void legend_size(plot_axes *ax, double *w, double *h, double *row) {
   *h = PAD + rh * ax->nlegend + PAD * 0.5;
 }
 
-/* Sum of the occupancy under a page rectangle. */
-static double covered(const plot_axes *ax, double x, double y, double w,
-                      double h) {
+/* Sum of the filled areas' occupancy under a page rectangle. */
+static double covered(const plot_rect *r, void *ctx) {
+  const plot_axes *ax = ctx;
   double s = 0;
   for (int j = 0; j < PLOT_OCC_NY; j++)
     for (int i = 0; i < PLOT_OCC_NX; i++) {
       double cx0 = ax->px + ax->pw * i / PLOT_OCC_NX;
       double cy0 = ax->py + ax->ph * j / PLOT_OCC_NY;
       double cx1 = cx0 + ax->pw / PLOT_OCC_NX, cy1 = cy0 + ax->ph / PLOT_OCC_NY;
-      double ox = fmin(cx1, x + w) - fmax(cx0, x);
-      double oy = fmin(cy1, y + h) - fmax(cy0, y);
+      double ox = fmin(cx1, r->x + r->w) - fmax(cx0, r->x);
+      double oy = fmin(cy1, r->y + r->h) - fmax(cy0, r->y);
       if (ox > 0 && oy > 0) s += ax->occ[j][i] * (ox * oy) /
                                  ((cx1 - cx0) * (cy1 - cy0));
     }
   return s;
 }
 
-static void place(const plot_axes *ax, int pos, double w, double h, double *x,
-                  double *y) {
-  double l = ax->px + INSET, r = ax->px + ax->pw - INSET - w;
-  double t = ax->py + INSET, b = ax->py + ax->ph - INSET - h;
-  double c = ax->px + (ax->pw - w) / 2;
+/* Length of the part of p0 + t (p1 - p0), t in [0,1], inside r
+ * (Liang-Barsky clipping). */
+static double clipped_length(const plot_rect *r, const plot_seg *g) {
+  double x0 = g->x0, y0 = g->y0;
+  double dx = (double)g->x1 - x0, dy = (double)g->y1 - y0;
+  double p[4] = {-dx, dx, -dy, dy};
+  double q[4] = {x0 - r->x, r->x + r->w - x0, y0 - r->y, r->y + r->h - y0};
+  double t0 = 0, t1 = 1;
+  for (int k = 0; k < 4; k++) {
+    if (p[k] == 0) {
+      if (q[k] < 0) return 0;
+      continue;
+    }
+    double t = q[k] / p[k];
+    if (p[k] < 0) t0 = fmax(t0, t);
+    else t1 = fmin(t1, t);
+  }
+  if (t1 < t0) return 0;
+  /* a point (zero length) inside still counts: a dot is data too */
+  double len = (t1 - t0) * hypot(dx, dy);
+  return len > 0 ? len : 1e-6;
+}
+
+double plot_cover_length(const plot_rect *r, const plot_seg *s, size_t n) {
+  double sum = 0;
+  for (size_t i = 0; i < n; i++) sum += clipped_length(r, &s[i]);
+  return sum;
+}
+
+int plot_legend_rect(const plot_rect *box, double w, double h, int pos,
+                     plot_rect *out) {
+  double l = box->x + INSET, r = box->x + box->w - INSET - w;
+  double t = box->y + INSET, b = box->y + box->h - INSET - h;
+  double c = box->x + (box->w - w) / 2, m = box->y + (box->h - h) / 2;
+  out->w = w;
+  out->h = h;
   switch (pos) {
-    case PLOT_LEGEND_NW: *x = l; *y = t; break;
-    case PLOT_LEGEND_SE: *x = r; *y = b; break;
-    case PLOT_LEGEND_SW: *x = l; *y = b; break;
-    case PLOT_LEGEND_N: *x = c; *y = t; break;
-    case PLOT_LEGEND_S: *x = c; *y = b; break;
-    case PLOT_LEGEND_W: *x = l; *y = ax->py + (ax->ph - h) / 2; break;
-    case PLOT_LEGEND_E: *x = r; *y = ax->py + (ax->ph - h) / 2; break;
-    case PLOT_LEGEND_OUTSIDE:
-      *x = ax->px + ax->pw + 8 + (ax->colorbar ? plot_colorbar_width(ax) : 0);
-      *y = ax->py;
-      break;
-    default: *x = r; *y = t; break; /* NE */
+    case PLOT_LEGEND_NE: out->x = r; out->y = t; return 0;
+    case PLOT_LEGEND_NW: out->x = l; out->y = t; return 0;
+    case PLOT_LEGEND_SE: out->x = r; out->y = b; return 0;
+    case PLOT_LEGEND_SW: out->x = l; out->y = b; return 0;
+    case PLOT_LEGEND_N: out->x = c; out->y = t; return 0;
+    case PLOT_LEGEND_S: out->x = c; out->y = b; return 0;
+    case PLOT_LEGEND_W: out->x = l; out->y = m; return 0;
+    case PLOT_LEGEND_E: out->x = r; out->y = m; return 0;
+    default: return PLOT_EINVAL;
+  }
+}
+
+int plot_legend_pick(const plot_rect *box, double w, double h, int pref,
+                     const plot_seg *s, size_t n, plot_fill_fn fill,
+                     void *ctx, plot_rect *out) {
+  const int cands[] = {pref, PLOT_LEGEND_NE, PLOT_LEGEND_NW, PLOT_LEGEND_SW,
+                       PLOT_LEGEND_SE, PLOT_LEGEND_N, PLOT_LEGEND_S};
+  int best = PLOT_LEGEND_OUTSIDE;
+  double best_fill = HUGE_VAL;
+  for (size_t i = 0; i < sizeof cands / sizeof *cands; i++) {
+    plot_rect r;
+    if (plot_legend_rect(box, w, h, cands[i], &r)) continue;
+    /* too big for the box: never inside */
+    if (r.x < box->x || r.y < box->y || r.x + r.w > box->x + box->w ||
+        r.y + r.h > box->y + box->h)
+      continue;
+    plot_rect g = {r.x - PLOT_LEGEND_MARGIN, r.y - PLOT_LEGEND_MARGIN,
+                   r.w + 2 * PLOT_LEGEND_MARGIN, r.h + 2 * PLOT_LEGEND_MARGIN};
+    if (plot_cover_length(&g, s, n) > 0) continue;
+    double f = fill ? fill(&r, ctx) : 0;
+    if (f < best_fill) {
+      best_fill = f;
+      best = cands[i];
+      *out = r;
+    }
+    if (i == 0 && f == 0) break; /* the asked-for place is free */
+  }
+  return best;
+}
+
+/* The candidate covering the least curve length (no free one). */
+static void least_covered(const plot_axes *ax, const plot_rect *box,
+                          double w, double h, plot_rect *out) {
+  double best = HUGE_VAL;
+  for (int pos = PLOT_LEGEND_NE; pos <= PLOT_LEGEND_S; pos++) {
+    plot_rect r;
+    plot_legend_rect(box, w, h, pos, &r);
+    double c = plot_cover_length(&r, ax->seg, ax->nseg) + 0.01 * pos;
+    if (c < best) {
+      best = c;
+      *out = r;
+    }
   }
 }
 
@@ -111,43 +199,34 @@ void plot_legend_draw(plot_axes *ax) {
   if (ax->nlegend == 0 || ax->legend_pos == PLOT_LEGEND_NONE) return;
   double w, h, row;
   legend_size(ax, &w, &h, &row);
+  ax->legend_w = w;
+  ax->legend_h = h;
+  plot_rect box = {ax->px, ax->py, ax->pw, ax->ph}, r = {0, 0, w, h};
   int pos = ax->legend_pos;
-  double x, y;
-  place(ax, PLOT_LEGEND_NE, w, h, &x, &y);
-  if (pos == PLOT_LEGEND_AUTO) {
-    /* the corners and edge middles first; then a grid of inner spots,
-     * which must beat them clearly (a floating legend looks odd) */
-    static const int cands[] = {PLOT_LEGEND_NE, PLOT_LEGEND_NW,
-                                PLOT_LEGEND_SW, PLOT_LEGEND_SE,
-                                PLOT_LEGEND_N,  PLOT_LEGEND_S,
-                                PLOT_LEGEND_E,  PLOT_LEGEND_W};
-    double best = HUGE_VAL;
-    for (int i = 0; i < 8; i++) {
-      double cx, cy;
-      place(ax, cands[i], w, h, &cx, &cy);
-      /* a small bias keeps the conventional corners first on ties */
-      double s = covered(ax, cx, cy, w, h) + i * 0.01;
-      if (s < best) {
-        best = s;
-        x = cx;
-        y = cy;
-      }
-    }
-    double x0 = ax->px + INSET, y0 = ax->py + INSET;
-    double xr = ax->pw - 2 * INSET - w, yr = ax->ph - 2 * INSET - h;
-    for (int j = 1; j < 8 && best > 0.5; j++)
-      for (int i = 1; i < 8; i++) {
-        double cx = x0 + xr * i / 8.0, cy = y0 + yr * j / 8.0;
-        double s = covered(ax, cx, cy, w, h) + 3.0;
-        if (s < best) {
-          best = s;
-          x = cx;
-          y = cy;
-        }
-      }
-  } else {
-    place(ax, pos, w, h, &x, &y);
+  if (pos != PLOT_LEGEND_OUTSIDE)
+    pos = plot_legend_pick(&box, w, h, pos, ax->seg, ax->nseg, covered, ax,
+                           &r);
+  ax->legend_at = pos;
+  /* below the box: as many columns as fit its width */
+  int cols = 1;
+  if (pos == PLOT_LEGEND_OUTSIDE && ax->legend_below) {
+    cols = (int)(ax->w / w);
+    cols = cols < 1 ? 1 : cols > ax->nlegend ? ax->nlegend : cols;
+    int rows = (ax->nlegend + cols - 1) / cols;
+    h -= row * (ax->nlegend - rows);
+    w *= cols;
   }
+  if (pos == PLOT_LEGEND_OUTSIDE && ax->legend_pos != PLOT_LEGEND_OUTSIDE)
+    least_covered(ax, &box, w, h, &r); /* no room reserved: the caller
+                                          may lay out again (legend_at) */
+  if (pos == PLOT_LEGEND_OUTSIDE && ax->legend_below) {
+    r.x = ax->px + (ax->pw - w) / 2;
+    r.y = ax->y + ax->h - h - 1;
+  } else if (pos == PLOT_LEGEND_OUTSIDE) {
+    r.x = ax->px + ax->pw + 8 + (ax->colorbar ? plot_colorbar_width(ax) : 0);
+    r.y = ax->py;
+  }
+  double x = r.x, y = r.y;
   cairo_t *cr = ax->cr;
   const theme *t = ax->t;
   cairo_save(cr);
@@ -164,8 +243,8 @@ void plot_legend_draw(plot_axes *ax) {
   cairo_stroke(cr);
   for (int i = 0; i < ax->nlegend; i++) {
     const plot_legend_entry *e = &ax->legend[i];
-    double cy = y + PAD * 0.75 + row * (i + 0.5);
-    double sx = x + PAD;
+    double cy = y + PAD * 0.75 + row * (i / cols + 0.5);
+    double sx = x + PAD + (i % cols) * (w / cols);
     if (e->kind == 0) {
       plot_apply_style(cr, t, &e->style);
       cairo_move_to(cr, sx, cy);

@@ -11,9 +11,11 @@
 #define CELL_H 290.0
 #define ASPECT (CELL_H / CELL_W) /* a plot panel's height / width */
 #define TABLE_ROW_H 24.0
+
+static const cairo_user_data_key_t fit_key; /* report_legend_fit */
 /* At a print width, panels narrower than this stack instead: a two-panel
  * figure in one column of a paper becomes two rows. */
-#define MIN_PANEL_W 150.0
+#define MIN_PANEL_W 200.0
 /* Text sizes at print size [pt]: axis labels, and the band all text of a
  * figure keeps (ticks and legends at the bottom, titles at the top). */
 #define PRINT_LABEL_PT 8.0
@@ -86,6 +88,23 @@ void report_axes_init(plot_axes *ax, const report_draw_ctx *c,
   snprintf(ax->panel, sizeof ax->panel, "%s",
            c->f->npanels > 1 ? pn->tag : "");
   ax->legend_pos = pn->legend;
+  report_legend_fit *fit = cairo_get_user_data(c->cr, &fit_key);
+  if (fit && fit->outside && pn->legend != PLOT_LEGEND_NONE) {
+    ax->legend_pos = PLOT_LEGEND_OUTSIDE;
+    ax->legend_room_w = fit->w;
+    ax->legend_room_h = fit->h;
+  }
+}
+
+void report_axes_finish(plot_axes *ax, const report_draw_ctx *c) {
+  plot_axes_finish(ax);
+  report_legend_fit *fit = cairo_get_user_data(c->cr, &fit_key);
+  if (fit && ax->legend_pos != PLOT_LEGEND_OUTSIDE &&
+      ax->legend_at == PLOT_LEGEND_OUTSIDE) {
+    fit->full = 1;
+    fit->w = ax->legend_w;
+    fit->h = ax->legend_h;
+  }
 }
 
 plot_style report_line_style(const theme *t, int slot, int role, int variant,
@@ -140,8 +159,9 @@ static int draw_schematic(const report_draw_ctx *c, const report_panel *pn,
   return rc ? REPORT_EFAIL : 0;
 }
 
-static int draw_panel(const report_draw_ctx *c, int i, double x, double y,
-                      double w, double h, char *err, size_t errlen) {
+static int draw_panel_once(const report_draw_ctx *c, int i, double x,
+                           double y, double w, double h, char *err,
+                           size_t errlen) {
   const report_panel *pn = &c->f->panels[i];
   const report_panel_data *d = data_of(c->d, i);
   if (pn->type == REPORT_SCHEMATIC)
@@ -159,6 +179,33 @@ static int draw_panel(const report_draw_ctx *c, int i, double x, double y,
   }
 }
 
+/* The panel, first on a recording surface to see whether its legend
+ * fits inside; if not, again with the legend outside. */
+static int draw_panel(const report_draw_ctx *c, int i, double x, double y,
+                      double w, double h, char *err, size_t errlen) {
+  report_legend_fit fit = {0, 0, 0, 0};
+  report_draw_ctx dc = *c;
+  cairo_surface_t *rec =
+      cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, NULL);
+  dc.cr = cairo_create(rec);
+  cairo_set_user_data(dc.cr, &fit_key, &fit, NULL);
+  int rc = draw_panel_once(&dc, i, x, y, w, h, err, errlen);
+  cairo_destroy(dc.cr);
+  cairo_surface_destroy(rec);
+  if (rc) return rc;
+  fit.outside = fit.full;
+  cairo_set_user_data(c->cr, &fit_key, &fit, NULL);
+  cairo_save(c->cr);
+  rc = draw_panel_once(c, i, x, y, w, h, err, errlen);
+  if (rc && fit.outside) { /* no room outside: inside, least covered */
+    fit.outside = 0;
+    rc = draw_panel_once(c, i, x, y, w, h, err, errlen);
+  }
+  cairo_restore(c->cr);
+  cairo_set_user_data(c->cr, &fit_key, NULL, NULL);
+  return rc;
+}
+
 int report_draw_figure(const report_draw_ctx *c, double x, double y,
                        double w, double h, char *err, size_t errlen) {
   int cols = columns_of(c->f), rows = (c->f->npanels + cols - 1) / cols;
@@ -169,9 +216,7 @@ int report_draw_figure(const report_draw_ctx *c, double x, double y,
   pc.t = &pt;
   for (int i = 0; i < c->f->npanels; i++) {
     double cx = x + cw * (i % cols), cy = y + ch * (i / cols);
-    cairo_save(c->cr);
     int rc = draw_panel(&pc, i, cx, cy, cw, ch, err, errlen);
-    cairo_restore(c->cr);
     if (rc) return rc;
   }
   return 0;

@@ -167,6 +167,6 @@ int report_draw_spectrum(const report_draw_ctx *c, const report_panel *pn,
     plot_line(&ax, fx, d->col[k].v, d->col[k].n, &s);
   }
   report_draw_marks(&ax, pn, d, 1);
-  plot_axes_finish(&ax);
+  report_axes_finish(&ax, c);
   return rc;
 }

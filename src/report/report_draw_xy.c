@@ -159,6 +159,6 @@ int report_draw_xy(const report_draw_ctx *c, const report_panel *pn,
   int rc = xs ? draw_curves(&ax, c->r, pn, d, xs) : REPORT_EFAIL;
   free(xs);
   report_draw_marks(&ax, pn, d, 1);
-  plot_axes_finish(&ax);
+  report_axes_finish(&ax, c);
   return rc;
 }

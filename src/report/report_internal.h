@@ -154,6 +154,16 @@ const char *report_curve_ref(const report_panel *pn, const report_curve *c);
 int report_curve_quantity(const report_panel *pn, const report_curve *c);
 
 /* ---- drawing (report_draw*.c) ---- */
+/* A panel whose legend covers curves wherever it goes inside is drawn
+ * twice: first to learn that (full) and the legend's size, then with the
+ * legend outside and room for it.  report_draw_figure hangs it on the
+ * panel's cairo_t (user data), for report_axes_init / _finish. */
+typedef struct {
+  int full;          /* out: an inside legend found no free spot        */
+  int outside;       /* in: put the legend outside                      */
+  double w, h;       /* its size [pt]                                   */
+} report_legend_fit;
+
 typedef struct {
   const report *r;
   const report_figure *f;
@@ -195,6 +205,8 @@ double *report_scaled(const report_column *c, double factor);
  * and the computed ones in d when d is not NULL). */
 void report_draw_marks(plot_axes *ax, const report_panel *pn,
                        const report_panel_data *d, int lines);
+/* plot_axes_finish, telling c->fit where the legend went. */
+void report_axes_finish(plot_axes *ax, const report_draw_ctx *c);
 /* plot_axes_init with the panel's title, tag and legend position. */
 void report_axes_init(plot_axes *ax, const report_draw_ctx *c,
                       const report_panel *pn, double x, double y, double w,
