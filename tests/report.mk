@@ -13,7 +13,8 @@ tests_test_report_LDADD = libgrreport.a libgrplot.a $(TEST_LDADD) $(CAIRO_LIBS)
 EXTRA_DIST += tests/test_batch.sh tests/test_batch_pages.sh tests/test_batch_inputs.sh \
 	tests/test_print_size.sh \
 	tests/test_batch_enospc.sh tests/data/reports/failed_points.cfg \
-	tests/data/reports/small.cfg \
+	tests/data/reports/small.cfg tests/data/reports/bad_width.cfg \
+	tests/data/reports/widths.cfg \
 	tests/data/reports/bad_color.cfg tests/data/reports/bad_role.cfg \
 	tests/data/reports/bad_setting.cfg \
 	tests/data/reports/bad_quantity.cfg \

@@ -411,6 +411,30 @@ START_TEST(test_sim3d_csv) {
 END_TEST
 
 /* Each bad file: status 2 and "FILE:LINE: ..." naming the setting. */
+/* Print widths: the report's for its figures, a figure's own over it;
+ * figure files that wide, two panels of one column stacked. */
+START_TEST(test_widths) {
+  report r;
+  char path[1024], err[1024] = "";
+  snprintf(path, sizeof path, "%s/tests/data/reports/widths.cfg",
+           testutil_srcdir());
+  ck_assert_msg(report_load(path, &r, err, sizeof err) == 0, "%s", err);
+  ck_assert_double_eq_tol(r.width, 86 / 25.4 * 72, 1e-9);
+  ck_assert_double_eq_tol(r.fig[0].width, 86 / 25.4 * 72, 1e-9);
+  ck_assert_double_eq_tol(r.fig[1].width, 7.0 * 72, 1e-9);
+  report_free(&r);
+  data_path("reports/paper.cfg", path, sizeof path);
+  ck_assert_msg(report_load(path, &r, err, sizeof err) == 0, "%s", err);
+  double w, h;
+  report_figure_size(report_find_figure(&r, "fig5new"), &w, &h);
+  ck_assert_double_eq_tol(w, 3.39 * 72, 1e-9);
+  ck_assert_double_eq_tol(h, 2 * 3.39 * 72 * 290 / 400, 1e-9);
+  report_figure_size(report_find_figure(&r, "noise_spec"), &w, &h);
+  ck_assert_double_eq_tol(w, 7.0 * 72, 1e-9);
+  report_free(&r);
+}
+END_TEST
+
 START_TEST(test_bad_reports) {
   static const struct {
     const char *file;
@@ -422,6 +446,7 @@ START_TEST(test_bad_reports) {
       {"bad_param.cfg", 4, "param: unknown parameter 'a00'; did you mean 'a0'"},
       {"bad_set.cfg", 5, "set: a0:"},
       {"bad_type.cfg", 4, "type: unknown figure type 'histogram'"},
+      {"bad_width.cfg", 4, "width: expected \"single-column\" (3.39 in)"},
       {"bad_syntax.cfg", 3, "syntax error"},
       {"bad_formation.cfg", 4, "formation: unknown formation 'T4'"},
       {"bad_sim3d_setting.cfg", 4,
@@ -508,6 +533,7 @@ static Suite *suite(void) {
   tcase_add_test(tc, test_user_formation);
   tcase_add_test(tc, test_bad_formation_files);
   tcase_add_test(tc, test_bad_reports);
+  tcase_add_test(tc, test_widths);
   tcase_add_test(tc, test_units);
   suite_add_tcase(s, tc);
   return s;

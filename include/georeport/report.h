@@ -216,6 +216,10 @@ const formation_def *report_formation_find(const report *r, const char *id);
 void report_free(report *r);
 /* The figure with that id, or NULL. */
 const report_figure *report_find_figure(const report *r, const char *id);
+/* Size of a figure's file [pt]: its print width (the panels in columns,
+ * those narrower than 200 pt stacked, each 0.725 as high as wide), or
+ * 400 x 290 pt a panel without one. */
+void report_figure_size(const report_figure *f, double *w, double *h);
 
 /* Where the default report lives: $GEOREPORT_DATADIR/reports,
  * PKGDATADIR/reports, $srcdir/reports, the source tree, ./reports and the

@@ -340,9 +340,15 @@ void plot_axes_draw(plot_axes *ax) {
               t->font_label, t->foreground, PLOT_ANCHOR_N, 0, 0);
   }
   y_title(ax, &ax->ya, ax->yexp, lab, sizeof lab);
-  if (lab[0])
-    plot_text(cr, t, ax->px - GAP - 1 - ytw - GAP, ax->py + ax->ph / 2, lab,
-              t->font_label, t->foreground, PLOT_ANCHOR_S, M_PI / 2, 0);
+  if (lab[0]) {
+    /* centred on the box, or hanging from its top when longer than the
+     * box is high: clear of the title and panel tag above */
+    double lw;
+    plot_text_size(cr, t, lab, t->font_label, 0, &lw, NULL);
+    plot_text(cr, t, ax->px - GAP - 1 - ytw - GAP,
+              ax->py + fmax(ax->ph, lw) / 2, lab, t->font_label,
+              t->foreground, PLOT_ANCHOR_S, M_PI / 2, 0);
+  }
   if (ax->y2_on) draw_right_labels(ax);
   cairo_restore(cr);
 }

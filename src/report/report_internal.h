@@ -222,8 +222,6 @@ int report_axes_layout(plot_axes *ax, const report_draw_ctx *c,
 /* Axis setup from a report axis (display unit applied). */
 void report_setup_axis(plot_axis *pa, const report_axis *a,
                        const char *default_label, const char *si_unit);
-/* Natural size of a figure drawn alone [pt]. */
-void report_figure_size(const report_figure *f, double *w, double *h);
 /* The theme at print size: axis labels 8 pt, all text 7 to 9 pt in the
  * theme's ratios, curves 0.75 to 1 pt (figures with a print width). */
 theme report_print_theme(const theme *t);
