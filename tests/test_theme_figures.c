@@ -5,7 +5,8 @@
  * each finished panel, and no two line entries of a panel may share both
  * dash and colour.  Colours count as the same when no channel (alpha
  * included) differs by more than 0.15 of full scale (38/255): closer
- * than that, a reader cannot tell them apart beside each other.  The
+ * than that, a reader cannot tell them apart beside each other.  And
+ * no legend covers a drawn curve, reference line or its label.  The
  * sweeps are thinned (points x 0.2, sim3d arcs x 0.05): the styles do
  * not depend on the number of points. */
 #include <cairo.h>
@@ -52,6 +53,22 @@ static void check_panel(const plot_axes *ax, void *ctx) {
   }
   t->entries += lines;
   if (lines >= 2) t->panels++;
+  /* the legend covers no curve, reference line or label: inside the
+   * axes where it is free, else outside them */
+  if (ax->nlegend == 0 || ax->legend_pos == PLOT_LEGEND_NONE) return;
+  const plot_rect *b = &ax->legend_box;
+  plot_rect g = {b->x - PLOT_LEGEND_MARGIN, b->y - PLOT_LEGEND_MARGIN,
+                 b->w + 2 * PLOT_LEGEND_MARGIN, b->h + 2 * PLOT_LEGEND_MARGIN};
+  double cover = plot_cover_length(&g, ax->seg, ax->nseg);
+  ck_assert_msg(cover == 0, "%s panel %s \"%s\": the legend (%s) covers %.1f pt "
+                "of curves", t->where, ax->panel, ax->title,
+                ax->legend_at == PLOT_LEGEND_OUTSIDE ? "outside" : "inside",
+                cover);
+  int inside = b->x >= ax->px && b->y >= ax->py &&
+               b->x + b->w <= ax->px + ax->pw && b->y + b->h <= ax->py + ax->ph;
+  ck_assert_msg(ax->legend_at != PLOT_LEGEND_OUTSIDE || !inside,
+                "%s panel %s: no free place, yet the legend is inside",
+                t->where, ax->panel);
 }
 
 static int load_themes(theme *out, int max) {

@@ -204,6 +204,7 @@ typedef struct {
   int legend_below;              /* OUTSIDE goes below (set by layout)    */
   int legend_at;
   double legend_w, legend_h;
+  plot_rect legend_box;          /* where it was drawn (page points)      */
   /* linear axes with large or tiny values are labelled in units of
    * 10^exp, shown in the axis title ("[10<sup>5</sup> m]"); set by
    * layout, 0 = plain */

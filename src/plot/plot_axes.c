@@ -403,8 +403,8 @@ void plot_axes_finish(plot_axes *ax) {
   cairo_stroke(cr);
   cairo_restore(cr);
   if (ax->cb_set) plot_colorbar_draw(ax);
-  plot_record_axes(ax);
   plot_legend_draw(ax);
+  plot_record_axes(ax); /* with the legend's place */
   double ty = ax->py - GAP;
   if (ax->title[0])
     plot_text(cr, t, ax->px + ax->pw / 2, ty, ax->title, t->font_title,

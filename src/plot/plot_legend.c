@@ -45,6 +45,9 @@ void plot_occ_path(plot_axes *ax, unsigned w) {
     }
 }
 
+static int clip_seg(const plot_rect *r, const plot_seg *g, double *t0,
+                    double *t1);
+
 void plot_seg_add(plot_axes *ax, double x0, double y0, double x1,
                   double y1) {
   if (!isfinite(x0) || !isfinite(y0) || !isfinite(x1) || !isfinite(y1))
@@ -53,8 +56,14 @@ void plot_seg_add(plot_axes *ax, double x0, double y0, double x1,
     plot_occ_segment(ax, x0, y0, x1, y1, 1);
     return;
   }
+  /* only the part inside the data box is drawn */
+  plot_rect box = {ax->px, ax->py, ax->pw, ax->ph};
   plot_seg g = {(float)x0, (float)y0, (float)x1, (float)y1};
-  ax->seg[ax->nseg++] = g;
+  double t0, t1;
+  if (!clip_seg(&box, &g, &t0, &t1)) return;
+  plot_seg c = {(float)(x0 + t0 * (x1 - x0)), (float)(y0 + t0 * (y1 - y0)),
+                (float)(x0 + t1 * (x1 - x0)), (float)(y0 + t1 * (y1 - y0))};
+  ax->seg[ax->nseg++] = c;
 }
 
 void plot_seg_box(plot_axes *ax, double x, double y, double w, double h) {
@@ -103,26 +112,34 @@ static double covered(const plot_rect *r, void *ctx) {
   return s;
 }
 
-/* Length of the part of p0 + t (p1 - p0), t in [0,1], inside r
- * (Liang-Barsky clipping). */
-static double clipped_length(const plot_rect *r, const plot_seg *g) {
+/* The parameters t0 <= t1 in [0,1] of the part of p0 + t (p1 - p0)
+ * inside r (Liang-Barsky clipping); 0 if none. */
+static int clip_seg(const plot_rect *r, const plot_seg *g, double *t0,
+                    double *t1) {
   double x0 = g->x0, y0 = g->y0;
   double dx = (double)g->x1 - x0, dy = (double)g->y1 - y0;
   double p[4] = {-dx, dx, -dy, dy};
   double q[4] = {x0 - r->x, r->x + r->w - x0, y0 - r->y, r->y + r->h - y0};
-  double t0 = 0, t1 = 1;
+  *t0 = 0;
+  *t1 = 1;
   for (int k = 0; k < 4; k++) {
     if (p[k] == 0) {
       if (q[k] < 0) return 0;
       continue;
     }
     double t = q[k] / p[k];
-    if (p[k] < 0) t0 = fmax(t0, t);
-    else t1 = fmin(t1, t);
+    if (p[k] < 0) *t0 = fmax(*t0, t);
+    else *t1 = fmin(*t1, t);
   }
-  if (t1 < t0) return 0;
+  return *t1 >= *t0;
+}
+
+static double clipped_length(const plot_rect *r, const plot_seg *g) {
+  double t0, t1;
+  if (!clip_seg(r, g, &t0, &t1)) return 0;
   /* a point (zero length) inside still counts: a dot is data too */
-  double len = (t1 - t0) * hypot(dx, dy);
+  double len = (t1 - t0) * hypot((double)g->x1 - (double)g->x0,
+                                 (double)g->y1 - (double)g->y0);
   return len > 0 ? len : 1e-6;
 }
 
@@ -227,6 +244,7 @@ void plot_legend_draw(plot_axes *ax) {
     r.y = ax->py;
   }
   double x = r.x, y = r.y;
+  ax->legend_box = (plot_rect){x, y, w, h};
   cairo_t *cr = ax->cr;
   const theme *t = ax->t;
   cairo_save(cr);
