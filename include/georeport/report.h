@@ -194,6 +194,8 @@ typedef struct {
   char caption[REPORT_CAPTION_LEN];
   report_sets set;
   int columns;                /* panel grid columns, 0 = automatic     */
+  double width;               /* print width [pt]: its `width`, else the
+                                 report's; 0 = 400 pt a panel          */
   int npanels;
   report_panel panels[REPORT_MAX_PANELS];
 } report_figure;
@@ -203,6 +205,7 @@ typedef struct {
   char name[REPORT_ID_LEN];   /* file name without directory and .cfg */
   char title[REPORT_STR];
   char subtitle[REPORT_STR];
+  double width;               /* figures' print width [pt], 0 = none   */
   report_sets mission;        /* applied over the defaults             */
   char mission_source[4200];  /* where the mission came from (markup,
                                  set by the batch; "" = the report's)  */
@@ -226,6 +229,10 @@ const formation_def *report_formation_find(const report *r, const char *id);
 void report_free(report *r);
 /* The figure with that id, or NULL. */
 const report_figure *report_find_figure(const report *r, const char *id);
+/* Size of a figure's file [pt]: its print width (the panels in columns,
+ * those narrower than 200 pt stacked, each 0.725 as high as wide), or
+ * 400 x 290 pt a panel without one. */
+void report_figure_size(const report_figure *f, double *w, double *h);
 
 /* Where the default report lives: $GEOREPORT_DATADIR/reports,
  * PKGDATADIR/reports, $srcdir/reports, the source tree, ./reports and the

@@ -127,7 +127,7 @@ int plot_contours(plot_axes *ax, const plot_grid *g, const double *levels,
     char lab[PLOT_TICK_LABEL_LEN];
     plot_format_number(levels[k], 2, 1, lab, sizeof lab);
     double w, h;
-    plot_text_size(cr, ax->t, lab, ax->t->font_tick * 0.9, 0, &w, &h);
+    plot_text_size(cr, ax->t, lab, ax->t->font_tick, 0, &w, &h);
     cairo_save(cr);
     cairo_translate(cr, c.bx, c.by);
     cairo_rotate(cr, -c.angle);
@@ -136,7 +136,7 @@ int plot_contours(plot_axes *ax, const plot_grid *g, const double *levels,
     plot_set_color(cr, bg);
     cairo_rectangle(cr, -w / 2 - 1, -h / 2, w + 2, h);
     cairo_fill(cr);
-    plot_text(cr, ax->t, 0, 0, lab, ax->t->font_tick * 0.9, s->color,
+    plot_text(cr, ax->t, 0, 0, lab, ax->t->font_tick, s->color,
               PLOT_ANCHOR_C, 0, 0);
     cairo_restore(cr);
   }

@@ -25,6 +25,12 @@ int rl_bool(rl_ctx *c, const config_setting_t *g, const char *name,
 int rl_int(rl_ctx *c, const config_setting_t *g, const char *name, int lo,
            int hi, int *out);
 /* A number, or a string with a unit of the SI unit si ("200 km"). */
+/* A print width: "single-column" (3.39 in), "double-column" (7.0 in)
+ * or a length "3.5 in", "86 mm", "8.6 cm", "250 pt" (1 to 20 in), in pt. */
+#define REPORT_SINGLE_COLUMN (3.39 * 72.0)
+#define REPORT_DOUBLE_COLUMN (7.0 * 72.0)
+int rl_width(rl_ctx *c, const config_setting_t *g, const char *name,
+             double *out);
 int rl_value(rl_ctx *c, const config_setting_t *g, const char *name,
              const char *si, double *out);
 int rl_sets(rl_ctx *c, const config_setting_t *g, const char *name,
@@ -152,6 +158,16 @@ const char *report_curve_ref(const report_panel *pn, const report_curve *c);
 int report_curve_quantity(const report_panel *pn, const report_curve *c);
 
 /* ---- drawing (report_draw*.c) ---- */
+/* A panel whose legend covers curves wherever it goes inside is drawn
+ * twice: first to learn that (full) and the legend's size, then with the
+ * legend outside and room for it.  report_draw_figure hangs it on the
+ * panel's cairo_t (user data), for report_axes_init / _finish. */
+typedef struct {
+  int full;          /* out: an inside legend found no free spot        */
+  int outside;       /* in: put the legend outside                      */
+  double w, h;       /* its size [pt]                                   */
+} report_legend_fit;
+
 typedef struct {
   const report *r;
   const report_figure *f;
@@ -216,6 +232,8 @@ double *report_scaled(const report_column *c, double factor);
  * and the computed ones in d when d is not NULL). */
 void report_draw_marks(plot_axes *ax, const report_panel *pn,
                        const report_panel_data *d, int lines);
+/* plot_axes_finish, telling c->fit where the legend went. */
+void report_axes_finish(plot_axes *ax, const report_draw_ctx *c);
 /* plot_axes_init with the panel's title, tag and legend position. */
 void report_axes_init(plot_axes *ax, const report_draw_ctx *c,
                       const report_panel *pn, double x, double y, double w,
@@ -231,8 +249,9 @@ int report_axes_layout(plot_axes *ax, const report_draw_ctx *c,
 /* Axis setup from a report axis (display unit applied). */
 void report_setup_axis(plot_axis *pa, const report_axis *a,
                        const char *default_label, const char *si_unit);
-/* Natural size of a figure drawn alone [pt]. */
-void report_figure_size(const report_figure *f, double *w, double *h);
+/* The theme at print size: axis labels 8 pt, all text 7 to 9 pt in the
+ * theme's ratios, curves 0.75 to 1 pt (figures with a print width). */
+theme report_print_theme(const theme *t);
 
 /* ---- pages (report_pages.c) ---- */
 int report_page_title(cairo_t *cr, const theme *t, const report *r,
