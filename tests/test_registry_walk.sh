@@ -14,6 +14,9 @@ need="timeout awk sed"
 . "${srcdir:-.}/tests/testlib.sh"
 [ -x /usr/bin/time ] || { echo "SKIP: no /usr/bin/time"; exit 77; }
 cpu_limit=5.0
+# The limit is the optimised build's; AddressSanitizer and UBSan (the
+# suite's second run, check-sanitizers) cost about 3x: a hang is still caught.
+[ -n "${sanitized:-}" ] && cpu_limit=20.0
 
 # walk DESCRIPTION ARGS...: --print ARGS, exit 0 within the CPU limit, or
 # exit 2 with one line naming the --set that breaks a constraint
