@@ -20,7 +20,7 @@ PKG_CHECK_MODULES([NCURSES], [ncursesw >= 6.0])
 PKG_CHECK_MODULES([CAIRO], [cairo >= 1.16 pangocairo >= 1.40 zlib])
 # --field (issue 10): dense normal equations (CBLAS dsyrk, LAPACKE
 # dpotrf/dpotri) and long real FFTs.
-PKG_CHECK_MODULES([FIELD], [openblas lapacke fftw3 >= 3.3])
+PKG_CHECK_MODULES([FIELD], [openblas lapacke fftw3 >= 3.3 zlib])
 # GSL takes its CBLAS from OpenBLAS: with GSL's reference CBLAS linked
 # too, dsyrk would resolve to the slow one.
 GSL_LIBS=`echo "$GSL_LIBS" | $SED 's/-lgslcblas//'`

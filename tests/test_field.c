@@ -284,6 +284,121 @@ START_TEST(refuses_bad_settings) {
 }
 END_TEST
 
+/* Shard k of n encoded into a new buffer (*len bytes). */
+static unsigned char *encode_shard(const field_problem *pb, int k, int n,
+                                   unsigned long long mission, size_t *len) {
+  size_t u = pb->nunknowns;
+  double *nmat = calloc(u * u, sizeof *nmat);
+  field_timing tm = {0, 0, 0, 0};
+  ck_assert_int_eq(field_accumulate(pb, k, n, nmat, NULL, NULL, &tm), 0);
+  field_shard_info h;
+  memset(&h, 0, sizeof h);
+  h.degree = pb->s.degree;
+  h.order = FIELD_ORDER_LMCS;
+  h.shard = k;
+  h.nshards = n;
+  h.narcs = pb->narcs;
+  h.shard_arcs = field_shard_arcs(k, n, pb->narcs);
+  h.mission = mission;
+  h.nforms = 1;
+  h.nunknowns = u;
+  strcpy(h.id[0], "O2");
+  h.observations[0] = (unsigned long long)h.shard_arcs * pb->nsamples;
+  *len = field_shard_size(&h);
+  unsigned char *buf = malloc(*len);
+  const double *mats[1] = {nmat};
+  field_shard_encode(&h, mats, buf);
+  free(nmat);
+  return buf;
+}
+
+/* Three shards of four arcs (2 + 1 + 1, round robin), encoded, decoded,
+ * added and solved: every rms equals the one-process run's to 1e-10
+ * (relative; only the order of the additions differs). */
+START_TEST(merged_shards_equal_one_process) {
+  field_problem pb = problem("O2", 10, 86400, 60, 4, 0);
+  double love[11] = {0};
+  field_result whole, merged;
+  ck_assert_int_eq(field_run(&pb, love, 0.01, NULL, NULL, &whole), 0);
+  size_t u = pb.nunknowns;
+  double *sum = calloc(u * u, sizeof *sum);
+  int arcs = 0;
+  for (int k = 1; k <= 3; k++) {
+    size_t len;
+    unsigned char *buf = encode_shard(&pb, k, 3, 42, &len);
+    field_shard_info h;
+    ck_assert_int_eq(field_shard_decode(buf, len, &h), 0);
+    ck_assert_int_eq(h.shard, k);
+    ck_assert_int_eq(h.nshards, 3);
+    ck_assert_int_eq(h.degree, 10);
+    ck_assert_uint_eq(h.mission, 42);
+    ck_assert_str_eq(h.id[0], "O2");
+    ck_assert_int_eq(h.shard_arcs, k == 1 ? 2 : 1);
+    ck_assert_uint_eq(h.observations[0], (unsigned long long)h.shard_arcs * 1440);
+    arcs += h.shard_arcs;
+    field_shard_add(buf, &h, 0, sum);
+    free(buf);
+  }
+  ck_assert_int_eq(arcs, 4);
+  memset(&merged, 0, sizeof merged);
+  ck_assert_int_eq(field_finish(&pb, sum, love, 0.01, &merged), 0);
+  for (int l = 2; l <= 10; l++) ck_assert_rel(merged.rms[l - 2], whole.rms[l - 2], 1e-10);
+  ck_assert_uint_eq(merged.observations, whole.observations);
+  free(sum);
+  field_result_free(&whole);
+  field_result_free(&merged);
+  field_problem_free(&pb);
+}
+END_TEST
+
+/* A shard cut short, a flipped byte, a foreign file: refused, each with
+ * its own status. */
+START_TEST(shard_decode_refuses_damage) {
+  field_problem pb = problem("O2", 4, 3000, 30, 1, 1e-11);
+  size_t len;
+  unsigned char *buf = encode_shard(&pb, 1, 1, 7, &len);
+  field_shard_info h;
+  ck_assert_uint_eq(len, 64 + 32 + 21 * 22 / 2 * 8 + 4);
+  ck_assert_int_eq(field_shard_decode(buf, len, &h), 0);
+  ck_assert_int_eq(field_shard_decode(buf, len - 1, &h), GSL_EBADLEN);
+  ck_assert_int_eq(field_shard_decode(buf, 40, &h), GSL_EBADLEN);
+  buf[len / 2] ^= 0x10;
+  ck_assert_int_eq(field_shard_decode(buf, len, &h), GSL_ESANITY);
+  buf[len / 2] ^= 0x10;
+  buf[len - 1] ^= 0x01;
+  ck_assert_int_eq(field_shard_decode(buf, len, &h), GSL_ESANITY);
+  buf[len - 1] ^= 0x01;
+  buf[8] = 2; /* version */
+  ck_assert_int_eq(field_shard_decode(buf, len, &h), GSL_EINVAL);
+  buf[8] = 1;
+  buf[0] = 'X';
+  ck_assert_int_eq(field_shard_decode(buf, len, &h), GSL_EINVAL);
+  free(buf);
+  field_problem_free(&pb);
+}
+END_TEST
+
+/* The mission hash follows everything that shapes the normals. */
+START_TEST(mission_hash_follows_the_run) {
+  georeport_params p;
+  registry_defaults(&p);
+  const char *ids[1] = {"O2"};
+  field_problem a = problem("O2", 4, 3000, 30, 1, 0);
+  field_problem b = problem("O2", 4, 3000, 30, 1, 0);
+  field_problem c = problem("O2", 4, 3000, 20, 1, 0);
+  unsigned long long ha = field_mission_hash(&p, &a, ids, 1);
+  ck_assert_uint_eq(ha, field_mission_hash(&p, &b, ids, 1));
+  ck_assert_uint_ne(ha, field_mission_hash(&p, &c, ids, 1));
+  p.h += 1.0;
+  ck_assert_uint_ne(ha, field_mission_hash(&p, &a, ids, 1));
+  /* FNV-1a 64 test vector: "a". */
+  ck_assert_uint_eq(field_fnv1a(FIELD_FNV_OFFSET, "a"), 0xaf63dc4c8601ec8cULL);
+  field_problem_free(&a);
+  field_problem_free(&b);
+  field_problem_free(&c);
+}
+END_TEST
+
 int main(void) {
   gsl_set_error_handler_off();
   Suite *s = suite_create("field");
@@ -297,6 +412,9 @@ int main(void) {
   tcase_add_test(tc, love_numbers_interpolate);
   tcase_add_test(tc, too_short_is_singular);
   tcase_add_test(tc, refuses_bad_settings);
+  tcase_add_test(tc, merged_shards_equal_one_process);
+  tcase_add_test(tc, shard_decode_refuses_damage);
+  tcase_add_test(tc, mission_hash_follows_the_run);
   suite_add_tcase(s, tc);
   return testutil_run(s);
 }

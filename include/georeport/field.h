@@ -133,6 +133,67 @@ int field_run(const field_problem *pb, const double *love, double threshold,
               void (*progress)(int done, int total, void *ctx), void *ctx,
               field_result *r);
 
+/* The two halves of field_run, for shards: field_accumulate adds the
+ * normals of the arcs a with a mod nshards == shard - 1 (shard = 1..
+ * nshards; 1/1 is every arc) to nmat, telling progress after each;
+ * field_finish solves nmat (destroyed) and summarises into r, whose
+ * timing it adds to.  Statuses as field_run. */
+int field_accumulate(const field_problem *pb, int shard, int nshards,
+                     double *nmat, void (*progress)(int done, int total, void *ctx),
+                     void *ctx, field_timing *tm);
+int field_finish(const field_problem *pb, double *nmat, const double *love,
+                 double threshold, field_result *r);
+/* The number of arcs of narcs that shard K of N holds. */
+int field_shard_arcs(int shard, int nshards, int narcs);
+
+/* Shard files (doc/field.md, "Shard files"): the normal equations of a
+ * shard's arcs for each formation of a run, little-endian, a 64-byte
+ * header, a table of formations, the packed upper triangles, a CRC-32.
+ * Encoding and decoding work on memory buffers; the caller does the I/O. */
+#define FIELD_SHARD_MAGIC "GRFLDNEQ"
+#define FIELD_SHARD_VERSION 1
+#define FIELD_SHARD_HEADER 64
+#define FIELD_SHARD_ID_LEN 24    /* = FORMATION_ID_LEN                  */
+#define FIELD_SHARD_MAX_FORMS 64
+#define FIELD_ORDER_LMCS 1       /* l = 2..N, m = 0..l, C_lm then S_lm  */
+
+typedef struct {
+  int degree, order;             /* order: FIELD_ORDER_LMCS             */
+  int shard, nshards;            /* K of N                              */
+  int narcs, shard_arcs;         /* arcs of the run, arcs of the shard  */
+  unsigned long long mission;    /* field_mission_hash                  */
+  int nforms;
+  size_t nunknowns;
+  char id[FIELD_SHARD_MAX_FORMS][FIELD_SHARD_ID_LEN];
+  unsigned long long observations[FIELD_SHARD_MAX_FORMS];
+} field_shard_info;
+
+/* Bytes of the file h describes. */
+size_t field_shard_size(const field_shard_info *h);
+/* Writes h and nmat[f] (nunknowns^2, column-major, upper triangle used)
+ * for f = 0..nforms-1 into buf (field_shard_size(h) bytes). */
+void field_shard_encode(const field_shard_info *h, const double *const *nmat,
+                        unsigned char *buf);
+/* Checks buf (len bytes) and reads its header into h.  Returns 0;
+ * GSL_EINVAL for what is no shard of this version (magic, byte order,
+ * version, order scheme, inconsistent counts); GSL_EBADLEN when len is
+ * not the size the header gives (truncated or extended); GSL_ESANITY
+ * when the CRC-32 does not match (corrupted). */
+int field_shard_decode(const unsigned char *buf, size_t len, field_shard_info *h);
+/* Adds formation f's normals of the checked buf to nmat (upper). */
+void field_shard_add(const unsigned char *buf, const field_shard_info *h, int f,
+                     double *nmat);
+/* 64-bit FNV-1a of text, continuing from h (start: FIELD_FNV_OFFSET). */
+#define FIELD_FNV_OFFSET 0xcbf29ce484222325ULL
+unsigned long long field_fnv1a(unsigned long long h, const char *text);
+/* The mission hash: FNV-1a over the canonical text of every registry
+ * parameter of p, and of each problem's settings, geometry, combination
+ * and noise PSD per bin (%.17g), under its formation's id.  Equal for
+ * runs whose normals are equal by construction. */
+unsigned long long field_mission_hash(const georeport_params *p,
+                                      const field_problem *pbs,
+                                      const char *const *ids, int n);
+
 /* k'_l for l = 0..degree from a table (ascending degrees from 0):
  * linear between tabulated degrees, k'_L L / l above the last one (the
  * 1/l asymptote, Farrell 1972).  Returns GSL_EINVAL for a table that
