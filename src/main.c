@@ -129,6 +129,7 @@ typedef struct {
   int help, version;
   int points_set;
   int batch_option;       /* an option only --batch takes was given */
+  int output_option;      /* -o: --batch's directory, --field --shard's file */
   const char *sim3d_name; /* the first option only --sim3d takes */
   const char *shared_name; /* the first of --degree, --arc, --step */
   const char *field_name;  /* the first option only --field takes */
@@ -149,6 +150,8 @@ static void print_help(void) {
       "       georeport --field [--formation ID]... [--degree N] [--arc S] [--step S]\n"
       "                 [--days D] [--noise white:ASD] [--ewh-threshold M]\n"
       "                 [--json|--csv] [MISSION OPTIONS]\n"
+      "       georeport --field [FIELD OPTIONS] --shard K/N -o FILE\n"
+      "       georeport --field [FIELD OPTIONS] --merge FILE... [--json|--csv]\n"
       "Figures of merit of satellite-geodesy formations (Conlon et al.,\n"
       "\"Enhancing the precision limits of interferometric satellite geodesy\n"
       "missions\"): minimum detectable mass, SNR, optimal separation, noise\n"
@@ -212,6 +215,9 @@ static void print_help(void) {
       "                          of the formation's total noise\n"
       "      --ewh-threshold M   cumulative EWH error defining the resolution [m] (0.01)\n"
       "      --json, --csv       one JSON object / one CSV row per degree\n"
+      "      --shard K/N -o FILE the normal equations of arcs K-1, K-1+N, ...\n"
+      "                          into the shard file FILE\n"
+      "      --merge FILE...     add shards (written with the same options), solve\n"
       "\n"
       "Exit status: 0 success, 1 computation or write failure, 2 bad input.\n",
       stdout);
@@ -325,7 +331,7 @@ static int handle_view_option(parsed *ps, int c, const char *arg) {
   switch (c) {
   case OPT_BATCH: return set_mode(ps, CLI_MODE_BATCH, "--batch");
   case 'r': ps->batch_option = 1; return set_once(&ps->o.report, arg, "-r");
-  case 'o': ps->batch_option = 1; return set_once(&ps->o.outdir, arg, "-o");
+  case 'o': ps->output_option = 1; return set_once(&ps->o.outdir, arg, "-o");
   case OPT_FORMAT:
     ps->batch_option = 1;
     return set_once(&ps->o.formats, arg, "--format");
@@ -356,15 +362,16 @@ static int handle_sim3d_option(parsed *ps, int c, const char *arg) {
   };
   if (c == OPT_SIM3D) return set_mode(ps, CLI_MODE_SIM3D, "--sim3d");
   if (c == OPT_MERGE) {
+    /* --field --merge merges field shards; plain --merge, sweeps. */
     ps->o.sim3d_merge = 1;
-    return set_mode(ps, CLI_MODE_SIM3D, "--merge");
+    return 0;
   }
   const char *name = NULL;
   for (size_t i = 0; i < sizeof names / sizeof *names; i++)
     if (names[i].c == c) name = names[i].name;
   if (!name) return -1;
-  /* --degree, --arc and --step serve --field too. */
-  int shared = c == OPT_DEGREE || c == OPT_ARC || c == OPT_STEP;
+  /* --degree, --arc, --step and --shard serve --field too. */
+  int shared = c == OPT_DEGREE || c == OPT_ARC || c == OPT_STEP || c == OPT_SHARD;
   if (shared && !ps->shared_name) ps->shared_name = name;
   if (!shared && !ps->sim3d_name) ps->sim3d_name = name;
   if (!shared) ps->o.sim3d_option = 1;
@@ -435,18 +442,19 @@ static int check_combinations(const parsed *ps) {
   int listing = m == CLI_MODE_LIST_PARAMS || m == CLI_MODE_LIST_FORMATIONS ||
                 m == CLI_MODE_LIST_PRESETS;
   int field = m == CLI_MODE_FIELD;
+  int sweep_merge = ps->o.sim3d_merge && !field;
   if (ps->o.json && !printing && m != CLI_MODE_SIM3D && !field)
     return reject("--json", "applies to --print, --sim3d and --field only");
   if (ps->o.sim3d_option && (m != CLI_MODE_SIM3D || ps->o.sim3d_merge))
     return reject(ps->sim3d_name, "applies to --sim3d only");
-  if (ps->shared_name && ((m != CLI_MODE_SIM3D && !field) || ps->o.sim3d_merge))
+  if (ps->shared_name && ((m != CLI_MODE_SIM3D && !field) || sweep_merge))
     return reject(ps->shared_name, "applies to --sim3d and --field only");
   if (ps->field_name && !field)
     return reject(ps->field_name, "applies to --field only");
   if (field && ps->o.json && ps->o.csv)
     return usage_error("--json and --csv cannot be combined");
-  if (ps->o.sim3d_merge && (ps->o.json || ps->o.config || ps->o.preset ||
-                            ps->o.nsets || ps->o.nforms))
+  if (sweep_merge && (ps->o.json || ps->o.config || ps->o.preset ||
+                      ps->o.nsets || ps->o.nforms))
     return reject("--merge", "takes only shard files");
   if (m == CLI_MODE_SIM3D && ps->o.nforms)
     return reject("--formation", "does not apply to --sim3d");
@@ -461,6 +469,8 @@ static int check_combinations(const parsed *ps) {
       return reject("--formation", "applies to --print and --field only");
   if (m == CLI_MODE_BENCH && ps->o.nforms)
     return reject("--formation-file", "does not apply to --bench");
+  if (ps->output_option && m != CLI_MODE_BATCH && !field)
+    return reject("-o", "applies to --batch and --field --shard only");
   if (ps->batch_option && m != CLI_MODE_BATCH)
     return usage_error("-r, -o, --format, --dpi and --only apply to --batch only");
   if (ps->o.theme && m != CLI_MODE_BATCH && m != CLI_MODE_DEFAULT)
@@ -480,6 +490,12 @@ static int parse(int argc, char **argv, parsed *ps) {
   }
   if (ps->o.sim3d_merge) {
     /* --merge FILE...: the operands are the shard files. */
+    if (ps->o.mode == CLI_MODE_DEFAULT) {
+      ps->o.mode = CLI_MODE_SIM3D;
+      ps->mode_name = "--merge";
+    } else if (ps->o.mode != CLI_MODE_SIM3D && ps->o.mode != CLI_MODE_FIELD) {
+      return reject(ps->mode_name, "and --merge cannot be combined");
+    }
     ps->o.operands = argv + optind;
     ps->o.noperands = argc - optind;
     optind = argc;

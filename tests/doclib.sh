@@ -29,3 +29,10 @@ doc_path_prog() {
   PATH=$bindir:$PATH
   export PATH
 }
+
+# doc_gnu_parallel: skip (77) unless `parallel` is GNU parallel (Debian
+# package parallel; moreutils has another `parallel`).
+doc_gnu_parallel() {
+  parallel --version 2>/dev/null | grep -q "GNU parallel" ||
+    { echo "SKIP: parallel is not GNU parallel"; exit 77; }
+}

@@ -12,3 +12,10 @@ tests_test_field_CFLAGS = $(TEST_CFLAGS)
 tests_test_field_LDADD = $(TEST_LDADD)
 TESTS += tests/test_field_cli.sh
 EXTRA_DIST += tests/test_field_cli.sh
+# --shard/--merge: refusals and equality (test_field_shard.sh), and
+# doc/field.md's GNU parallel lines and Slurm job array run as written
+# (both skip, 77, without GNU parallel or where Slurm cannot start).
+TESTS += tests/test_field_shard.sh tests/test_field_parallel.sh \
+	tests/test_field_slurm.sh
+EXTRA_DIST += tests/test_field_shard.sh tests/test_field_parallel.sh \
+	tests/test_field_slurm.sh tests/field_same_rms.py

@@ -195,3 +195,24 @@ slurm_kill() {
   done
   kill -9 "$1" 2>/dev/null
 }
+
+# slurm_run_recipe DIR SUBMIT TASKS SECS: start the cluster, source
+# DIR/SUBMIT (a recipe's sbatch lines, which set $jobid to the array) in
+# DIR with the georeport under test first on PATH (doc_path_prog, from
+# tests/doclib.sh), wait up to SECS for the queue to drain and check that
+# the TASKS tasks of the array completed.  Status 1 when the submission
+# failed; the other failures are counted.
+slurm_run_recipe() {
+  slurm_start
+  pass "one-node Slurm up"
+  doc_path_prog
+  jobid=$(cd "$1" && . "./$2" >"$out" 2>"$err" && echo "$jobid")
+  case $jobid in
+    [0-9]*) pass "array and merge submitted (array job $jobid)" ;;
+    *) fail "the recipe's sbatch commands failed"; slurm_log_tail; return 1 ;;
+  esac
+  slurm_wait_idle "$4" || fail "the jobs did not finish within $4 s"
+  states=$(slurm_job_states "$jobid" | sort | uniq -c | awk '{ printf " %s %s", $1, $2 }')
+  [ "$states" = " $3 COMPLETED" ] && pass "$3 array tasks completed" ||
+    fail "array task states:$states"
+}

@@ -7,8 +7,7 @@ set -u
 need="awk cmp parallel"
 . "${srcdir:-.}/tests/testlib.sh"
 . "${srcdir:-.}/tests/doclib.sh"
-parallel --version 2>/dev/null | grep -q "GNU parallel" ||
-  { echo "SKIP: parallel is not GNU parallel"; exit 77; }
+doc_gnu_parallel
 long="--arc 86400 --realisations 20"
 short="--arc 200 --step 20 --realisations 2 --degree 6"
 run=$tmp/run

@@ -22,21 +22,9 @@ doc_recipe "$doc" "Slurm job array" 1 "$long" "$short" >"$run/sweep.sbatch" &&
 run 0 "unsharded sweep" --sim3d --sweep aperture $short || finish
 cp "$out" "$tmp/whole.csv"
 
-slurm_start
-pass "one-node Slurm up"
-doc_path_prog
-# The recipe's commands in the recipe's directory; its $jobid is the array.
-jobid=$(cd "$run" && . ./submit.sh >"$out" 2>"$err" && echo "$jobid")
-case $jobid in
-  [0-9]*) pass "array and merge submitted (array job $jobid)" ;;
-  *) fail "the recipe's sbatch commands failed"; slurm_log_tail; finish ;;
-esac
 # Eight tasks one after another (2 CPUs each on a 2-CPU node), then the
 # merge: seconds; a minute on a loaded machine is still generous.
-slurm_wait_idle 60 || fail "the jobs did not finish within 60 s"
-states=$(slurm_job_states "$jobid" | sort | uniq -c | awk '{ printf " %s %s", $1, $2 }')
-[ "$states" = " 8 COMPLETED" ] && pass "8 array tasks completed" ||
-  fail "array task states:$states"
+slurm_run_recipe "$run" submit.sh 8 60 || finish
 if [ -f "$run/aperture.csv" ]; then
   cmp -s "$run/aperture.csv" "$tmp/whole.csv" &&
     pass "merged by the dependent job, equal to the unsharded sweep" ||

@@ -135,6 +135,18 @@ int cli_cmd_spectrum(const cli_options *o);
 int cli_cmd_bench(const cli_options *o);
 /* CLOCK_MONOTONIC in seconds (bench.c). */
 double cli_bench_now(void);
+/* progress.c: "georeport: LABEL: UNIT done/total, S s left" on stderr,
+ * only when it is a terminal, at most ten times a second. */
+typedef struct {
+  char label[64];
+  const char *unit;
+  int tty;
+  double start, last;
+} cli_progress;
+void cli_progress_init(cli_progress *pr, const char *label, const char *unit);
+void cli_progress_update(cli_progress *pr, size_t done, size_t total);
+/* sim3d_cmd.c: --shard K/N (NULL: 1/1); 0 or CLI_EXIT_USAGE. */
+int cli_parse_shard(const char *text, size_t *k, size_t *n);
 /* bench_sim3d.c: the 3D simulation's figures, appended to --bench. */
 int cli_bench_sim3d(FILE *out, const georeport_params *p);
 /* batch.c (issue 3): --batch */
@@ -146,6 +158,24 @@ int cli_cmd_tui(const cli_options *o);
 int cli_cmd_sim3d(const cli_options *o);
 /* field_cmd.c (issue 10): --field */
 int cli_cmd_field(const cli_options *o);
+/* What field_cmd.c sets up for a run, shard or merge: the settings, the
+ * mission and formations, the Love numbers and each formation's problem. */
+typedef struct {
+  field_settings s;
+  double threshold;
+  cli_setup su;
+  double *love;
+  field_problem *pb;          /* su.nforms                              */
+  const char *ids[FIELD_SHARD_MAX_FORMS];
+} cli_field_run;
+/* field_shard_cmd.c: --field --shard K/N -o FILE and --field --merge. */
+int cli_field_shard(const cli_options *o, const cli_field_run *fr);
+int cli_field_merge(const cli_options *o, const cli_field_run *fr,
+                    field_result *res);
+/* field_cmd.c: the exit status (message on stderr) of field_run's or
+ * field_finish's status; field_accumulate's callback for a cli_progress. */
+int cli_field_status(const char *id, int degree, int st, const field_result *r);
+void cli_field_progress(int done, int total, void *pr);
 /* field_love.c: k'_l, l = 0..degree, from data/love_numbers.txt. */
 int cli_field_love(int degree, double *love);
 /* print_field.c: the --field views. */

@@ -124,26 +124,13 @@ static int select_formations(const cli_options *o, cli_setup *su, char *err,
   return 0;
 }
 
-typedef struct {
-  const char *id;
-  int tty;
-  double start;
-} progress_ctx;
-
-static void progress(int done, int total, void *vctx) {
-  progress_ctx *c = vctx;
-  if (!c->tty) return;
-  double el = cli_bench_now() - c->start;
-  fprintf(stderr, "\rgeoreport: --field %s: arc %d/%d, %.0f s left   ", c->id,
-          done, total, el / done * (total - done));
-  if (done == total) fputc('\n', stderr);
+void cli_field_progress(int done, int total, void *pr) {
+  cli_progress_update(pr, (size_t)done, (size_t)total);
 }
 
-static int run_one(const engine_formation *f, const georeport_params *p,
-                   const field_settings *s, const double *love,
-                   double threshold, field_result *r) {
-  field_problem pb;
-  int st = field_problem_init(&pb, f, p, s);
+static int init_problem(const engine_formation *f, const georeport_params *p,
+                        const field_settings *s, field_problem *pb) {
+  int st = field_problem_init(pb, f, p, s);
   if (st == GSL_EINVAL) {
     cli_error("--formation %s: a link joins two satellites at the same place "
               "on the orbit (no line of sight) or its combination is empty",
@@ -156,55 +143,104 @@ static int run_one(const engine_formation *f, const georeport_params *p,
                              : gsl_strerror(st));
     return CLI_EXIT_FAILURE;
   }
-  progress_ctx pc = {f->def.id, isatty(STDERR_FILENO), cli_bench_now()};
-  st = field_run(&pb, love, threshold, progress, &pc, r);
-  field_problem_free(&pb);
+  return 0;
+}
+
+/* The command line's status for field_run/field_finish's. */
+int cli_field_status(const char *id, int degree, int st, const field_result *r) {
   if (st == GSL_ESING) {
     cli_error("--formation %s: singular normal matrix (condition number %.3g): "
               "the arcs do not resolve degree %d; use more --days or a lower "
               "--degree",
-              f->def.id, r->condition, s->degree);
+              id, r->condition, degree);
     return CLI_EXIT_FAILURE;
   }
   if (st) {
-    cli_error("--formation %s: %s", f->def.id, gsl_strerror(st));
+    cli_error("--formation %s: %s", id, gsl_strerror(st));
     return CLI_EXIT_FAILURE;
   }
   return 0;
 }
 
-int cli_cmd_field(const cli_options *o) {
-  field_settings s;
-  double threshold;
+static int run_one(const cli_field_run *fr, int i, field_result *r) {
+  cli_progress pr;
+  char label[64];
+  snprintf(label, sizeof label, "--field %s", fr->ids[i]);
+  cli_progress_init(&pr, label, "arc");
+  int st = field_run(&fr->pb[i], fr->love, fr->threshold,
+                     pr.tty ? cli_field_progress : NULL, &pr, r);
+  return cli_field_status(fr->ids[i], fr->s.degree, st, r);
+}
+
+static int print_results(const cli_options *o, const cli_field_run *fr,
+                         const field_result *res) {
+  cli_output out;
+  if (cli_output_open(&out)) return CLI_EXIT_FAILURE;
+  cli_field_view v = {&fr->s, &fr->su.m.p, fr->threshold, fr->su.forms, res,
+                      fr->su.nforms};
+  int ok = (o->json ? cli_print_field_json(out.fp, &v)
+            : o->csv ? cli_print_field_csv(out.fp, &v)
+                     : cli_print_field_table(out.fp, &v)) == 0;
+  return cli_output_close(&out, ok);
+}
+
+/* Settings, formations, Love numbers and every formation's problem. */
+static int setup_run(const cli_options *o, cli_field_run *fr) {
   char err[512];
-  int st = build_settings(o, &s, &threshold);
+  memset(fr, 0, sizeof *fr);
+  int st = build_settings(o, &fr->s, &fr->threshold);
   if (st) return st;
-  cli_setup su;
-  if ((st = select_formations(o, &su, err, sizeof err))) {
+  if ((st = select_formations(o, &fr->su, err, sizeof err))) {
     cli_error("%s", err);
     return st;
   }
-  double *love = malloc((size_t)(s.degree + 1) * sizeof *love);
-  field_result *res = calloc((size_t)su.nforms, sizeof *res);
-  if (!love || !res) st = CLI_EXIT_FAILURE;
-  if (!st) st = cli_field_love(s.degree, love);
-  for (int i = 0; i < su.nforms && !st; i++)
-    st = run_one(&su.forms[i], &su.m.p, &s, love, threshold, &res[i]);
-  if (!st) {
-    cli_output out;
-    if (cli_output_open(&out)) {
-      st = CLI_EXIT_FAILURE;
-    } else {
-      cli_field_view v = {&s, &su.m.p, threshold, su.forms, res, su.nforms};
-      int ok = (o->json ? cli_print_field_json(out.fp, &v)
-                : o->csv ? cli_print_field_csv(out.fp, &v)
-                         : cli_print_field_table(out.fp, &v)) == 0;
-      st = cli_output_close(&out, ok);
-    }
+  if (fr->su.nforms > FIELD_SHARD_MAX_FORMS) {
+    cli_error("--formation: at most %d formations a run", FIELD_SHARD_MAX_FORMS);
+    return CLI_EXIT_USAGE;
   }
-  for (int i = 0; res && i < su.nforms; i++) field_result_free(&res[i]);
+  fr->love = malloc((size_t)(fr->s.degree + 1) * sizeof *fr->love);
+  fr->pb = calloc((size_t)fr->su.nforms, sizeof *fr->pb);
+  if (!fr->love || !fr->pb) return CLI_EXIT_FAILURE;
+  st = cli_field_love(fr->s.degree, fr->love);
+  for (int i = 0; i < fr->su.nforms && !st; i++) {
+    fr->ids[i] = fr->su.forms[i].def.id;
+    st = init_problem(&fr->su.forms[i], &fr->su.m.p, &fr->s, &fr->pb[i]);
+  }
+  return st;
+}
+
+static void free_run(cli_field_run *fr) {
+  for (int i = 0; fr->pb && i < fr->su.nforms; i++) field_problem_free(&fr->pb[i]);
+  free(fr->pb);
+  free(fr->love);
+  cli_setup_free(&fr->su);
+}
+
+int cli_cmd_field(const cli_options *o) {
+  cli_field_run fr;
+  int st = setup_run(o, &fr);
+  if (!st && o->sim3d_shard && o->sim3d_merge) {
+    cli_error("--shard and --merge cannot be combined");
+    st = CLI_EXIT_USAGE;
+  }
+  if (!st && !!o->sim3d_shard != !!o->outdir) {
+    cli_error(o->outdir ? "-o FILE applies to --field with --shard only"
+                        : "--shard K/N needs -o FILE (the shard file)");
+    st = CLI_EXIT_USAGE;
+  }
+  if (!st && o->sim3d_shard) {
+    st = cli_field_shard(o, &fr);
+    free_run(&fr);
+    return st;
+  }
+  field_result *res = st ? NULL : calloc((size_t)fr.su.nforms, sizeof *res);
+  if (!st && !res) st = CLI_EXIT_FAILURE;
+  if (!st && o->sim3d_merge) st = cli_field_merge(o, &fr, res);
+  for (int i = 0; !o->sim3d_merge && i < fr.su.nforms && !st; i++)
+    st = run_one(&fr, i, &res[i]);
+  if (!st) st = print_results(o, &fr, res);
+  for (int i = 0; res && i < fr.su.nforms; i++) field_result_free(&res[i]);
   free(res);
-  free(love);
-  cli_setup_free(&su);
+  free_run(&fr);
   return st;
 }

@@ -112,12 +112,10 @@ static void report_failure(const georeport_params *p, const sim3d_config *c,
 }
 
 static void progress(size_t done, size_t total, void *ctx) {
-  (void)ctx;
-  fprintf(stderr, "\rgeoreport: sim3d sweep %zu/%zu separations%s", done, total,
-          done == total ? "\n" : "");
+  cli_progress_update(ctx, done, total);
 }
 
-static int parse_shard(const char *text, size_t *k, size_t *n) {
+int cli_parse_shard(const char *text, size_t *k, size_t *n) {
   unsigned long a, b;
   char tail;
   if (!text) {
@@ -146,7 +144,7 @@ static int run_sweep(const cli_options *o, const georeport_params *p,
     return CLI_EXIT_USAGE;
   }
   size_t k, nparts, first, count, total = sim3d_sweep_count(&spec);
-  int st = parse_shard(o->sim3d_shard, &k, &nparts);
+  int st = cli_parse_shard(o->sim3d_shard, &k, &nparts);
   if (st) return st;
   sim3d_sweep_shard(&spec, k - 1, nparts, &first, &count);
   sim3d_sweep_point *pts = calloc(count ? count : 1, sizeof *pts);
@@ -159,9 +157,10 @@ static int run_sweep(const cli_options *o, const georeport_params *p,
     free(pts);
     return st;
   }
-  int tty = isatty(STDERR_FILENO);
-  int status = sim3d_sweep(p, f, c, &spec, first, count, 0, tty ? progress : NULL,
-                           NULL, pts);
+  cli_progress pr;
+  cli_progress_init(&pr, "sim3d sweep", "separations");
+  int status = sim3d_sweep(p, f, c, &spec, first, count, 0, pr.tty ? progress : NULL,
+                           &pr, pts);
   if (status) {
     for (size_t i = 0; i < count; i++)
       if (pts[i].status) {
