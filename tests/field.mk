@@ -16,6 +16,6 @@ EXTRA_DIST += tests/test_field_cli.sh
 # doc/field.md's GNU parallel lines and Slurm job array run as written
 # (both skip, 77, without GNU parallel or where Slurm cannot start).
 TESTS += tests/test_field_shard.sh tests/test_field_parallel.sh \
-	tests/test_field_slurm.sh
+	tests/test_field_slurm.sh tests/test_field_progress.sh
 EXTRA_DIST += tests/test_field_shard.sh tests/test_field_parallel.sh \
-	tests/test_field_slurm.sh tests/field_same_rms.py
+	tests/test_field_slurm.sh tests/test_field_progress.sh tests/field_same_rms.py

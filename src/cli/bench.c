@@ -223,7 +223,8 @@ int cli_cmd_bench(const cli_options *o) {
     status = cli_output_open(&out);
     if (!status)
       status = cli_output_close(&out, bench_table(out.fp, c) == 0 &&
-                                          cli_bench_sim3d(out.fp, &s.m.p) == 0);
+                                          cli_bench_sim3d(out.fp, &s.m.p) == 0 &&
+                                          cli_bench_field(out.fp, &s.m.p) == 0);
   }
   if (c) bench_release(c);
   free(c);

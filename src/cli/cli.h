@@ -149,6 +149,8 @@ void cli_progress_update(cli_progress *pr, size_t done, size_t total);
 int cli_parse_shard(const char *text, size_t *k, size_t *n);
 /* bench_sim3d.c: the 3D simulation's figures, appended to --bench. */
 int cli_bench_sim3d(FILE *out, const georeport_params *p);
+/* bench_field.c: the degree-60 field arc's split, appended to --bench. */
+int cli_bench_field(FILE *out, const georeport_params *p);
 /* batch.c (issue 3): --batch */
 int cli_cmd_batch(const cli_options *o);
 /* tui_cmd.c (issue 4): the interactive view, started when no mode is

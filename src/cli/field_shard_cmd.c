@@ -145,7 +145,8 @@ static int decode(const char *path, const unsigned char *buf, size_t len,
                   field_shard_info *h) {
   int st = field_shard_decode(buf, len, h);
   if (st == GSL_EINVAL)
-    cli_error("--merge: %s: not a georeport --field shard of format version %d",
+    cli_error("--merge: %s: not a georeport --field shard of format version %d "
+              "(or its header is damaged)",
               path, FIELD_SHARD_VERSION);
   else if (st == GSL_EBADLEN && len >= FIELD_SHARD_HEADER)
     cli_error("--merge: %s: truncated or extended: %zu bytes, its header gives %zu",
