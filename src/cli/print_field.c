@@ -21,7 +21,7 @@ static const char *noise_name(const field_settings *s) {
 int cli_print_field_table(FILE *out, const cli_field_view *v) {
   const field_settings *s = v->s;
   int N = s->degree;
-  fprintf(out, "Gravity-field error spectra (issue 10): %d arcs of %g s at %g s, ",
+  fprintf(out, "Gravity-field error spectra: %d arcs of %g s at %g s, ",
           (int)floor(s->days * 86400.0 / s->arc + 1e-9),
           s->arc, s->step);
   if (s->white_asd > 0)
