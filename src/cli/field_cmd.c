@@ -14,6 +14,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "cli.h"
+#include "georeport/cfgdoc.h"
 #include "georeport/field.h"
 #include "georeport/sim3d.h"
 #include "json.h"
@@ -36,16 +37,23 @@ static int bad(const char *opt, const char *expected, const char *text) {
   return CLI_EXIT_USAGE;
 }
 
+/* text is all of one finite number above lo, read in the "C" locale as
+ * every number georeport reads (cfg_strtod). */
+static int finite_above(const char *text, double lo, double *v) {
+  char *end;
+  errno = 0;
+  *v = cfg_strtod(text, &end);
+  return !errno && end != text && !*end && isfinite(*v) && *v > lo;
+}
+
 /* A finite number above lo (text NULL: keep *out). */
 static int number_above(const char *opt, const char *text, double lo,
                         double *out) {
   if (!text) return 0;
-  char *end, expected[64];
-  errno = 0;
-  double v = strtod(text, &end);
+  char expected[64];
   snprintf(expected, sizeof expected, "a number above %g", lo);
-  if (errno || end == text || *end || !isfinite(v) || !(v > lo))
-    return bad(opt, expected, text);
+  double v;
+  if (!finite_above(text, lo, &v)) return bad(opt, expected, text);
   *out = v;
   return 0;
 }
@@ -65,10 +73,8 @@ static int parse_noise(const char *text, double *asd) {
   if (!text) return 0;
   if (strncmp(text, "white:", 6) != 0)
     return bad("--noise", "white:ASD (ASD > 0, m s^-2 Hz^-1/2)", text);
-  char *end;
-  errno = 0;
-  double v = strtod(text + 6, &end);
-  if (errno || end == text + 6 || *end || !isfinite(v) || !(v > 0))
+  double v;
+  if (!finite_above(text + 6, 0, &v))
     return bad("--noise", "white:ASD (ASD > 0, m s^-2 Hz^-1/2)", text);
   *asd = v;
   return 0;
