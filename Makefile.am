@@ -2,7 +2,7 @@
 # Copyright (C) 2026 The georeport developers
 # Non-recursive build: each folder describes itself in a local.mk.
 ACLOCAL_AMFLAGS = -I m4
-AM_CPPFLAGS = -I$(top_srcdir)/include -DPKGDATADIR='"$(pkgdatadir)"'
+AM_CPPFLAGS = -I$(top_srcdir)/include -I$(top_srcdir)/src -DPKGDATADIR='"$(pkgdatadir)"'
 AM_CFLAGS = $(WARN_CFLAGS) $(SAN_CFLAGS) $(PTHREAD_CFLAGS) $(GSL_CFLAGS) $(LIBCONFIG_CFLAGS) \
 	$(FIELD_CFLAGS)
 AM_LDFLAGS = $(SAN_CFLAGS) $(PTHREAD_CFLAGS)

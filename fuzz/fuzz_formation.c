@@ -5,8 +5,8 @@
  * engine.  Any input must load or be refused, without a crash, a leak or
  * a hang. */
 #include "fuzz_input.h"
-#include "georeport/engine.h"
-#include "georeport/mission.h"
+#include "model/engine.h"
+#include "config/mission.h"
 
 /* ~70 kB: static rather than on libFuzzer's stack. */
 static formation_def def;

@@ -4,7 +4,7 @@
  * by both parsers, ICGEM .gfc and CSV.  Any input must load or be refused,
  * without a crash, a leak or a hang. */
 #include "fuzz_input.h"
-#include "georeport/gravity_file.h"
+#include "config/gravity_file.h"
 
 /* The degree --sim3d asks for by default is far lower; 60 lets the
  * fuzzer reach the skipping of coefficients above it and the allocation

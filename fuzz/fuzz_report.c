@@ -3,7 +3,7 @@
 /* libFuzzer harness: report files (report_load, --batch -r FILE).  Any
  * input must load or be refused, without a crash, a leak or a hang. */
 #include "fuzz_input.h"
-#include "georeport/report.h"
+#include "report/report.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   const char *path = fuzz_input_file(data, size, "cfg");

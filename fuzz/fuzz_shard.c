@@ -17,7 +17,7 @@
 #include <string.h>
 #include <zlib.h>
 
-#include "georeport/field.h"
+#include "field/field.h"
 
 /* The merge's matrices are u x u per formation: above this degree the
  * harness stops after the decode, so a run stays fast (the decoder

@@ -3,7 +3,7 @@
 /* libFuzzer harness: theme files (theme_load on a path, --theme FILE).
  * Any input must load or be refused, without a crash, a leak or a hang. */
 #include "fuzz_input.h"
-#include "georeport/theme.h"
+#include "plot/theme.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   const char *path = fuzz_input_file(data, size, "theme");

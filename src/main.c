@@ -20,8 +20,8 @@
 #include <gsl/gsl_errno.h>
 
 #include "cli/cli.h"
-#include "georeport/jobs.h"
-#include "georeport/tui.h"
+#include "model/jobs.h"
+#include "tui/tui.h"
 
 /* Long-only options get values outside the char range so that optopt
  * tells them apart from short options. */

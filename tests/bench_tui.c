@@ -12,7 +12,7 @@
 #include <stdlib.h>
 
 #include "../src/cli/cli.h"
-#include "georeport/tui.h"
+#include "tui/tui.h"
 
 int main(int argc, char **argv) {
   static double love[TUI_FIELD_DEGREE + 1];

@@ -17,7 +17,7 @@
  * so these functions are for use inside check tests only. */
 #ifndef GEOREPORT_TESTS_PAPER_CLOSED_FORMS_H
 #define GEOREPORT_TESTS_PAPER_CLOSED_FORMS_H
-#include "georeport/params.h"
+#include "model/params.h"
 
 /* (<complex.h> is not included here so that tests may use the name I.) */
 

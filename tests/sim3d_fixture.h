@@ -4,8 +4,8 @@
  * 100 km arms and the built-in degree-10 field as the prior. */
 #ifndef GEOREPORT_SIM3D_FIXTURE_H
 #define GEOREPORT_SIM3D_FIXTURE_H
-#include "georeport/registry.h"
-#include "georeport/sim3d.h"
+#include "config/registry.h"
+#include "sim3d/sim3d.h"
 
 static georeport_params params;
 static sim3d_field prior;

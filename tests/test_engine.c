@@ -16,12 +16,12 @@
 #include <math.h>
 #include <string.h>
 
-#include "georeport/analysis.h"
-#include "georeport/constants.h"
-#include "georeport/engine.h"
-#include "georeport/expr.h"
-#include "georeport/formation.h"
-#include "georeport/registry.h"
+#include "model/analysis.h"
+#include "model/constants.h"
+#include "model/engine.h"
+#include "model/expr.h"
+#include "model/formation.h"
+#include "config/registry.h"
 #include "paper_closed_forms.h"
 #include "testutil.h"
 

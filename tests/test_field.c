@@ -10,10 +10,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "georeport/field.h"
-#include "georeport/registry.h"
-#include "georeport/sim3d.h"
-#include "georeport/sphharm.h"
+#include "field/field.h"
+#include "config/registry.h"
+#include "sim3d/sim3d.h"
+#include "sphharm/sphharm.h"
 #include "testutil.h"
 
 #define RE 6378136.3

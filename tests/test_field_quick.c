@@ -9,10 +9,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "georeport/field.h"
-#include "georeport/field_settings.h"
-#include "georeport/registry.h"
-#include "georeport/sim3d.h"
+#include "field/field.h"
+#include "config/field_settings.h"
+#include "config/registry.h"
+#include "sim3d/sim3d.h"
 #include "testutil.h"
 
 /* The factors the issue states for 5 <= l <= N and for the resolution. */

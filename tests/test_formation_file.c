@@ -5,9 +5,9 @@
 #include <gsl/gsl_errno.h>
 #include <string.h>
 
-#include "georeport/engine.h"
-#include "georeport/mission.h"
-#include "georeport/registry.h"
+#include "model/engine.h"
+#include "config/mission.h"
+#include "config/registry.h"
 #include "testutil.h"
 
 static char err[1024];

@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <time.h>
 
-#include "georeport/jobs.h"
+#include "model/jobs.h"
 #include "../src/model/parallel.h"
 #include "testutil.h"
 

@@ -15,8 +15,8 @@
  *    the band limits fmin and fmax, the noise budget. */
 #include <math.h>
 
-#include "georeport/engine.h"
-#include "georeport/mdm.h"
+#include "model/engine.h"
+#include "model/mdm.h"
 #include "paper_closed_forms.h"
 #include "testutil.h"
 

@@ -8,9 +8,9 @@
 #include <gsl/gsl_errno.h>
 #include <math.h>
 
-#include "georeport/analysis.h"
-#include "georeport/mdm.h"
-#include "georeport/registry.h"
+#include "model/analysis.h"
+#include "model/mdm.h"
+#include "config/registry.h"
 #include "testutil.h"
 
 static const char *const ids[] = {"O2", "T3", "T3-DM", "T6-DM", "TDI-alpha"};

@@ -16,11 +16,11 @@
 #include <math.h>
 #include <string.h>
 
-#include "georeport/engine.h"
-#include "georeport/mdm.h"
-#include "georeport/optics.h"
-#include "georeport/registry.h"
-#include "georeport/results.h"
+#include "model/engine.h"
+#include "model/mdm.h"
+#include "model/optics.h"
+#include "config/registry.h"
+#include "model/results.h"
 #include "testutil.h"
 
 static const engine_bound *brute_b;

@@ -11,8 +11,8 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "georeport/mission.h"
-#include "georeport/registry.h"
+#include "config/mission.h"
+#include "config/registry.h"
 #include "locale_util.h"
 #include "testutil.h"
 

@@ -10,8 +10,8 @@
 #include <gsl/gsl_sf_bessel.h>
 #include <math.h>
 
-#include "georeport/constants.h"
-#include "georeport/optics.h"
+#include "model/constants.h"
+#include "model/optics.h"
 #include "paper_closed_forms.h"
 #include "testutil.h"
 

@@ -10,10 +10,10 @@
  * 25 mW, 5 cm receiving radius, w0 = 2.5 mm unless stated. */
 #include <math.h>
 
-#include "georeport/analysis.h"
-#include "georeport/engine.h"
-#include "georeport/mdm.h"
-#include "georeport/optics.h"
+#include "model/analysis.h"
+#include "model/engine.h"
+#include "model/mdm.h"
+#include "model/optics.h"
 #include "paper_closed_forms.h"
 #include "testutil.h"
 

@@ -10,7 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "georeport/plot.h"
+#include "plot/plot.h"
 #include "testutil.h"
 
 #define W 240

@@ -4,7 +4,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "georeport/plot.h"
+#include "plot/plot.h"
 #include "locale_util.h"
 #include "testutil.h"
 

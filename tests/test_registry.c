@@ -5,7 +5,7 @@
 #include <stddef.h>
 #include <string.h>
 
-#include "georeport/registry.h"
+#include "config/registry.h"
 #include "testutil.h"
 
 static const char *const groups[] = {"orbit", "accelerometer", "laser",

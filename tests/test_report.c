@@ -14,11 +14,11 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "georeport/engine.h"
-#include "georeport/sim3d.h"
-#include "georeport/report.h"
-#include "georeport/spectra.h"
-#include "georeport/sweep.h"
+#include "model/engine.h"
+#include "sim3d/sim3d.h"
+#include "report/report.h"
+#include "model/spectra.h"
+#include "model/sweep.h"
 #include "testutil.h"
 #include "../src/report/report_internal.h" /* report_markup_plain */
 

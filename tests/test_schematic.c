@@ -9,9 +9,9 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "georeport/plot.h"
-#include "georeport/registry.h"
-#include "georeport/schematic.h"
+#include "plot/plot.h"
+#include "config/registry.h"
+#include "plot/schematic.h"
 #include "testutil.h"
 #include "../src/plot/schematic_internal.h"
 

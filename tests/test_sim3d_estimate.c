@@ -9,9 +9,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "georeport/registry.h"
-#include "georeport/sim3d.h"
-#include "georeport/spectra.h"
+#include "config/registry.h"
+#include "sim3d/sim3d.h"
+#include "model/spectra.h"
 #include "sim3d_fixture.h"
 #include "testutil.h"
 

@@ -9,8 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "georeport/sim3d.h"
-#include "georeport/sphharm.h"
+#include "sim3d/sim3d.h"
+#include "sphharm/sphharm.h"
 #include "testutil.h"
 
 /* Scaled functions q_nm(t) = P_nm(t) / (1 - t^2)^(m/2) to degree n. */

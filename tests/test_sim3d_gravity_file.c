@@ -9,8 +9,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "georeport/gravity_file.h"
-#include "georeport/sim3d.h"
+#include "config/gravity_file.h"
+#include "sim3d/sim3d.h"
 #include "testutil.h"
 
 static char path_buf[4096];

@@ -11,8 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "georeport/registry.h"
-#include "georeport/sim3d.h"
+#include "config/registry.h"
+#include "sim3d/sim3d.h"
 #include "sim3d_fixture.h"
 #include "testutil.h"
 

@@ -6,7 +6,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "georeport/sim3d.h"
+#include "sim3d/sim3d.h"
 #include "testutil.h"
 
 static double energy(const double *y, double gm) {

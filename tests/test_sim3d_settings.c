@@ -9,9 +9,9 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "georeport/report.h"
-#include "georeport/sim3d.h"
-#include "georeport/sim3d_settings.h"
+#include "report/report.h"
+#include "sim3d/sim3d.h"
+#include "config/sim3d_settings.h"
 #include "testutil.h"
 
 /* Every row: found by key and option, its default accepted by its own

@@ -7,7 +7,7 @@
 #include <gsl/gsl_errno.h>
 #include <string.h>
 
-#include "georeport/solve.h"
+#include "model/solve.h"
 #include "testutil.h"
 
 static engine_formation o2;

@@ -6,8 +6,8 @@
  * laser phase noise conventions (errata 3 and 4) and the band edge. */
 #include <math.h>
 
-#include "georeport/constants.h"
-#include "georeport/spectra.h"
+#include "model/constants.h"
+#include "model/spectra.h"
 #include "paper_closed_forms.h"
 #include "testutil.h"
 

@@ -7,7 +7,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "georeport/sphharm.h"
+#include "sphharm/sphharm.h"
 #include "testutil.h"
 
 #define GM 3.986004415e14

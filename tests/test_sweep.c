@@ -5,10 +5,10 @@
 #include <gsl/gsl_errno.h>
 #include <string.h>
 
-#include "georeport/analysis.h"
-#include "georeport/optics.h"
-#include "georeport/registry.h"
-#include "georeport/sweep.h"
+#include "model/analysis.h"
+#include "model/optics.h"
+#include "config/registry.h"
+#include "model/sweep.h"
 #include "testutil.h"
 #include "../src/model/optimum_cache.h"
 

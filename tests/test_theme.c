@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "georeport/theme.h"
+#include "plot/theme.h"
 #include "testutil.h"
 
 static void path_of(char *buf, size_t len, const char *rel) {

@@ -19,8 +19,8 @@
 #include <string.h>
 
 #include "../src/report/report_internal.h"
-#include "georeport/mission.h"
-#include "georeport/registry.h"
+#include "config/mission.h"
+#include "config/registry.h"
 #include "testutil.h"
 
 #define SAME_COLOUR 0.15

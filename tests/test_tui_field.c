@@ -18,8 +18,8 @@
 
 #include "../src/tui/field.h"
 #include "../src/tui/state.h"
-#include "georeport/registry.h"
-#include "georeport/sim3d.h"
+#include "config/registry.h"
+#include "sim3d/sim3d.h"
 #include "testutil.h"
 
 #define N TUI_FIELD_DEGREE

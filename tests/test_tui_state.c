@@ -20,7 +20,7 @@
 #include "../src/tui/keys.h"
 #include "../src/tui/layout.h"
 #include "../src/tui/state.h"
-#include "georeport/registry.h"
+#include "config/registry.h"
 #include "testutil.h"
 
 #define ESC 27

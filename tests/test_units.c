@@ -4,7 +4,7 @@
  * dimension errors, choices, engineering formatting, locale independence. */
 #include <string.h>
 
-#include "georeport/registry.h"
+#include "config/registry.h"
 #include "locale_util.h"
 #include "testutil.h"
 

@@ -11,9 +11,9 @@
 #include <gsl/gsl_errno.h>
 
 #include "api_internal.h"
-#include "georeport/field.h"
-#include "georeport/love_file.h"
-#include "georeport/sim3d.h"
+#include "field/field.h"
+#include "config/love_file.h"
+#include "sim3d/sim3d.h"
 
 #define API_FIELD_MAX_SAMPLES 1e7 /* per arc, as --field */
 

@@ -4,9 +4,9 @@
 #ifndef GEOREPORT_API_INTERNAL_H
 #define GEOREPORT_API_INTERNAL_H
 #include "georeport/georeport.h"
-#include "georeport/engine.h"
-#include "georeport/mission.h"
-#include "georeport/results.h"
+#include "model/engine.h"
+#include "config/mission.h"
+#include "model/results.h"
 
 #define API_MAX_USER GEOREPORT_MAX_FORMATIONS
 #define API_ERR_LEN 1024

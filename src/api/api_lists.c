@@ -7,8 +7,8 @@
 #include <string.h>
 
 #include "api_internal.h"
-#include "georeport/registry.h"
-#include "georeport/sweep.h"
+#include "config/registry.h"
+#include "model/sweep.h"
 
 int georeport_param_count(void) { return (int)registry_count(); }
 

@@ -11,7 +11,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "api_internal.h"
-#include "georeport/registry.h"
+#include "config/registry.h"
 
 int api_fail(georeport_mission *m, int status, const char *fmt, ...) {
   va_list ap;

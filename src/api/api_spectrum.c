@@ -10,10 +10,10 @@
 #include <gsl/gsl_errno.h>
 
 #include "api_internal.h"
-#include "georeport/analysis.h"
-#include "georeport/registry.h"
-#include "georeport/spectra.h"
-#include "georeport/sweep.h"
+#include "model/analysis.h"
+#include "config/registry.h"
+#include "model/spectra.h"
+#include "model/sweep.h"
 
 int georeport_band(georeport_mission *m, double *fmin, double *fmax) {
   api_begin(m);

@@ -12,8 +12,8 @@
 #include <string.h>
 
 #include "cli.h"
-#include "georeport/plot.h"
-#include "georeport/report.h"
+#include "plot/plot.h"
+#include "report/report.h"
 
 /* "pdf,png,svg" -> bit mask of plot formats. */
 static int parse_formats(const char *list, unsigned *mask) {

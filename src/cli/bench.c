@@ -25,11 +25,11 @@
 #include <gsl/gsl_errno.h>
 
 #include "cli.h"
-#include "georeport/jobs.h"
-#include "georeport/tui.h"
-#include "georeport/mdm.h"
-#include "georeport/registry.h"
-#include "georeport/spectra.h"
+#include "model/jobs.h"
+#include "tui/tui.h"
+#include "model/mdm.h"
+#include "config/registry.h"
+#include "model/spectra.h"
 
 #define BENCH_BATCHES 7
 #define BENCH_BATCH_S 0.02

@@ -13,8 +13,8 @@
 #include <stdlib.h>
 
 #include "cli.h"
-#include "georeport/field.h"
-#include "georeport/sim3d.h"
+#include "field/field.h"
+#include "sim3d/sim3d.h"
 
 #define BENCH_FIELD_DEGREE 60
 #define BENCH_FIELD_STEP 5.0

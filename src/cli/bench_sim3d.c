@@ -10,7 +10,7 @@
 #include <stdlib.h>
 
 #include "cli.h"
-#include "georeport/sim3d.h"
+#include "sim3d/sim3d.h"
 
 #define ACC_SECONDS 0.2 /* how long the acceleration loop runs */
 

@@ -8,13 +8,13 @@
 #define GEOREPORT_CLI_H
 #include <stddef.h>
 #include <stdio.h>
-#include "georeport/engine.h"
-#include "georeport/field.h"
-#include "georeport/field_settings.h"
-#include "georeport/mission.h"
-#include "georeport/results.h"
-#include "georeport/sim3d.h"
-#include "georeport/sim3d_settings.h"
+#include "model/engine.h"
+#include "field/field.h"
+#include "config/field_settings.h"
+#include "config/mission.h"
+#include "model/results.h"
+#include "sim3d/sim3d.h"
+#include "config/sim3d_settings.h"
 
 /* Exit statuses (DEVELOPERS): bad input is 2, a failed computation or
  * write is 1. */

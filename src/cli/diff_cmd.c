@@ -14,7 +14,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "cli.h"
-#include "georeport/registry.h"
+#include "config/registry.h"
 #include "json.h"
 
 typedef struct {

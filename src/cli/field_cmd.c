@@ -19,9 +19,9 @@
 #include <gsl/gsl_errno.h>
 
 #include "cli.h"
-#include "georeport/cfgdoc.h"
-#include "georeport/field.h"
-#include "georeport/sim3d.h"
+#include "config/cfgdoc.h"
+#include "field/field.h"
+#include "sim3d/sim3d.h"
 #include "json.h"
 
 static const char *const default_formations[] = {"O2", "T3"};

@@ -7,7 +7,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "cli.h"
-#include "georeport/love_file.h"
+#include "config/love_file.h"
 
 int cli_field_love(int degree, double *love) {
   char err[1200];

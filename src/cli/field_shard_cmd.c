@@ -15,7 +15,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "cli.h"
-#include "georeport/atomic_file.h"
+#include "config/atomic_file.h"
 
 static void free_mats(double **nmat, int n) {
   for (int f = 0; f < n; f++) free(nmat[f]);

@@ -8,7 +8,7 @@
 #define GEOREPORT_CLI_JSON_H
 #include <stddef.h>
 #include <stdio.h>
-#include "georeport/params.h"
+#include "model/params.h"
 
 #define JSON_MAX_DEPTH 8
 

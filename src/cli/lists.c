@@ -10,7 +10,7 @@
 #include <string.h>
 
 #include "cli.h"
-#include "georeport/registry.h"
+#include "config/registry.h"
 #include "json.h"
 
 /* A Markdown table cell: '|' would end the cell early. */

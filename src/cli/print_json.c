@@ -13,7 +13,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "cli.h"
-#include "georeport/registry.h"
+#include "config/registry.h"
 #include "json.h"
 
 static int is_alias(const registry_param *r) {

@@ -9,8 +9,8 @@
 #include <stdio.h>
 
 #include "cli.h"
-#include "georeport/registry.h"
-#include "georeport/spectra.h"
+#include "config/registry.h"
+#include "model/spectra.h"
 
 #define NCOLS (2 + NOISE_COUNT + 1) /* f, signal, noises, total */
 #define ASD_UNIT " [m s^-2 Hz^-1/2]"

@@ -12,8 +12,8 @@
 #include <gsl/gsl_errno.h>
 
 #include "cli.h"
-#include "georeport/field.h"
-#include "georeport/registry.h"
+#include "field/field.h"
+#include "config/registry.h"
 
 /* Parameters shown in the header line: the ones that set the regime. */
 static const char *const header_params[] = {

@@ -10,8 +10,8 @@
 #include <string.h>
 
 #include "cli.h"
-#include "georeport/cfgdoc.h"
-#include "georeport/registry.h"
+#include "config/cfgdoc.h"
+#include "config/registry.h"
 
 /* A mission file's `formations` must name formations of known (the
  * built-ins and the --formation-file ones), with the file's line. */

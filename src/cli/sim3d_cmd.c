@@ -15,8 +15,8 @@
 #include <gsl/gsl_errno.h>
 
 #include "cli.h"
-#include "georeport/gravity_file.h"
-#include "georeport/sim3d.h"
+#include "config/gravity_file.h"
+#include "sim3d/sim3d.h"
 
 /* The built-in field's seed: fixed, so the default prior never changes
  * (--seed is the noise's). */

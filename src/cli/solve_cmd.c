@@ -13,8 +13,8 @@
 #include <gsl/gsl_errno.h>
 
 #include "cli.h"
-#include "georeport/cfgdoc.h"
-#include "georeport/solve.h"
+#include "config/cfgdoc.h"
+#include "model/solve.h"
 #include "json.h"
 
 typedef struct {

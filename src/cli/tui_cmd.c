@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
-#include "georeport/tui.h"
+#include "tui/tui.h"
 
 /* The field panel's Love numbers, or NULL: the panel then says so (the
  * error is on stderr, the rest of the view works). */

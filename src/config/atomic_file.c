@@ -1,8 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
  * Copyright (C) 2026 The georeport developers */
-/* atomic_file: temporary file, fsync, rename (georeport/atomic_file.h). */
+/* atomic_file: temporary file, fsync, rename (config/atomic_file.h). */
 #define _GNU_SOURCE
-#include "georeport/atomic_file.h"
+#include "config/atomic_file.h"
 
 #include <ctype.h>
 #include <dirent.h>

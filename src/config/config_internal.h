@@ -1,14 +1,14 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
  * Copyright (C) 2026 The georeport developers */
 /* Helpers shared by the sources in src/config beyond the public
- * georeport/cfgdoc.h.  Everything is locale-independent: mission files and
+ * config/cfgdoc.h.  Everything is locale-independent: mission files and
  * --set values must mean the same under de_DE (decimal comma) as under C. */
 #ifndef GEOREPORT_CONFIG_INTERNAL_H
 #define GEOREPORT_CONFIG_INTERNAL_H
 #include <stddef.h>
 
-#include "georeport/cfgdoc.h"
-#include "georeport/registry.h"
+#include "config/cfgdoc.h"
+#include "config/registry.h"
 
 /* ---- choices (units.c) ---- */
 /* "thermal, requirement, none" */

@@ -7,7 +7,7 @@
  * from its build tree finds that tree's sources through the file
  * DATADIR_BUILD_MARK that the build writes beside it (src/ of the build
  * tree); an installed program has none and uses $(pkgdatadir). */
-#include "georeport/datadir.h"
+#include "config/datadir.h"
 
 #include <stdio.h>
 #include <stdlib.h>

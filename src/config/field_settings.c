@@ -1,15 +1,15 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
  * Copyright (C) 2026 The georeport developers */
 /* --field's settings table (field_settings.h). */
-#include "georeport/field_settings.h"
+#include "config/field_settings.h"
 
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "georeport/cfgdoc.h"
-#include "georeport/sim3d.h"
+#include "config/cfgdoc.h"
+#include "sim3d/sim3d.h"
 
 #define OFF(member) offsetof(field_config, member)
 #define DAY 86400.0

@@ -9,9 +9,9 @@
 #include <string.h>
 
 #include "config_internal.h"
-#include "georeport/engine.h"
-#include "georeport/formation.h"
-#include "georeport/mission.h"
+#include "model/engine.h"
+#include "model/formation.h"
+#include "config/mission.h"
 
 #define FORMATION_FORMAT_VERSION 1
 

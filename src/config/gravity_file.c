@@ -7,7 +7,7 @@
  * field), so that a field is only allocated once its size is known and a
  * bad line anywhere is reported before anything is returned. */
 #define _GNU_SOURCE /* strcasecmp */
-#include "georeport/gravity_file.h"
+#include "config/gravity_file.h"
 
 #include <errno.h>
 #include <fcntl.h>

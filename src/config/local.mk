@@ -3,8 +3,9 @@
 # Parameter registry, units, mission files, presets and formation files.
 libgrcore_la_SOURCES += \
 	src/config/config_internal.h \
-	include/georeport/datadir.h \
-	include/georeport/cfgdoc.h \
+	src/config/registry.h src/config/mission.h \
+	src/config/datadir.h \
+	src/config/cfgdoc.h \
 	src/config/cnum.c \
 	src/config/suggest.c \
 	src/config/registry.c \
@@ -16,7 +17,7 @@ libgrcore_la_SOURCES += \
 	src/config/mission_save.c \
 	src/config/datadir.c \
 	src/config/atomic_file.c \
-	include/georeport/atomic_file.h \
+	src/config/atomic_file.h \
 	src/config/preset.c \
 	src/config/formation_file.c
 
@@ -30,11 +31,11 @@ dist_presets_DATA += \
 dist_formations_DATA += formations/example-t3.cfg formations/README.md
 
 # Gravity-field coefficient files of the 3D simulation (issue 5).
-libgrcore_la_SOURCES += include/georeport/gravity_file.h src/config/gravity_file.c
-libgrcore_la_SOURCES += include/georeport/sim3d_settings.h src/config/sim3d_settings.c
-libgrcore_la_SOURCES += include/georeport/field_settings.h src/config/field_settings.c
+libgrcore_la_SOURCES += src/config/gravity_file.h src/config/gravity_file.c
+libgrcore_la_SOURCES += src/config/sim3d_settings.h src/config/sim3d_settings.c
+libgrcore_la_SOURCES += src/config/field_settings.h src/config/field_settings.c
 # The load Love numbers (--field and libgeoreport's georeport_field).
-libgrcore_la_SOURCES += include/georeport/love_file.h src/config/love_file.c
+libgrcore_la_SOURCES += src/config/love_file.h src/config/love_file.c
 
 # The build tree's pointer to its sources (src/config/datadir.c): the
 # program run from the build tree finds the reports, themes and presets

@@ -10,9 +10,9 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "georeport/datadir.h"
-#include "georeport/field.h"
-#include "georeport/love_file.h"
+#include "config/datadir.h"
+#include "field/field.h"
+#include "config/love_file.h"
 
 #define LOVE_MAX_ROWS 512
 

@@ -7,8 +7,8 @@
 #include <string.h>
 
 #include "config_internal.h"
-#include "georeport/mission.h"
-#include "georeport/registry.h"
+#include "config/mission.h"
+#include "config/registry.h"
 
 static const char *const top_settings[] = {"version", "mission", "formations",
                                            NULL};

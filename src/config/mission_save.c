@@ -11,9 +11,9 @@
 #include <string.h>
 
 #include "config_internal.h"
-#include "georeport/atomic_file.h"
-#include "georeport/mission.h"
-#include "georeport/registry.h"
+#include "config/atomic_file.h"
+#include "config/mission.h"
+#include "config/registry.h"
 
 /* The alias "L" is not saved: L12 and L23 say it. */
 static int is_alias(const registry_param *r) {

@@ -11,8 +11,8 @@
 #include <unistd.h>
 
 #include "config_internal.h"
-#include "georeport/datadir.h"
-#include "georeport/mission.h"
+#include "config/datadir.h"
+#include "config/mission.h"
 
 static const struct {
   const char *name, *help;

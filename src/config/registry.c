@@ -13,7 +13,7 @@
 #include <string.h>
 
 #include "config_internal.h"
-#include "georeport/registry.h"
+#include "config/registry.h"
 
 #define OFF(field) offsetof(georeport_params, field)
 #define NO2 REGISTRY_NO_OFFSET

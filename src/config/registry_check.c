@@ -8,8 +8,8 @@
 #include <string.h>
 
 #include "config_internal.h"
-#include "georeport/registry.h"
-#include "georeport/spectra.h"
+#include "config/registry.h"
+#include "model/spectra.h"
 
 /* fmin < the band's upper limit: fmax, or with fmax = 0 where K0 has
  * decayed, 45 v0 / (2 pi h) (spectra_band_fmax). */

@@ -3,7 +3,7 @@
 /* The 3D simulation's settings table (sim3d_settings.h): one row per
  * setting of sim3d_config, read by the command line, the report loader,
  * the help and the docs. */
-#include "georeport/sim3d_settings.h"
+#include "config/sim3d_settings.h"
 
 #include <errno.h>
 #include <stdarg.h>

@@ -10,9 +10,9 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "georeport/cfgdoc.h"
-#include "georeport/datadir.h"
-#include "georeport/theme.h"
+#include "config/cfgdoc.h"
+#include "config/datadir.h"
+#include "plot/theme.h"
 
 typedef struct {
   const char *file;

@@ -9,7 +9,7 @@
 #include <strings.h>
 
 #include "config_internal.h"
-#include "georeport/registry.h"
+#include "config/registry.h"
 
 #define MICRO "\xc2\xb5"       /* U+00B5 MICRO SIGN         */
 #define GREEK_MU "\xce\xbc"    /* U+03BC GREEK SMALL MU     */

@@ -3,7 +3,7 @@
 /* One arc's normal equations: partials of every link in the time domain,
  * real FFTs (FFTW3), the engine's combination with its delays in the
  * Fourier domain, whitening, and A^T W A by dsyrk (CBLAS). */
-#include "georeport/field.h"
+#include "field/field.h"
 
 #include <cblas.h>
 #include <complex.h>
@@ -14,7 +14,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "georeport/sphharm.h"
+#include "sphharm/sphharm.h"
 #include "../model/parallel.h"
 
 #include "field_cmplx.h"

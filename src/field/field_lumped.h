@@ -12,8 +12,8 @@
 #include <complex.h>
 #include <stddef.h>
 
-#include "georeport/field.h"
-#include "georeport/sphharm.h"
+#include "field/field.h"
+#include "sphharm/sphharm.h"
 
 typedef struct {
   int degree, M2;           /* samples u_j = pi j / M2, j < M2 (even) */

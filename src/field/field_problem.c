@@ -4,7 +4,7 @@
  * unknowns' order, the satellites' lags along the orbit, the links and
  * their combination (from the formation engine), the noise PSD per bin
  * (the engine's total S_T / 4, or white). */
-#include "georeport/field.h"
+#include "field/field.h"
 
 #include <gsl/gsl_errno.h>
 #include <math.h>

@@ -16,7 +16,7 @@
  * unknowns (field_hermitian_solve; sigma_C = sigma_S); for m = 0 the
  * real part of it (field_solve). */
 #include "field_cmplx.h"
-#include "georeport/field.h"
+#include "field/field.h"
 
 #include <cblas.h>
 #include <complex.h>

@@ -11,7 +11,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "georeport/field.h"
+#include "field/field.h"
 
 static int scale(size_t n, double complex *h, double *d) {
   for (size_t i = 0; i < n; i++) {

@@ -2,7 +2,7 @@
  * Copyright (C) 2026 The georeport developers */
 /* A whole recovery: the arcs' normals added, solved, summarised; a
  * shard's share of the arcs for --shard. */
-#include "georeport/field.h"
+#include "field/field.h"
 
 #include <gsl/gsl_errno.h>
 #include <stdlib.h>

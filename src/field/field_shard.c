@@ -4,7 +4,7 @@
  * encoded byte by byte in little-endian order, whatever the host's, so
  * that a shard written on one machine merges on any other; the CRC-32
  * (zlib) covers every byte before it.  Pure: memory buffers only. */
-#include "georeport/field.h"
+#include "field/field.h"
 
 #include <gsl/gsl_errno.h>
 #include <stdarg.h>
@@ -13,7 +13,7 @@
 #include <string.h>
 #include <zlib.h>
 
-#include "georeport/registry.h"
+#include "config/registry.h"
 
 #define BYTE_ORDER_MARK 0x01020304u
 #define FORM_ENTRY (FIELD_SHARD_ID_LEN + 8)

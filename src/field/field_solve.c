@@ -4,7 +4,7 @@
  * and degree N differ by (R/r)^N and the weights by the noise shape),
  * Cholesky (LAPACKE dpotrf), the condition number (dpocon), the solution
  * (dpotrs) and the inverse's diagonal (dpotri). */
-#include "georeport/field.h"
+#include "field/field.h"
 
 #include <gsl/gsl_errno.h>
 #include <lapacke.h>

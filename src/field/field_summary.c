@@ -3,7 +3,7 @@
 /* Per-degree error spectra from the formal errors (Wahr et al. 1998 for
  * the equivalent water height), the spatial resolution, and the load
  * Love numbers' interpolation. */
-#include "georeport/field.h"
+#include "field/field.h"
 
 #include <gsl/gsl_errno.h>
 #include <math.h>

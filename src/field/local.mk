@@ -2,7 +2,7 @@
 # Copyright (C) 2026 The georeport developers
 # Gravity-field error analysis (issue 10): orbits and links, one arc's
 # normal equations in the Fourier domain, the solve, the spectra.
-libgrcore_la_SOURCES += include/georeport/field.h \
+libgrcore_la_SOURCES += src/field/field.h \
 	src/field/field_problem.c src/field/field_arc.c src/field/field_cmplx.h \
 	src/field/field_solve.c src/field/field_summary.c src/field/field_run.c \
 	src/field/field_shard.c \

@@ -3,16 +3,16 @@
 /* Searches over parameters: optimal separation (GSL Brent minimiser),
  * quantum-noise-limit requirements and equivalent accelerometer noise (GSL
  * Brent root finder), and the TDI SNR ratio. */
-#include "georeport/analysis.h"
+#include "model/analysis.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_min.h>
 #include <gsl/gsl_roots.h>
 #include <math.h>
 
-#include "georeport/constants.h"
+#include "model/constants.h"
 
-#include "georeport/mdm.h"
+#include "model/mdm.h"
 
 #define SCAN_POINTS 9
 #define SCAN_TOL 1e-4

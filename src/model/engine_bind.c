@@ -9,8 +9,8 @@
 #include <string.h>
 
 #include "engine_internal.h"
-#include "georeport/constants.h"
-#include "georeport/optics.h"
+#include "model/constants.h"
+#include "model/optics.h"
 
 /* A growing list of terms for one source slot while flattening. */
 typedef struct {

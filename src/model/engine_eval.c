@@ -5,10 +5,10 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "georeport/constants.h"
+#include "model/constants.h"
 
 #include "engine_internal.h"
-#include "georeport/spectra.h"
+#include "model/spectra.h"
 
 static const char *const noise_names[NOISE_COUNT] = {"an", "lpn", "qn", "ng"};
 

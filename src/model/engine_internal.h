@@ -3,7 +3,7 @@
 /* Shared between the two halves of the formation engine. */
 #ifndef GEOREPORT_ENGINE_INTERNAL_H
 #define GEOREPORT_ENGINE_INTERNAL_H
-#include "georeport/engine.h"
+#include "model/engine.h"
 
 /* At most one source per laser, per measurement and kind, per satellite. */
 #define ENGINE_MAX_SOURCES \

@@ -3,7 +3,7 @@
 /* The formation's output flattened onto its raw links (engine_links.h):
  * the same recursion through derived measurements as engine_bind's
  * flatten, with delays kept whole (a 3D model applies them exactly). */
-#include "georeport/engine_links.h"
+#include "model/engine_links.h"
 
 #include <gsl/gsl_errno.h>
 #include <math.h>

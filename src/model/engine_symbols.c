@@ -5,8 +5,8 @@
 #include <string.h>
 
 #include "engine_internal.h"
-#include "georeport/constants.h"
-#include "georeport/registry.h"
+#include "model/constants.h"
+#include "config/registry.h"
 
 static const char *const derived_names[SYM_DERIVED_COUNT] = {
     "c", "T12", "T23", "T13", "S12", "S23", "S13", "D1", "D2", "D3"};

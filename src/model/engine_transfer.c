@@ -4,7 +4,7 @@
  * TDI combinations produce (see engine_transfer in engine.h). */
 #include <math.h>
 
-#include "georeport/engine.h"
+#include "model/engine.h"
 
 /* A moment is an exact cancellation when it is below what rounding of
  * its own terms can leave (tens of ulp of their magnitudes). */

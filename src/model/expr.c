@@ -8,13 +8,13 @@
  *   primary:= number | symbol | '(' expr ')'
  * Numbers are parsed by hand so that the result does not depend on the
  * process locale. */
-#include "georeport/expr.h"
+#include "model/expr.h"
 
 #include <ctype.h>
 #include <gsl/gsl_errno.h>
 #include <math.h>
 
-#include "georeport/constants.h"
+#include "model/constants.h"
 #include <stdio.h>
 #include <string.h>
 

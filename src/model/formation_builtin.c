@@ -6,7 +6,7 @@
  * formation.h (T = light, S = transit, D = drift times). */
 #include <string.h>
 
-#include "georeport/formation.h"
+#include "model/formation.h"
 
 #define SAT(id_, pos_, laser_, acc_) \
   { .id = id_, .position = pos_, .laser = laser_, .accelerometer = acc_ }

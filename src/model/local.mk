@@ -24,16 +24,15 @@ libgrcore_la_SOURCES = \
 	src/model/optimum_cache.c \
 	src/model/optimum_cache.h \
 	src/model/parallel.h \
-	include/georeport/jobs.h
+	src/model/jobs.h
 libgrcore_la_SOURCES += \
-	include/georeport/params.h include/georeport/constants.h \
-	include/georeport/spectra.h include/georeport/optics.h \
-	include/georeport/expr.h include/georeport/formation.h \
-	include/georeport/engine.h include/georeport/mdm.h \
-	include/georeport/analysis.h include/georeport/results.h \
-	include/georeport/registry.h include/georeport/mission.h \
-	include/georeport/sweep.h
+	src/model/params.h src/model/constants.h \
+	src/model/spectra.h src/model/optics.h \
+	src/model/expr.h src/model/formation.h \
+	src/model/engine.h src/model/mdm.h \
+	src/model/analysis.h src/model/results.h \
+	src/model/sweep.h
 # The output combination flattened onto raw links (--field, issue 10).
-libgrcore_la_SOURCES += include/georeport/engine_links.h src/model/engine_links.c
+libgrcore_la_SOURCES += src/model/engine_links.h src/model/engine_links.c
 # Solving for a parameter (issue 13).
-libgrcore_la_SOURCES += include/georeport/solve.h src/model/solve.c
+libgrcore_la_SOURCES += src/model/solve.h src/model/solve.c

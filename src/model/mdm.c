@@ -1,16 +1,16 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
  * Copyright (C) 2026 The georeport developers */
 /* minmass, SNR and the noise budget: integrals over the signal band. */
-#include "georeport/mdm.h"
+#include "model/mdm.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_math.h>
 #include <gsl/gsl_integration.h>
 #include <math.h>
 
-#include "georeport/constants.h"
+#include "model/constants.h"
 
-#include "georeport/spectra.h"
+#include "model/spectra.h"
 
 #define MDM_MAX_POINTS 170
 #define MDM_MAX_NULLS 150

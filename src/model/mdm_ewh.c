@@ -3,11 +3,11 @@
 /* The MDM bridge (issue 11): the point mass of minmass read in the units
  * of the field, as the equivalent water height (EWH) of that mass spread
  * evenly over a disc (doc/model.md, "Figures of merit"). */
-#include "georeport/mdm.h"
+#include "model/mdm.h"
 
 #include <math.h>
 
-#include "georeport/field.h"
+#include "field/field.h"
 
 double mdm_ewh(double mass, double radius) {
   return mass / (FIELD_RHO_W * M_PI * radius * radius);

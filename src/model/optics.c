@@ -2,14 +2,14 @@
  * Copyright (C) 2026 The georeport developers */
 /* Appendix sec:loss: Gaussian beam, aperture, pointing, squeezing and the
  * quantum-noise level of one link. */
-#include "georeport/optics.h"
+#include "model/optics.h"
 
 #include <gsl/gsl_math.h>
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_sf_gamma.h>
 #include <math.h>
 
-#include "georeport/constants.h"
+#include "model/constants.h"
 
 double optics_rayleigh_range(double w0, double wavelength) {
   return M_PI * w0 * w0 / wavelength;

@@ -6,7 +6,7 @@
  * and each search costs a few hundred MDMs. */
 #ifndef GEOREPORT_OPTIMUM_CACHE_H
 #define GEOREPORT_OPTIMUM_CACHE_H
-#include "georeport/analysis.h"
+#include "model/analysis.h"
 
 struct optimum_cache *optimum_cache_new(void); /* NULL: no memory, no cache */
 void optimum_cache_free(struct optimum_cache *c);

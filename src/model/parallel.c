@@ -11,7 +11,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
-#include "georeport/jobs.h"
+#include "model/jobs.h"
 
 enum { MAX_THREADS = JOBS_MAX };
 

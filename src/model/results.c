@@ -2,17 +2,17 @@
  * Copyright (C) 2026 The georeport developers */
 /* The full result set of a parameter set: what --print, the TUI and the
  * report summary show. */
-#include "georeport/results.h"
+#include "model/results.h"
 
 #include <gsl/gsl_errno.h>
 #include <math.h>
 
-#include "georeport/constants.h"
+#include "model/constants.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "georeport/mdm.h"
+#include "model/mdm.h"
 #include "parallel.h"
 
 static int dominant_of(const double share[NOISE_COUNT]) {

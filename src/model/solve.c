@@ -12,8 +12,8 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
 
-#include "georeport/cfgdoc.h"
-#include "georeport/solve.h"
+#include "config/cfgdoc.h"
+#include "model/solve.h"
 
 #define RF(field) offsetof(results_formation, field)
 #define RS(field) offsetof(results_set, field)

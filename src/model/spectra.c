@@ -1,13 +1,13 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
  * Copyright (C) 2026 The georeport developers */
 /* Signal and noise spectra of the 1D model ("Measurement noise"). */
-#include "georeport/spectra.h"
+#include "model/spectra.h"
 
 #include <gsl/gsl_math.h>
 #include <gsl/gsl_sf_bessel.h>
 #include <math.h>
 
-#include "georeport/constants.h"
+#include "model/constants.h"
 
 /* acc_0: a(f) = 4 pi i f G M / v0^2 K0(2 pi f / f_h), f_h = v0 / h. */
 double spectra_single_signal(double f, const georeport_params *p) {

@@ -1,16 +1,16 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
  * Copyright (C) 2026 The georeport developers */
 /* Sweeps of one figure of merit over many parameter sets. */
-#include "georeport/sweep.h"
+#include "model/sweep.h"
 
 #include <gsl/gsl_errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "georeport/analysis.h"
-#include "georeport/constants.h"
-#include "georeport/optics.h"
+#include "model/analysis.h"
+#include "model/constants.h"
+#include "model/optics.h"
 #include "optimum_cache.h"
 #include "parallel.h"
 

@@ -4,7 +4,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "georeport/theme.h"
+#include "plot/theme.h"
 
 typedef struct {
   const char *name;

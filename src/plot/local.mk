@@ -4,9 +4,9 @@
 noinst_LIBRARIES += libgrplot.a
 libgrplot_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 libgrplot_a_SOURCES = \
-	include/georeport/theme.h \
-	include/georeport/plot.h \
-	include/georeport/schematic.h \
+	src/plot/theme.h \
+	src/plot/plot.h \
+	src/plot/schematic.h \
 	src/plot/plot_internal.h \
 	src/plot/theme.c \
 	src/plot/colormap.c \

@@ -1,11 +1,11 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
  * Copyright (C) 2026 The georeport developers */
 /* Locale-independent formatting for the plot layer: the config layer's
- * "C"-locale printf (georeport/cfgdoc.h), under the plot layer's names. */
+ * "C"-locale printf (config/cfgdoc.h), under the plot layer's names. */
 #include <stdarg.h>
 #include <stdio.h>
 
-#include "georeport/cfgdoc.h"
+#include "config/cfgdoc.h"
 #include "plot_internal.h"
 
 int plot_cfmt(char *buf, size_t len, const char *fmt, ...) {

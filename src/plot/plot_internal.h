@@ -6,7 +6,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#include "georeport/plot.h"
+#include "plot/plot.h"
 
 /* snprintf in the "C" numeric locale, whatever the process locale. */
 int plot_cfmt(char *buf, size_t len, const char *fmt, ...)

@@ -6,8 +6,8 @@
 #include <cairo.h>
 #include <stddef.h>
 
-#include "georeport/plot.h"
-#include "georeport/schematic.h"
+#include "plot/plot.h"
+#include "plot/schematic.h"
 
 /* A drawing context: design units are points at natural size, scaled to
  * fit the caller's rectangle. */

@@ -8,8 +8,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "georeport/engine.h"
-#include "georeport/registry.h"
+#include "model/engine.h"
+#include "config/registry.h"
 #include "plot_internal.h"
 #include "schematic_internal.h"
 

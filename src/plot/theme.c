@@ -4,7 +4,7 @@
 #include <string.h>
 #include <strings.h>
 
-#include "georeport/theme.h"
+#include "plot/theme.h"
 
 typedef struct {
   const char *name;

@@ -4,7 +4,7 @@
 noinst_LIBRARIES += libgrreport.a
 libgrreport_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 libgrreport_a_SOURCES = \
-	include/georeport/report.h \
+	src/report/report.h \
 	src/report/report_internal.h \
 	src/report/report_render.h \
 	src/report/report_load.c \

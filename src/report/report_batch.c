@@ -12,7 +12,7 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "georeport/atomic_file.h"
+#include "config/atomic_file.h"
 #include "report_render.h"
 
 typedef struct {

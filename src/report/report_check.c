@@ -10,7 +10,7 @@
 #include <string.h>
 
 #include "report_internal.h"
-#include "georeport/schematic.h"
+#include "plot/schematic.h"
 
 /* One computed mission: overrides in the order applied, then the swept
  * axes over them; line: what to blame when no override is involved. */

@@ -9,9 +9,9 @@
 #include <string.h>
 
 #include "report_internal.h"
-#include "georeport/analysis.h"
-#include "georeport/spectra.h"
-#include "georeport/sweep.h"
+#include "model/analysis.h"
+#include "model/spectra.h"
+#include "model/sweep.h"
 
 /* Swept axis values and the parameter sets along them. */
 static int fill_params(const report *r, const report_axis *a,

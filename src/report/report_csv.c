@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "georeport/atomic_file.h"
+#include "config/atomic_file.h"
 #include "report_internal.h"
 
 report_column *report_data_add(report_panel_data *d, int role, int curve,

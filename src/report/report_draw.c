@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "report_internal.h"
-#include "georeport/schematic.h"
+#include "plot/schematic.h"
 
 #define CELL_W 400.0
 #define CELL_H 290.0

@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "report_internal.h"
-#include "georeport/sweep.h"
+#include "model/sweep.h"
 
 /* Rounds v to two significant digits, for levels that label well. */
 static double two_digits(double v) {

@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "report_internal.h"
-#include "georeport/sweep.h"
+#include "model/sweep.h"
 
 #define ROW_H 24.0
 #define MAX_TCOLS 8

@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "report_internal.h"
-#include "georeport/sweep.h"
+#include "model/sweep.h"
 
 void report_data_range(const report_panel_data *d, int role, double factor,
                        int log_scale, double *lo, double *hi) {

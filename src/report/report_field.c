@@ -12,8 +12,8 @@
 #include <string.h>
 
 #include "report_internal.h"
-#include "georeport/love_file.h"
-#include "georeport/sweep.h"
+#include "config/love_file.h"
+#include "model/sweep.h"
 
 /* Kaula's rule: degree RMS of the normalised coefficients 1e-5 / l^2. */
 #define KAULA_SCALE 1e-5

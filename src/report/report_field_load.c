@@ -10,8 +10,8 @@
 #include <string.h>
 
 #include "report_internal.h"
-#include "georeport/field_settings.h"
-#include "georeport/sweep.h"
+#include "config/field_settings.h"
+#include "model/sweep.h"
 
 static const char *const fq_names[REPORT_FIELD_COUNT] = {"rms", "geoid",
                                                          "ewh"};

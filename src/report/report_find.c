@@ -7,8 +7,8 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "georeport/datadir.h"
-#include "georeport/report.h"
+#include "config/datadir.h"
+#include "report/report.h"
 
 static int from_executable(const char *file, char *path, size_t len) {
   char exe[4096];

@@ -5,12 +5,12 @@
 #define GEOREPORT_REPORT_INTERNAL_H
 #include <stddef.h>
 
-#include "georeport/cfgdoc.h"
-#include "georeport/engine.h"
-#include "georeport/plot.h"
-#include "georeport/report.h"
-#include "georeport/sim3d.h"
-#include "georeport/sweep.h"
+#include "config/cfgdoc.h"
+#include "model/engine.h"
+#include "plot/plot.h"
+#include "report/report.h"
+#include "sim3d/sim3d.h"
+#include "model/sweep.h"
 
 /* ---- loading (report_load*.c) ---- */
 typedef struct {

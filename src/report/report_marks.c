@@ -11,8 +11,8 @@
 #include <string.h>
 
 #include "report_internal.h"
-#include "georeport/registry.h"
-#include "georeport/sweep.h"
+#include "config/registry.h"
+#include "model/sweep.h"
 
 static int one_mark(const report *r, const report_figure *f,
                     const report_panel *pn, int i,

@@ -7,9 +7,9 @@
 #include <string.h>
 
 #include "report_internal.h"
-#include "georeport/schematic.h"
-#include "georeport/sweep.h"
-#include "georeport/theme.h"
+#include "plot/schematic.h"
+#include "model/sweep.h"
+#include "plot/theme.h"
 
 static const char *const panel_keys[] = {
     "type",      "tag",    "title",  "set",    "x",          "y",

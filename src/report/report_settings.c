@@ -6,7 +6,7 @@
 #include <string.h>
 
 #include "report_internal.h"
-#include "georeport/sweep.h"
+#include "model/sweep.h"
 
 static const config_setting_t *member(const config_setting_t *g,
                                       const char *name) {

@@ -10,7 +10,7 @@
 #include <string.h>
 
 #include "report_internal.h"
-#include "georeport/sim3d_settings.h"
+#include "config/sim3d_settings.h"
 
 static const char *const s3_names[REPORT_S3_COUNT] = {
     "precision", "noise_precision", "formal_precision", "mse_reduction"};

@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "report_internal.h"
-#include "georeport/spectra.h"
+#include "model/spectra.h"
 
 static const char *const kind_labels[NOISE_COUNT] = {
     "accelerometer noise", "laser phase noise", "quantum noise",

@@ -8,8 +8,8 @@
 #include <string.h>
 
 #include "report_internal.h"
-#include "georeport/mdm.h"
-#include "georeport/sweep.h"
+#include "model/mdm.h"
+#include "model/sweep.h"
 
 static char *dup_text(const char *s) {
   size_t n = strlen(s) + 1;

@@ -9,7 +9,7 @@
 #include <pango/pango.h>
 
 #include "report_internal.h"
-#include "georeport/sweep.h"
+#include "model/sweep.h"
 
 /* A registry parameter measured in si, whose parser knows its units. */
 static const registry_param *param_with_unit(const char *si) {

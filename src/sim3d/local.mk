@@ -5,7 +5,7 @@
 # src/field does: src/config reads coefficient files into sim3d_field and
 # sim3d evaluates the field with src/sphharm, so a library of its own
 # would be a cycle of static libraries.
-libgrcore_la_SOURCES += include/georeport/sim3d.h src/sim3d/sim3d_internal.h \
+libgrcore_la_SOURCES += src/sim3d/sim3d.h src/sim3d/sim3d_internal.h \
 	src/sim3d/sim3d_field.c \
 	src/sim3d/sim3d_gravity.c src/sim3d/sim3d_orbit.c \
 	src/sim3d/sim3d_encke.c src/sim3d/sim3d_measure.c \

@@ -27,7 +27,7 @@
  * vanishes for equal arms (and is second order in w d for unequal ones):
  * the TDI cancellation.  All combinations are linear, so they are formed
  * on the Fourier coefficients and one inverse FFT gives the sum. */
-#include "georeport/sim3d.h"
+#include "sim3d/sim3d.h"
 #include "sim3d_internal.h"
 
 #include <gsl/gsl_errno.h>
@@ -38,8 +38,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "georeport/constants.h"
-#include "georeport/spectra.h"
+#include "model/constants.h"
+#include "model/spectra.h"
 
 sim3d_colored *sim3d_colored_alloc(size_t n) {
   if (n < 2) return NULL;

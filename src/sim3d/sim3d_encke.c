@@ -28,7 +28,7 @@
  * the estimate.  What remains is rounding: measured floor 1e-16 ..
  * 1e-13 relative on half an orbit (3000 s), 1e-14 .. 1e-10 on one day
  * (2000 km .. 1 km separation). */
-#include "georeport/sim3d.h"
+#include "sim3d/sim3d.h"
 #include "sim3d_internal.h"
 
 #include <gsl/gsl_errno.h>

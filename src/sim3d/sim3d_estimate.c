@@ -21,7 +21,7 @@
  * level.  That response of the coefficient is the gain row
  * g = Q R^-T e_0 / d_0 (d_0 the coefficient column's scale), so that
  * (C^ - C)/C = g . noise and the formal error is sigma |g|. */
-#include "georeport/sim3d.h"
+#include "sim3d/sim3d.h"
 #include "sim3d_internal.h"
 
 #include <gsl/gsl_errno.h>

@@ -2,7 +2,7 @@
  * Copyright (C) 2026 The georeport developers */
 /* Gravity-field coefficient sets: allocation, truncation, the built-in
  * Kaula-rule field and coefficient names. */
-#include "georeport/sim3d.h"
+#include "sim3d/sim3d.h"
 #include "sim3d_internal.h"
 
 #include <gsl/gsl_errno.h>

@@ -28,7 +28,7 @@
  * no real noise makes.  Dropping it is estimating a range bias, as a real
  * analysis does; a TDI fit's offset column, which is all DC, then leaves
  * the whitened problem (it would be rounding noise there). */
-#include "georeport/sim3d.h"
+#include "sim3d/sim3d.h"
 #include "sim3d_internal.h"
 
 #include <gsl/gsl_errno.h>

@@ -5,8 +5,8 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "georeport/sim3d.h"
-#include "georeport/sphharm.h"
+#include "sim3d/sim3d.h"
+#include "sphharm/sphharm.h"
 #include "sim3d_internal.h"
 
 struct sim3d_workspace {

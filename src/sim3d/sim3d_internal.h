@@ -9,7 +9,7 @@
 #include <gsl/gsl_odeiv2.h>
 #include <gsl/gsl_vector.h>
 #include <math.h>
-#include "georeport/sim3d.h"
+#include "sim3d/sim3d.h"
 
 /* sim3d_sampling.c: integrates sys from t = 0 with rk8pd and calls
  * store(k, y, ctx) at t = k step, k = 0 .. n-1; substeps > 0 fixed steps

@@ -1,12 +1,12 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
  * Copyright (C) 2026 The georeport developers */
 /* The measured series of sim3d_observe and the range noise level. */
-#include "georeport/sim3d.h"
+#include "sim3d/sim3d.h"
 
 #include <gsl/gsl_errno.h>
 #include <math.h>
 
-#include "georeport/constants.h"
+#include "model/constants.h"
 
 static double link_range(const double *a, const double *b, double *rate) {
   double d[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};

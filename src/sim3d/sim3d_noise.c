@@ -17,7 +17,7 @@
  * squares (sim3d_gls.c), whose formal error includes them, unless c->ols
  * asks for ordinary least squares (unbiased, but its formal error is the
  * white quantum noise's only, and the Monte Carlo scatter the precision). */
-#include "georeport/sim3d.h"
+#include "sim3d/sim3d.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_randist.h>
@@ -25,8 +25,8 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "georeport/constants.h"
-#include "georeport/optics.h"
+#include "model/constants.h"
+#include "model/optics.h"
 
 /* Relative coefficient error of the least-squares fit of noise alone. */
 static double fit_noise(size_t n, const double *gain, const double *noise) {

@@ -4,7 +4,7 @@
  * GSL's odeiv2 (rk8pd, adaptive) in the inertial frame.  The field is
  * Earth-fixed: positions are rotated by -omega t before the gradient is
  * taken and the acceleration rotated back. */
-#include "georeport/sim3d.h"
+#include "sim3d/sim3d.h"
 #include "sim3d_internal.h"
 
 #include <gsl/gsl_errno.h>

@@ -4,7 +4,7 @@
  * Aperture and squeezing change only the noise level, so each separation
  * is solved once (sim3d_solve) and its points share the solution; the
  * separations of a shard run in parallel (parallel_for). */
-#include "georeport/sim3d.h"
+#include "sim3d/sim3d.h"
 
 #include <gsl/gsl_errno.h>
 #include <math.h>

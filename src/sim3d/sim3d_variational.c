@@ -21,7 +21,7 @@
  * 3e-6 (2e-5 .. 2e-4 with TDI and the states estimated), to within 1e-8
  * of those from a central-difference gradient at 200 and 2000 km (2e-6
  * with TDI); at 1 km both scatter by rounding (1e-6, 1e-2 with TDI). */
-#include "georeport/sim3d.h"
+#include "sim3d/sim3d.h"
 #include "sim3d_internal.h"
 
 #include <gsl/gsl_errno.h>

@@ -2,7 +2,7 @@
  * Copyright (C) 2026 The georeport developers */
 /* Fully normalised spherical harmonics and the gradient of each
  * coefficient's potential term (see sphharm.h for the method). */
-#include "georeport/sphharm.h"
+#include "sphharm/sphharm.h"
 
 #include <gsl/gsl_errno.h>
 #include <math.h>

@@ -24,7 +24,7 @@
  * rounding grows as m eps (4e-14 at m = 360; tests/test_sphharm_sum.c
  * checks degree 360 against sphharm_gradient, which evaluates them
  * directly).  Degree is n here, l in sphharm.h. */
-#include "georeport/sphharm.h"
+#include "sphharm/sphharm.h"
 
 #include <gsl/gsl_errno.h>
 #include <math.h>

@@ -11,7 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "georeport/registry.h"
+#include "config/registry.h"
 #include "keys.h"
 
 static int compile_builtins(tui_app *a, char *err, size_t errlen) {

@@ -9,7 +9,7 @@
 #include "cache.h"
 #include "draw.h"
 #include "field.h"
-#include "georeport/tui.h"
+#include "tui/tui.h"
 #include "state.h"
 #include "themes.h"
 

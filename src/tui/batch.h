@@ -8,7 +8,7 @@
 #include <stddef.h>
 #include <sys/types.h>
 
-#include "georeport/mission.h"
+#include "config/mission.h"
 
 typedef struct {
   pid_t pid;            /* 0: no job                        */

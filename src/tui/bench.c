@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
  * Copyright (C) 2026 The georeport developers */
-/* tui_bench (georeport/tui.h): the input path measured without a
+/* tui_bench (tui/tui.h): the input path measured without a
  * terminal.  Each keystroke goes through the state machine, the quick
  * recomputation, the spectrum and a full frame into a curses screen on
  * /dev/null; then the worker's optima are awaited for the second figure. */

@@ -13,7 +13,7 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "georeport/spectra.h"
+#include "model/spectra.h"
 #include "worker.h"
 
 #define SPEC_FMIN 1e-5 /* as --spectrum: the lower end of the plot [Hz] */

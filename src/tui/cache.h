@@ -10,8 +10,8 @@
 #define GEOREPORT_TUI_CACHE_H
 #include <pthread.h>
 
-#include "georeport/engine.h"
-#include "georeport/results.h"
+#include "model/engine.h"
+#include "model/results.h"
 
 #define TUI_SPEC_MAX 1024
 #define TUI_CURVES (2 + NOISE_COUNT) /* signal, noises, total */

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
  * Copyright (C) 2026 The georeport developers */
 /* Colour roles of the interactive view, filled from a theme's tui block
- * (georeport/theme.h) or the built-in colours; with --no-color or a
+ * (plot/theme.h) or the built-in colours; with --no-color or a
  * terminal without colours every role falls back to an attribute
  * (bold, reverse, underline) so the layout stays readable. */
 #ifndef GEOREPORT_TUI_COLORS_H

@@ -11,7 +11,7 @@
 
 #include "colors.h"
 #include "draw.h"
-#include "georeport/registry.h"
+#include "config/registry.h"
 
 #define TUI_EDIT_SHOWN 80 /* bytes of the line shown in the value column */
 

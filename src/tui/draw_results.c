@@ -12,7 +12,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "colors.h"
-#include "georeport/registry.h"
+#include "config/registry.h"
 #include "draw.h"
 
 #define COL_W 11

@@ -17,7 +17,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "cache.h"
-#include "georeport/sim3d.h"
+#include "sim3d/sim3d.h"
 
 /* The mission the panel assumes: the --field defaults' arcs and sampling
  * over a month (the quick-look method's agreement set, doc/field.md),

@@ -10,10 +10,10 @@
 #define GEOREPORT_TUI_FIELD_H
 #include <pthread.h>
 
-#include "georeport/engine.h"
-#include "georeport/field.h"
-#include "georeport/results.h"
-#include "georeport/tui.h"
+#include "model/engine.h"
+#include "field/field.h"
+#include "model/results.h"
+#include "tui/tui.h"
 
 #define TUI_FIELD_NL (TUI_FIELD_DEGREE - 1) /* degrees 2..N */
 

@@ -4,7 +4,7 @@
 noinst_LIBRARIES += libgrtui.a
 libgrtui_a_CFLAGS = $(AM_CFLAGS) $(NCURSES_CFLAGS)
 libgrtui_a_SOURCES = \
-	include/georeport/tui.h \
+	src/tui/tui.h \
 	src/tui/state.h src/tui/state.c src/tui/state_keys.c \
 	src/tui/keys.h src/tui/keys.c \
 	src/tui/cache.h src/tui/cache.c \

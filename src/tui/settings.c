@@ -15,7 +15,7 @@
 #include <sys/stat.h>
 
 #include "app.h"
-#include "georeport/atomic_file.h"
+#include "config/atomic_file.h"
 
 int tui_settings_dir(char *buf, size_t len) {
   const char *x = getenv("XDG_CONFIG_HOME"), *home = getenv("HOME");

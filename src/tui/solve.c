@@ -12,7 +12,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "app.h"
-#include "georeport/solve.h"
+#include "model/solve.h"
 
 /* Splits "PARAM: GOAL" in place; the goal, or NULL without a colon. */
 static char *split_param(char *text) {

@@ -13,8 +13,8 @@
 #include <string.h>
 #include <strings.h>
 
-#include "georeport/cfgdoc.h"
-#include "georeport/registry.h"
+#include "config/cfgdoc.h"
+#include "config/registry.h"
 
 void tui_state_message(tui_state *st, int error, const char *fmt, ...) {
   va_list ap;

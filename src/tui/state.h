@@ -10,8 +10,8 @@
 #define GEOREPORT_TUI_STATE_H
 #include <stddef.h>
 
-#include "georeport/params.h"
-#include "georeport/results.h"
+#include "model/params.h"
+#include "model/results.h"
 
 #define TUI_UNDO_MAX 128
 #define TUI_BUF_LEN 256

@@ -9,7 +9,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "georeport/registry.h"
+#include "config/registry.h"
 #include "keys.h"
 #include "state.h"
 

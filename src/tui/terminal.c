@@ -13,7 +13,7 @@
 #include <term.h>
 #include <unistd.h>
 
-#include "georeport/tui.h"
+#include "tui/tui.h"
 
 int tui_terminal_check(char *why, size_t len) {
   const char *term = getenv("TERM");

@@ -9,7 +9,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "georeport/theme.h"
+#include "plot/theme.h"
 
 static void from_theme(const theme_tui *t, tui_palette *pal) {
   tui_palette_builtin(pal);

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
  * Copyright (C) 2026 The georeport developers */
-/* Themes for the interactive view: the tui block of georeport/theme.h
+/* Themes for the interactive view: the tui block of plot/theme.h
  * turned into a palette, and the list F7 cycles through. */
 #ifndef GEOREPORT_TUI_THEMES_H
 #define GEOREPORT_TUI_THEMES_H

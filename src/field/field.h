@@ -21,9 +21,9 @@
 #ifndef GEOREPORT_FIELD_H
 #define GEOREPORT_FIELD_H
 #include <stddef.h>
-#include "georeport/engine.h"
-#include "georeport/engine_links.h"
-#include "georeport/params.h"
+#include "model/engine.h"
+#include "model/engine_links.h"
+#include "model/params.h"
 
 #define FIELD_MIN_DEGREE 2
 #define FIELD_MAX_DEGREE 360

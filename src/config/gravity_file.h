@@ -17,7 +17,7 @@
 #ifndef GEOREPORT_GRAVITY_FILE_H
 #define GEOREPORT_GRAVITY_FILE_H
 #include <stddef.h>
-#include "georeport/sim3d.h"
+#include "sim3d/sim3d.h"
 
 #define GRAVITY_FILE_EBADINPUT 2
 

@@ -5,7 +5,7 @@
  * noise are in m s^-2 Hz^-1/2, signals in m s^-2 Hz^-1. */
 #ifndef GEOREPORT_SPECTRA_H
 #define GEOREPORT_SPECTRA_H
-#include "georeport/params.h"
+#include "model/params.h"
 
 /* acc_0: |a(f)| of one satellite passing the point mass M. */
 double spectra_single_signal(double f, const georeport_params *p);

@@ -20,9 +20,9 @@
 #define GEOREPORT_SCHEMATIC_H
 #include <stddef.h>
 #include <cairo.h>
-#include "georeport/formation.h"
-#include "georeport/params.h"
-#include "georeport/theme.h"
+#include "model/formation.h"
+#include "model/params.h"
+#include "plot/theme.h"
 
 /* flags */
 #define SCHEMATIC_NOISES 1u      /* formation: list the noises it removes */

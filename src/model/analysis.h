@@ -6,7 +6,7 @@
  * return GSL status codes. */
 #ifndef GEOREPORT_ANALYSIS_H
 #define GEOREPORT_ANALYSIS_H
-#include "georeport/engine.h"
+#include "model/engine.h"
 
 #define ANALYSIS_TOL 1e-8      /* relative accuracy of a reported MDM */
 

@@ -15,7 +15,7 @@
 #define GEOREPORT_SIM3D_H
 #include <stddef.h>
 #include <gsl/gsl_rng.h>
-#include "georeport/params.h"
+#include "model/params.h"
 
 /* Default Earth (GGM03S / EGM conventions). */
 #define SIM3D_GM 3.986004415e14        /* m^3 s^-2 */

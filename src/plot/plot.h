@@ -19,10 +19,10 @@
  * the caller's buffer; nothing is printed. */
 #ifndef GEOREPORT_PLOT_H
 #define GEOREPORT_PLOT_H
-#include "georeport/atomic_file.h"
+#include "config/atomic_file.h"
 #include <stddef.h>
 #include <cairo.h>
-#include "georeport/theme.h"
+#include "plot/theme.h"
 
 #define PLOT_OK 0
 #define PLOT_EINVAL 2   /* bad arguments (same value as THEME_EINVAL) */

@@ -10,7 +10,7 @@
 #define GEOREPORT_SIM3D_SETTINGS_H
 #include <stddef.h>
 #include <stdio.h>
-#include "georeport/sim3d.h"
+#include "sim3d/sim3d.h"
 
 typedef enum {
   SIM3D_SET_INT = 0,   /* int, integer in [min, max]             */

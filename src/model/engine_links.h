@@ -9,7 +9,7 @@
  * delay_k), half the engine's signal. */
 #ifndef GEOREPORT_ENGINE_LINKS_H
 #define GEOREPORT_ENGINE_LINKS_H
-#include "georeport/engine.h"
+#include "model/engine.h"
 
 #define ENGINE_LINKS_MAX_TERMS 512
 

@@ -3,7 +3,7 @@
 /* Minimum detectable mass (minmass), SNR (SNR) and the noise budget. */
 #ifndef GEOREPORT_MDM_H
 #define GEOREPORT_MDM_H
-#include "georeport/engine.h"
+#include "model/engine.h"
 
 /* rho'^2/4: integral of |a_R(f)/M|^2 / S_T(f) over [fmin, band fmax], in
  * log f with the signal nulls as break points.  Relative tolerance only:

@@ -9,8 +9,8 @@
 #ifndef GEOREPORT_SOLVE_H
 #define GEOREPORT_SOLVE_H
 #include <stddef.h>
-#include "georeport/registry.h"
-#include "georeport/results.h"
+#include "config/registry.h"
+#include "model/results.h"
 
 /* One solvable result: "mdm_kg" of a formation, "tdi_gain" of the set. */
 typedef struct {

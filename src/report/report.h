@@ -14,12 +14,12 @@
 #ifndef GEOREPORT_REPORT_H
 #define GEOREPORT_REPORT_H
 #include <stddef.h>
-#include "georeport/field.h"
-#include "georeport/field_settings.h"
-#include "georeport/formation.h"
-#include "georeport/mission.h"
-#include "georeport/registry.h"
-#include "georeport/sim3d.h"
+#include "field/field.h"
+#include "config/field_settings.h"
+#include "model/formation.h"
+#include "config/mission.h"
+#include "config/registry.h"
+#include "sim3d/sim3d.h"
 
 #define REPORT_OK 0
 #define REPORT_EFAIL 1

@@ -7,7 +7,7 @@
 #ifndef GEOREPORT_REGISTRY_H
 #define GEOREPORT_REGISTRY_H
 #include <stddef.h>
-#include "georeport/params.h"
+#include "model/params.h"
 
 typedef enum { PARAM_REAL = 0, PARAM_CHOICE = 1 } param_kind_t;
 typedef enum { STEP_LOG = 0, STEP_LINEAR = 1 } param_step_t;

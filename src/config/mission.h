@@ -10,8 +10,8 @@
 #ifndef GEOREPORT_MISSION_H
 #define GEOREPORT_MISSION_H
 #include <stddef.h>
-#include "georeport/formation.h"
-#include "georeport/params.h"
+#include "model/formation.h"
+#include "model/params.h"
 
 #define MISSION_FORMAT_VERSION 1
 #define MISSION_MAX_FORMATIONS 24

@@ -9,7 +9,7 @@
 #define GEOREPORT_FIELD_SETTINGS_H
 #include <stddef.h>
 #include <stdio.h>
-#include "georeport/field.h"
+#include "field/field.h"
 
 enum { FIELD_METHOD_NUMERICAL = 0, FIELD_METHOD_QUICK = 1 };
 

@@ -3,8 +3,8 @@
 /* The complete result set the views show: one call, every formation. */
 #ifndef GEOREPORT_RESULTS_H
 #define GEOREPORT_RESULTS_H
-#include "georeport/analysis.h"
-#include "georeport/optics.h"
+#include "model/analysis.h"
+#include "model/optics.h"
 
 #define RESULTS_MAX_FORMATIONS 24
 

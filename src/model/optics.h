@@ -4,7 +4,7 @@
  * squeezing and the quantum-noise level delta_QN. */
 #ifndef GEOREPORT_OPTICS_H
 #define GEOREPORT_OPTICS_H
-#include "georeport/params.h"
+#include "model/params.h"
 
 double optics_rayleigh_range(double w0, double wavelength);
 double optics_beam_radius(double L, double w0, double wavelength);

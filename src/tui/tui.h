@@ -6,8 +6,8 @@
 #define GEOREPORT_TUI_H
 #include <stdio.h>
 
-#include "georeport/engine.h"
-#include "georeport/mission.h"
+#include "model/engine.h"
+#include "config/mission.h"
 
 /* The degree of the field panel's quick-look errors (issue 11). */
 #define TUI_FIELD_DEGREE 60

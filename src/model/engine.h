@@ -21,9 +21,9 @@
 #ifndef GEOREPORT_ENGINE_H
 #define GEOREPORT_ENGINE_H
 #include <stddef.h>
-#include "georeport/expr.h"
-#include "georeport/formation.h"
-#include "georeport/params.h"
+#include "model/expr.h"
+#include "model/formation.h"
+#include "model/params.h"
 
 typedef enum {
   NOISE_AN = 0,   /* accelerometer                         */

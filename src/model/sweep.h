@@ -7,8 +7,8 @@
 #ifndef GEOREPORT_SWEEP_H
 #define GEOREPORT_SWEEP_H
 #include <stddef.h>
-#include "georeport/engine.h"
-#include "georeport/field.h"
+#include "model/engine.h"
+#include "field/field.h"
 
 typedef enum {
   QUANTITY_MDM = 0,        /* minmass [kg]                                */
