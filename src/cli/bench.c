@@ -285,12 +285,8 @@ static int bench_case_run(const bench_case *k, const cli_setup *s) {
 
 int cli_cmd_bench(const cli_options *o) {
   cli_setup s;
-  char err[512];
-  int status = cli_setup_init(o, &s, err, sizeof err);
-  if (status) {
-    cli_error("%s", err);
-    return status;
-  }
+  int status = cli_setup_open(o, &s);
+  if (status) return status;
   /* main.c refused a case find_case does not know. */
   status = o->noperands ? bench_case_run(find_case(o->operands[0]), &s)
                         : bench_quick(&s);

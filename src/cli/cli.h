@@ -116,6 +116,9 @@ int cli_mission_build(const cli_options *o, mission *m, char *err,
  * list, else every built-in (forms NULL).  Returns 0 or an exit status. */
 int cli_setup_init(const cli_options *o, cli_setup *s, char *err,
                    size_t errlen);
+/* cli_setup_init for a command: its message goes to stderr (cli_error);
+ * returns 0 or the exit status. */
+int cli_setup_open(const cli_options *o, cli_setup *s);
 void cli_setup_free(cli_setup *s);
 /* Finds id among the --formation-file definitions, then the built-ins. */
 const formation_def *cli_setup_find(const cli_setup *s, const char *id);

@@ -26,12 +26,8 @@ static int render_results(const cli_options *o, const georeport_params *p,
 int cli_cmd_print(const cli_options *o) {
   static results_set r; /* a few kB: keep it off the stack */
   cli_setup s;
-  char err[512];
-  int status = cli_setup_init(o, &s, err, sizeof err);
-  if (status) {
-    cli_error("%s", err);
-    return status;
-  }
+  int status = cli_setup_open(o, &s);
+  if (status) return status;
   int rc = results_compute(&s.m.p, s.nforms ? s.forms : NULL, s.nforms,
                            RESULTS_ALL, &r);
   if (rc) {
@@ -85,12 +81,8 @@ static int spectrum_of(const cli_options *o, const formation_def *def,
 
 int cli_cmd_spectrum(const cli_options *o) {
   cli_setup s;
-  char err[512];
-  int status = cli_setup_init(o, &s, err, sizeof err);
-  if (status) {
-    cli_error("%s", err);
-    return status;
-  }
+  int status = cli_setup_open(o, &s);
+  if (status) return status;
   const formation_def *def = cli_setup_find(&s, o->spectrum_id);
   if (!def) {
     char known[512];

@@ -31,28 +31,26 @@ static int is_preset(const char *name) {
   return 0;
 }
 
-static int build_side(const cli_options *o, diff_side *d, char *err,
-                      size_t errlen) {
+/* One side's mission and results; any problem is said on stderr. */
+static int build_side(const cli_options *o, diff_side *d) {
   if (!is_preset(d->name) && access(d->name, R_OK) != 0) {
     char known[256] = "";
     for (size_t i = 0; i < mission_preset_count(); i++)
       snprintf(known + strlen(known), sizeof known - strlen(known), "%s%s",
                i ? ", " : "", mission_preset_name(i));
-    snprintf(err, errlen,
-             "--diff: '%.80s' is neither a readable mission file nor a "
-             "preset (%s)", d->name, known);
+    cli_error("--diff: '%.80s' is neither a readable mission file nor a "
+              "preset (%s)", d->name, known);
     return CLI_EXIT_USAGE;
   }
   cli_options one = *o;
   one.config = is_preset(d->name) ? NULL : d->name;
   one.preset = one.config ? NULL : d->name;
-  int status = cli_setup_init(&one, &d->s, err, errlen);
+  int status = cli_setup_open(&one, &d->s);
   if (status) return status;
   int rc = results_compute(&d->s.m.p, d->s.nforms ? d->s.forms : NULL,
                            d->s.nforms, RESULTS_ALL, &d->r);
   if (!rc) return 0;
-  snprintf(err, errlen, "%s: computing the results failed: %s", d->name,
-           gsl_strerror(rc));
+  cli_error("%s: computing the results failed: %s", d->name, gsl_strerror(rc));
   return CLI_EXIT_FAILURE;
 }
 
@@ -226,17 +224,13 @@ static int render(const cli_options *o, const diff_side *a,
 
 int cli_cmd_diff(const cli_options *o) {
   static diff_side side[2]; /* two result sets: keep them off the stack */
-  char err[512];
   int status = 0, built = 0;
   for (; built < 2 && !status; built++) {
     memset(&side[built], 0, sizeof side[built]);
     side[built].name = o->operands[built];
-    status = build_side(o, &side[built], err, sizeof err);
+    status = build_side(o, &side[built]);
   }
-  if (status)
-    cli_error("%s", err);
-  else
-    status = render(o, &side[0], &side[1]);
+  if (!status) status = render(o, &side[0], &side[1]);
   for (int i = 0; i < built; i++) cli_setup_free(&side[i].s);
   return status;
 }

@@ -55,15 +55,17 @@ static int build_settings(const cli_options *o, field_config *c) {
 }
 
 /* The formations: --formation/--formation-file, the mission's list, or
- * O2 and T3. */
-static int select_formations(const cli_options *o, cli_setup *su, char *err,
-                             size_t errlen) {
-  int st = cli_setup_init(o, su, err, errlen);
+ * O2 and T3; a problem is said on stderr. */
+static int select_formations(const cli_options *o, cli_setup *su) {
+  int st = cli_setup_open(o, su);
   if (st || su->nforms > 0) return st;
   for (size_t i = 0; i < sizeof default_formations / sizeof *default_formations; i++) {
+    char err[512];
     if (engine_compile(formation_builtin_find(default_formations[i]),
-                       &su->forms[su->nforms], err, errlen) != 0)
+                       &su->forms[su->nforms], err, sizeof err) != 0) {
+      cli_error("%s", err);
       return CLI_EXIT_FAILURE;
+    }
     su->nforms++;
   }
   return 0;
@@ -135,7 +137,6 @@ static int print_results(const cli_options *o, const cli_field_run *fr,
 
 /* Settings, formations, Love numbers and every formation's problem. */
 static int setup_run(const cli_options *o, cli_field_run *fr) {
-  char err[512];
   memset(fr, 0, sizeof *fr);
   field_config c;
   int st = build_settings(o, &c);
@@ -143,10 +144,7 @@ static int setup_run(const cli_options *o, cli_field_run *fr) {
   fr->s = c.s;
   fr->threshold = c.threshold;
   fr->method = c.method;
-  if ((st = select_formations(o, &fr->su, err, sizeof err))) {
-    cli_error("%s", err);
-    return st;
-  }
+  if ((st = select_formations(o, &fr->su))) return st;
   if (fr->su.nforms > FIELD_SHARD_MAX_FORMS) {
     cli_error("--formation: at most %d formations a run", FIELD_SHARD_MAX_FORMS);
     return CLI_EXIT_USAGE;

@@ -182,6 +182,13 @@ int cli_setup_init(const cli_options *o, cli_setup *s, char *err,
   return r;
 }
 
+int cli_setup_open(const cli_options *o, cli_setup *s) {
+  char err[512];
+  int status = cli_setup_init(o, s, err, sizeof err);
+  if (status) cli_error("%s", err);
+  return status;
+}
+
 void cli_setup_free(cli_setup *s) {
   for (int i = 0; i < s->nforms; i++) engine_formation_free(&s->forms[i]);
   free(s->forms);

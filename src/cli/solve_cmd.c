@@ -136,12 +136,8 @@ int cli_cmd_solve(const cli_options *o) {
   int status = parse_request(o, &rq);
   if (status) return status;
   cli_setup s;
-  char err[512];
-  status = cli_setup_init(o, &s, err, sizeof err);
-  if (status) {
-    cli_error("%s", err);
-    return status;
-  }
+  status = cli_setup_open(o, &s);
+  if (status) return status;
   if (rq.rn.q->per_formation) {
     static engine_formation f; /* tens of kB */
     status = compile_formation(&s, rq.rn.form, &f);

@@ -18,12 +18,8 @@ const double *cli_tui_love(void) {
 
 int cli_cmd_tui(const cli_options *o) {
   static cli_setup s; /* the mission and compiled formations: large */
-  char err[512];
-  int status = cli_setup_init(o, &s, err, sizeof err);
-  if (status) {
-    cli_error("%s", err);
-    return status;
-  }
+  int status = cli_setup_open(o, &s);
+  if (status) return status;
   /* A mission read from standard input (-c -) has no file to save to. */
   const char *path = o->config && strcmp(o->config, "-") ? o->config : NULL;
   tui_config cfg = {s.m, s.nforms ? s.forms : NULL, s.nforms, path, o->theme,
