@@ -199,6 +199,8 @@ static void print_help(void) {
       "                          which a result reaches a value: with --for\n"
       "      --for RESULT=VALUE  with --solve: a result as --print --json names\n"
       "                          it, e.g. \"qn_share(O2)=0.5\", \"mdm_kg(T3)=0.3 Gt\"\n"
+      "                          (or field_resolution_km(ID): --field --method\n"
+      "                          quick's resolution, its default settings)\n"
       "      --diff A B          two missions (files or presets) side by side:\n"
       "                          the parameters that differ, the results, B/A\n"
       "      --sim3d             3D simulation: estimate one coefficient\n"

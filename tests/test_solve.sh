@@ -58,6 +58,33 @@ else
   fail "unreachable target"
 fi
 
+# the field resolution (quick-look, --field's defaults): the a0 found,
+# fed back to --field --method quick, gives the target to 1e-6
+if run 0 "field resolution: --solve" --solve a0 --json \
+     --for "field_resolution_km(O2)=1500"; then
+  value=$(json_value value "$out")
+  if [ -n "$value" ] &&
+     run 0 "field resolution: --field at the value" --field --method quick \
+       --formation O2 --json --set "a0=$value"; then
+    got=$(json_value resolution_km "$out")
+    if within "$got" 1500 1e-6; then
+      pass "field resolution: a0=$value gives resolution_km = $got"
+    else
+      fail "field resolution: a0=$value gives resolution_km = $got, want 1500"
+    fi
+  else
+    fail "field resolution: no value, or --field failed"
+  fi
+fi
+# degree 30 resolves 667 km at best: 100 km is out of reach, exit 1
+if run 1 "field resolution out of reach" --solve a0 \
+     --for "field_resolution_km(T3)=100 km" &&
+   grep -q 'reaches the target 100; the range gives < 667 km to 1e+04 km' "$err"; then
+  pass "field resolution out of reach exits 1 with what the range gives"
+else
+  fail "field resolution out of reach"
+fi
+
 # refused DESC PATTERN ARGS...: exit 2 with PATTERN on stderr
 refused() {
   desc=$1 pattern=$2; shift 2

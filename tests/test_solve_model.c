@@ -57,20 +57,20 @@ START_TEST(test_solve_snr) {
   char err[256];
   ck_assert_int_eq(solve_parse_name("snr(O2)", &rn, err, sizeof err), 0);
   solve_outcome so;
-  ck_assert_int_eq(solve_run(&rn, 1000.0, registry_find("a0"), &p, &o2, 1, &so), 0);
+  ck_assert_int_eq(solve_run(&rn, 1000.0, registry_find("a0"), &p, &o2, 1, NULL, &so), 0);
   ck_assert_rel(so.achieved, 1000.0, 1e-9);
   georeport_params q = p;
   q.a0 = so.value;
   static results_set r;
   ck_assert_int_eq(results_compute(&q, &o2, 1, 0, &r), 0);
   ck_assert_rel(r.f[0].snr, 1000.0, 1e-9);
-  ck_assert_int_eq(solve_run(&rn, 1000.0, registry_find("squeezing_db"), &p, &o2, 1, &so),
+  ck_assert_int_eq(solve_run(&rn, 1000.0, registry_find("squeezing_db"), &p, &o2, 1, NULL, &so),
                    GSL_EDOM);
   ck_assert_rel(so.min, so.max, 1e-12); /* O2 has no squeezed light */
   ck_assert(so.lo == 0.0 && so.hi == 30.0);
-  ck_assert_int_eq(solve_run(&rn, 1e30, registry_find("a0"), &p, &o2, 1, &so), GSL_EDOM);
+  ck_assert_int_eq(solve_run(&rn, 1e30, registry_find("a0"), &p, &o2, 1, NULL, &so), GSL_EDOM);
   ck_assert(so.max < 1e30 && so.max > so.min);
-  ck_assert_int_eq(solve_run(&rn, 1000.0, registry_find("lpn_model"), &p, &o2, 1, &so),
+  ck_assert_int_eq(solve_run(&rn, 1000.0, registry_find("lpn_model"), &p, &o2, 1, NULL, &so),
                    GSL_EINVAL);
 }
 END_TEST
@@ -88,9 +88,9 @@ START_TEST(test_nearest_bracket) {
   ck_assert_int_eq(solve_parse_name("mdm_kg(O2)", &rn, err, sizeof err), 0);
   solve_outcome lo, hi;
   p.L12 = p.L23 = lopt / 100.0;
-  ck_assert_int_eq(solve_run(&rn, target, registry_find("L"), &p, &o2, 1, &lo), 0);
+  ck_assert_int_eq(solve_run(&rn, target, registry_find("L"), &p, &o2, 1, NULL, &lo), 0);
   p.L12 = p.L23 = lopt * 100.0;
-  ck_assert_int_eq(solve_run(&rn, target, registry_find("L"), &p, &o2, 1, &hi), 0);
+  ck_assert_int_eq(solve_run(&rn, target, registry_find("L"), &p, &o2, 1, NULL, &hi), 0);
   ck_assert(lo.value < lopt && hi.value > lopt);
   ck_assert_rel(lo.achieved, target, 1e-8);
   ck_assert_rel(hi.achieved, target, 1e-8);

@@ -9,6 +9,7 @@
 #ifndef GEOREPORT_SOLVE_H
 #define GEOREPORT_SOLVE_H
 #include <stddef.h>
+#include "georeport/field.h"
 #include "georeport/registry.h"
 #include "georeport/results.h"
 
@@ -22,6 +23,8 @@ typedef struct {
   int noise;            /* noise_kind_t of a *_share, else -1           */
   size_t offset;        /* double field of results_formation (per
                            formation) or results_set                    */
+  int field;            /* the quick-look field resolution (solve_field),
+                           not a part of results_set                    */
 } solve_quantity;
 
 size_t solve_quantity_count(void);
@@ -45,13 +48,23 @@ int solve_parse_goal(const char *text, solve_result_name *out, double *target,
 /* The name as written: "qn_share(O2)". */
 void solve_result_label(const solve_result_name *rn, char *buf, size_t len);
 /* The value of the result in r; NaN when the formation is not in r or
- * its row failed. */
+ * its row failed, or for the field resolution, which r does not hold. */
 double solve_result_value(const solve_result_name *rn, const results_set *r);
 
 #define SOLVE_SCAN_PER_DECADE 4   /* log scan: quarter decades, as steps */
 #define SOLVE_SCAN_LINEAR 40      /* linear scan: intervals over the range */
 #define SOLVE_SCAN_MAX 128
 #define SOLVE_MAX_ITER 100
+
+/* What the field resolution ("field_resolution_km(ID)") is computed
+ * with: the quick-look method's mission (field_quick_run), the load Love
+ * numbers and the cumulative-EWH threshold of the resolution; the
+ * caller's choice, so that it is the resolution its view reports. */
+typedef struct {
+  field_settings s;
+  const double *love;    /* k'_l, l = 0..s.degree                       */
+  double threshold;      /* [m]                                         */
+} solve_field;
 
 typedef struct {
   double value;          /* the parameter value found                    */
@@ -65,13 +78,17 @@ typedef struct {
 /* Finds the value of param (a real registry parameter) in its range at
  * which the result equals target; the other parameters are those of p.
  * Of several brackets the one nearest the current value (in the scan
- * variable) is refined.  forms/n as results_compute.  Returns 0;
- * GSL_EDOM when no value in the range reaches target (out->min, max,
- * at_lo, at_hi say what the range gives); GSL_EINVAL for a choice
- * parameter or a target that is not finite; else the GSL status of a
- * failed evaluation or solver. */
+ * variable) is refined.  forms/n as results_compute.  field (may be NULL
+ * for the other results) sets up the field resolution; where its
+ * threshold is not reached by the degree, the resolution is undefined
+ * (NaN, skipped like a failed row).  Returns 0; GSL_EDOM when no value in
+ * the range reaches target (out->min, max, at_lo, at_hi say what the
+ * range gives); GSL_EINVAL for a choice parameter, a target that is not
+ * finite, or the field resolution without field; else the GSL status of
+ * a failed evaluation or solver. */
 int solve_run(const solve_result_name *rn, double target,
               const registry_param *param, const georeport_params *p,
-              const engine_formation *forms, int n, solve_outcome *out);
+              const engine_formation *forms, int n, const solve_field *field,
+              solve_outcome *out);
 
 #endif

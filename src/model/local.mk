@@ -36,4 +36,5 @@ libgrcore_la_SOURCES += \
 # The output combination flattened onto raw links (--field, issue 10).
 libgrcore_la_SOURCES += include/georeport/engine_links.h src/model/engine_links.c
 # Solving for a parameter (issue 13).
-libgrcore_la_SOURCES += include/georeport/solve.h src/model/solve.c
+libgrcore_la_SOURCES += include/georeport/solve.h src/model/solve.c \
+	src/model/solve_field.h src/model/solve_field.c

@@ -14,27 +14,30 @@
 
 #include "georeport/cfgdoc.h"
 #include "georeport/solve.h"
+#include "solve_field.h"
 
 #define RF(field) offsetof(results_formation, field)
 #define RS(field) offsetof(results_set, field)
 
 static const solve_quantity quantities[] = {
-    {"mdm_kg", "kg", 1, 0, -1, RF(mdm)},
-    {"snr", "", 1, 0, -1, RF(snr)},
-    {"optimal_separation_m", "m", 1, RESULTS_OPTIMUM, -1, RF(optimum.L)},
-    {"mdm_at_optimum_kg", "kg", 1, RESULTS_OPTIMUM, -1, RF(optimum.mdm)},
-    {"an_share", "", 1, 0, NOISE_AN, 0},
-    {"lpn_share", "", 1, 0, NOISE_LPN, 0},
-    {"qn_share", "", 1, 0, NOISE_QN, 0},
-    {"ng_share", "", 1, 0, NOISE_NG, 0},
-    {"qn_limit_xT", "", 1, RESULTS_REQUIREMENTS, -1, RF(req.xT)},
-    {"qn_limit_a0", "m s^-2 Hz^-1/2", 1, RESULTS_REQUIREMENTS, -1, RF(req.a0)},
-    {"tdi_gain", "", 0, 0, -1, RS(tdi_gain)},
-    {"tdi_gain_nondestructive", "", 0, 0, -1, RS(tdi_gain_nondestructive)},
-    {"snr_ratio_at_peak", "", 0, 0, -1, RS(snr_ratio)},
-    {"received_power_w", "W", 0, 0, -1, RS(link_coherent.received_power)},
-    {"delta_qn_m_rthz", "m Hz^-1/2", 0, 0, -1, RS(link_coherent.delta_qn)},
-    {"delta_qn_squeezed_m_rthz", "m Hz^-1/2", 0, 0, -1, RS(link.delta_qn)},
+    {"mdm_kg", "kg", 1, 0, -1, RF(mdm), 0},
+    {"snr", "", 1, 0, -1, RF(snr), 0},
+    {"optimal_separation_m", "m", 1, RESULTS_OPTIMUM, -1, RF(optimum.L), 0},
+    {"mdm_at_optimum_kg", "kg", 1, RESULTS_OPTIMUM, -1, RF(optimum.mdm), 0},
+    {"an_share", "", 1, 0, NOISE_AN, 0, 0},
+    {"lpn_share", "", 1, 0, NOISE_LPN, 0, 0},
+    {"qn_share", "", 1, 0, NOISE_QN, 0, 0},
+    {"ng_share", "", 1, 0, NOISE_NG, 0, 0},
+    {"qn_limit_xT", "", 1, RESULTS_REQUIREMENTS, -1, RF(req.xT), 0},
+    {"qn_limit_a0", "m s^-2 Hz^-1/2", 1, RESULTS_REQUIREMENTS, -1, RF(req.a0), 0},
+    {"tdi_gain", "", 0, 0, -1, RS(tdi_gain), 0},
+    {"tdi_gain_nondestructive", "", 0, 0, -1, RS(tdi_gain_nondestructive), 0},
+    {"snr_ratio_at_peak", "", 0, 0, -1, RS(snr_ratio), 0},
+    {"received_power_w", "W", 0, 0, -1, RS(link_coherent.received_power), 0},
+    {"delta_qn_m_rthz", "m Hz^-1/2", 0, 0, -1, RS(link_coherent.delta_qn), 0},
+    {"delta_qn_squeezed_m_rthz", "m Hz^-1/2", 0, 0, -1, RS(link.delta_qn), 0},
+    /* as --field --json names it, prefixed: not a part of --print */
+    {"field_resolution_km", "km", 1, 0, -1, 0, 1},
 };
 #define NQ (sizeof quantities / sizeof quantities[0])
 
@@ -152,6 +155,7 @@ static double field_at(const void *base, size_t offset) {
 }
 
 double solve_result_value(const solve_result_name *rn, const results_set *r) {
+  if (rn->q->field) return (double)NAN;
   if (!rn->q->per_formation) return field_at(r, rn->q->offset);
   for (int i = 0; i < r->n; i++) {
     const results_formation *f = &r->f[i];
@@ -170,6 +174,8 @@ typedef struct {
   georeport_params p;
   const engine_formation *forms;
   int n;
+  const solve_field *field;
+  const engine_formation *field_form; /* the formation of rn, for field */
   int logscale;
   double target;
   results_set *r;       /* heap: a few kB */
@@ -189,7 +195,14 @@ static double result_at(solve_ctx *c, double v) {
   if (v < c->param->min) v = c->param->min; /* pow() may round past */
   if (v > c->param->max) v = c->param->max;
   if (registry_set(&q, c->param, v, err, sizeof err)) return (double)NAN;
-  int rc = results_compute(&q, c->forms, c->n, c->rn->q->what, c->r);
+  int rc = 0;
+  if (c->rn->q->field) {
+    double km = solve_field_resolution(c->field, c->field_form, &q, &rc);
+    if (!rc) return km;
+    if (!c->status) c->status = rc;
+    return (double)NAN;
+  }
+  rc = results_compute(&q, c->forms, c->n, c->rn->q->what, c->r);
   if (rc) {
     if (!c->status) c->status = rc;
     return (double)NAN;
@@ -306,16 +319,29 @@ static int solve_in(solve_ctx *c, solve_outcome *out) {
   return rc;
 }
 
+/* The formation of a per-formation result among forms; NULL: none. */
+static const engine_formation *formation_of(const solve_result_name *rn,
+                                            const engine_formation *forms,
+                                            int n) {
+  for (int i = 0; forms && i < n; i++)
+    if (strcmp(forms[i].def.id, rn->form) == 0) return &forms[i];
+  return NULL;
+}
+
 int solve_run(const solve_result_name *rn, double target,
               const registry_param *param, const georeport_params *p,
-              const engine_formation *forms, int n, solve_outcome *out) {
+              const engine_formation *forms, int n, const solve_field *field,
+              solve_outcome *out) {
   memset(out, 0, sizeof *out);
   out->value = out->achieved = (double)NAN;
   if (param->kind != PARAM_REAL || !isfinite(target) || !rn->q)
     return GSL_EINVAL;
+  const engine_formation *ff = rn->q->field ? formation_of(rn, forms, n) : NULL;
+  if (rn->q->field && (!field || !ff)) return GSL_EINVAL;
   out->lo = param->min;
   out->hi = param->max;
   solve_ctx c = {.rn = rn, .param = param, .p = *p, .forms = forms, .n = n,
+                 .field = field, .field_form = ff,
                  .logscale = param->step == STEP_LOG && param->min > 0,
                  .target = target};
   c.r = malloc(sizeof *c.r);

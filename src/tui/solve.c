@@ -3,7 +3,9 @@
 /* The solve dialog's request (issue 13): "PARAM: RESULT=VALUE" through
  * the model's solve_run on the formations of the view, then PARAM is set
  * like a typed value (undo brings the old one back).  A problem keeps
- * the line open with the reason, as the value editor does. */
+ * the line open with the reason, as the value editor does.  The field
+ * resolution is the field panel's: its quick-look mission, Love numbers
+ * and threshold. */
 #include "config.h"
 
 #include <stdio.h>
@@ -65,8 +67,15 @@ static void run(tui_app *a, const registry_param *r, const solve_result_name *rn
       return;
     }
   }
+  const tui_field *fd = &a->field;
+  solve_field field = {fd->s, fd->love, fd->threshold};
+  if (rn->q->field && !fd->have_love) {
+    keep_open(st, "the field resolution needs the Love numbers: ",
+              "data/love_numbers.txt could not be read");
+    return;
+  }
   solve_outcome so;
-  int rc = solve_run(rn, target, r, &st->p, forms, n, &so);
+  int rc = solve_run(rn, target, r, &st->p, forms, n, &field, &so);
   if (rc == GSL_EDOM) {
     unreachable(st, r, label, target, &so);
   } else if (rc) {
