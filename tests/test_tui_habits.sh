@@ -11,7 +11,7 @@ command -v tmux >/dev/null 2>&1 || { echo "tmux not installed: skipped"; exit 77
 . "${srcdir:-.}/tests/tmuxlib.sh"
 tmux_test habits
 
-printf '# my notes\nversion = 1;\nmission = { a0 = 1e-12; };\n' >"$work/other.cfg"
+printf '# my notes\nversion = 1;\n\nmission = {\n  h = 500e3;  # my height\n  a0 = 1e-12; // accelerometer\n  /* the rest: defaults */\n};\n' >"$work/other.cfg"
 cp "$work/other.cfg" "$work/other.orig"
 tmux -L "$sock" -f /dev/null new-session -d -s "$session" -x 120 -y 40 \
   "cd '$work' && TERM=xterm-256color '$bin'; sleep 60" || exit 99
@@ -39,17 +39,24 @@ keys Right # a change
 keys w
 wait_for 'Save mission' || die "w opened no save dialog"
 keys C-u "other.cfg" Enter
-wait_for 'other.cfg exists: overwrite it' || die "no question before overwriting other.cfg"
+wait_for 'other.cfg exists: save into it' || die "no question before saving into other.cfg"
 keys n
 wait_for 'cancelled' || die "n did not cancel"
 cmp -s "$work/other.cfg" "$work/other.orig" || die "other.cfg changed after n"
 ok "F2 (w) over another existing file asks; n keeps it"
 keys w C-u "other.cfg" Enter
-wait_for 'overwrite it' || die "no question the second time"
+wait_for 'save into it' || die "no question the second time"
 keys y
 wait_for 'saved' || die "y did not save"
-grep -q '^ *h = ' "$work/other.cfg" || die "y did not write the mission"
-ok "y overwrites it"
+# the view's mission (defaults, h stepped) in place: the h and a0 lines
+# take its values and keep their comments, every other byte stays
+diff "$work/other.orig" "$work/other.cfg" | grep '^[<>]' >"$work/other.diff"
+[ "$(grep -c '^>' "$work/other.diff")" = 2 ] && [ "$(grep -c '^<' "$work/other.diff")" = 2 ] ||
+  die "y changed other lines than h and a0: $(cat "$work/other.diff")"
+grep -q '^>   h = [0-9.e+]*;  # my height$' "$work/other.diff" &&
+  grep -q '^>   a0 = 1e-10; // accelerometer$' "$work/other.diff" ||
+  die "h and a0 not saved in place: $(cat "$work/other.diff")"
+ok "y saves the mission into it, keeping its comments and layout"
 
 # --- too small: keys change nothing behind the message ---
 hline() { screen | awk '$1 == "h" || $1 == ">h" {print $2, $3, $4; exit}'; }

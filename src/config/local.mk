@@ -14,6 +14,7 @@ libgrcore_la_SOURCES += \
 	src/config/cfgscan.c \
 	src/config/mission.c \
 	src/config/mission_save.c \
+	src/config/mission_save.h src/config/mission_save_update.c \
 	src/config/datadir.c \
 	src/config/atomic_file.c \
 	include/georeport/atomic_file.h \

@@ -10,13 +10,15 @@
 #include <stdio.h>
 #include <string.h>
 
+#include <stdlib.h>
+
 #include "config_internal.h"
 #include "georeport/atomic_file.h"
+#include "mission_save.h"
 #include "georeport/mission.h"
 #include "georeport/registry.h"
 
-/* The alias "L" is not saved: L12 and L23 say it. */
-static int is_alias(const registry_param *r) {
+int mission_save_is_alias(const registry_param *r) {
   return r->offset2 != REGISTRY_NO_OFFSET;
 }
 
@@ -25,7 +27,7 @@ static int validate(const mission *m, char *err, size_t errlen) {
   for (size_t i = 0; i < registry_count(); i++) {
     const registry_param *r = registry_at(i);
     char why[256];
-    if (is_alias(r) ||
+    if (mission_save_is_alias(r) ||
         registry_set(&scratch, r, registry_get(&m->p, r), why, sizeof why) ==
             0)
       continue;
@@ -33,12 +35,6 @@ static int validate(const mission *m, char *err, size_t errlen) {
     return 1;
   }
   return 0;
-}
-
-/* A libconfig float token: "500000" would read back as an integer. */
-static void float_token(double v, char *buf, size_t len) {
-  cfg_format_exact(v, buf, len);
-  if (!strpbrk(buf, ".eE")) strncat(buf, ".0", len - strlen(buf) - 1);
 }
 
 static void write_quoted(FILE *f, const char *s) {
@@ -50,18 +46,39 @@ static void write_quoted(FILE *f, const char *s) {
   fputc('"', f);
 }
 
-/* The help line above each value, so the file documents itself. */
-static void write_param(FILE *f, const registry_param *r, double v) {
-  char value[64];
+/* A libconfig float token: "500000" would read back as an integer. */
+void mission_save_value(const registry_param *r, double v, char *buf,
+                        size_t len) {
   if (r->kind == PARAM_CHOICE) {
-    cfg_choice_list(r, value, sizeof value);
-    fprintf(f, "  # %s (%s)\n  %s = \"%s\";\n", r->help, value, r->name,
-            registry_choice_name(r, (int)v));
+    snprintf(buf, len, "\"%s\"", registry_choice_name(r, (int)v));
     return;
   }
-  float_token(v, value, sizeof value);
-  fprintf(f, "  # %s [%s]\n  %s = %s;\n", r->help,
-          r->unit[0] ? r->unit : "1", r->name, value);
+  cfg_format_exact(v, buf, len);
+  if (!strpbrk(buf, ".eE")) strncat(buf, ".0", len - strlen(buf) - 1);
+}
+
+/* The help line above each value, so the file documents itself. */
+void mission_save_param(FILE *f, const char *indent, const registry_param *r,
+                        double v) {
+  char value[64], what[256];
+  if (r->kind == PARAM_CHOICE) {
+    cfg_choice_list(r, value, sizeof value);
+    snprintf(what, sizeof what, "(%s)", value);
+  } else {
+    snprintf(what, sizeof what, "[%s]", r->unit[0] ? r->unit : "1");
+  }
+  mission_save_value(r, v, value, sizeof value);
+  fprintf(f, "%s# %s %s\n%s%s = %s;\n", indent, r->help, what, indent,
+          r->name, value);
+}
+
+void mission_save_formations(FILE *f, const mission *m) {
+  fputc('(', f);
+  for (int i = 0; i < m->nformations; i++) {
+    fprintf(f, "%s", i ? ", " : " ");
+    write_quoted(f, m->formations[i]);
+  }
+  fprintf(f, " )");
 }
 
 static void write_mission(FILE *f, const mission *m) {
@@ -72,27 +89,36 @@ static void write_mission(FILE *f, const mission *m) {
   const char *group = NULL;
   for (size_t i = 0; i < registry_count(); i++) {
     const registry_param *r = registry_at(i);
-    if (is_alias(r)) continue;
+    if (mission_save_is_alias(r)) continue;
     if (!group || strcmp(group, r->group) != 0)
       fprintf(f, "%s  # ---- %s ----\n", group ? "\n" : "", r->group);
     group = r->group;
-    write_param(f, r, registry_get(&m->p, r));
+    mission_save_param(f, "  ", r, registry_get(&m->p, r));
   }
   fprintf(f, "};\n");
   if (m->nformations <= 0) return;
-  fprintf(f, "\nformations = (");
-  for (int i = 0; i < m->nformations; i++) {
-    fprintf(f, "%s", i ? ", " : " ");
-    write_quoted(f, m->formations[i]);
-  }
-  fprintf(f, " );\n");
+  fprintf(f, "\nformations = ");
+  mission_save_formations(f, m);
+  fprintf(f, ";\n");
 }
 
+/* An existing mission file keeps its comments and layout
+ * (mission_save_update); anything else is written afresh. */
 int mission_save(const char *path, const mission *m, char *err,
                  size_t errlen) {
   if (validate(m, err, errlen)) return 1;
+  char *text = NULL;
+  int st = mission_save_update(path, m, &text, err, errlen);
+  if (st == 2) return 1;
   atomic_file a;
-  if (atomic_file_open(&a, path, err, errlen) != 0) return 1;
-  write_mission(a.fp, m);
+  if (atomic_file_open(&a, path, err, errlen) != 0) {
+    free(text);
+    return 1;
+  }
+  if (text)
+    fputs(text, a.fp);
+  else
+    write_mission(a.fp, m);
+  free(text);
   return atomic_file_commit(&a, err, errlen) != 0;
 }

@@ -11,15 +11,16 @@
 
 #include "app.h"
 
-/* Another file than the mission's own that exists is overwritten only
- * after a y (mission_save writes the parameters, not that file's
- * comments). */
+/* Another file than the mission's own that exists is saved into only
+ * after a y: mission_save updates a mission file in place (its comments
+ * and layout stay, the values become ours) and writes anything else
+ * afresh. */
 static int ask_overwrite(tui_state *st) {
   if (st->confirmed || strcmp(st->req_path, st->path) == 0 ||
       access(st->req_path, F_OK) != 0)
     return 0;
   char what[TUI_MSG_LEN];
-  snprintf(what, sizeof what, "%.120s exists: overwrite it (its comments are lost)? (y/n)",
+  snprintf(what, sizeof what, "%.120s exists: save into it (a mission file keeps its comments)? (y/n)",
            st->req_path);
   tui_state_confirm(st, TUI_REQ_SAVE, what);
   return 1;
