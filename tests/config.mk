@@ -18,6 +18,13 @@ tests_test_mission_SOURCES = tests/test_mission.c tests/locale_util.h
 tests_test_mission_CFLAGS = $(TEST_CFLAGS)
 tests_test_mission_LDADD = $(TEST_LDADD)
 
+# Issue 13: saving over a mission file keeps its comments.
+check_PROGRAMS += tests/test_mission_save
+TESTS += tests/test_mission_save
+tests_test_mission_save_SOURCES = tests/test_mission_save.c
+tests_test_mission_save_CFLAGS = $(TEST_CFLAGS)
+tests_test_mission_save_LDADD = $(TEST_LDADD)
+
 tests_test_formation_file_SOURCES = tests/test_formation_file.c
 tests_test_formation_file_CFLAGS = $(TEST_CFLAGS)
 tests_test_formation_file_LDADD = $(TEST_LDADD)
