@@ -39,7 +39,11 @@ int mission_load_known(const char *path, mission *m,
 /* Same, from a string (used for presets and tests); name labels errors. */
 int mission_load_string(const char *text, const char *name, mission *m,
                         char *err, size_t errlen);
-/* Writes every parameter (temporary file, fsync, rename). */
+/* Writes m to path (temporary file, fsync, rename).  An existing mission
+ * file is edited in place: the values that differ from what it gives
+ * are rewritten, missing settings added, its comments and layout kept
+ * (mission_save_update.c); anything else is written afresh, every
+ * parameter with its help line. */
 int mission_save(const char *path, const mission *m, char *err,
                  size_t errlen);
 
