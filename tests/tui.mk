@@ -35,3 +35,9 @@ EXTRA_DIST += tests/test_tui_design.sh tests/tmuxlib.sh
 # Issue 13: trust and habits on a real terminal (tmux).
 TESTS += tests/test_tui_habits.sh
 EXTRA_DIST += tests/test_tui_habits.sh
+# Issue 13: the solve dialog's field resolution, without a terminal.
+check_PROGRAMS += tests/test_tui_solve
+tests_test_tui_solve_SOURCES = tests/test_tui_solve.c
+tests_test_tui_solve_CFLAGS = $(TEST_CFLAGS) $(NCURSES_CFLAGS)
+tests_test_tui_solve_LDADD = libgrtui.a libgrplot.a $(TEST_LDADD) $(NCURSES_LIBS) $(CAIRO_LIBS)
+TESTS += tests/test_tui_solve
