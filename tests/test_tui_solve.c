@@ -73,7 +73,8 @@ START_TEST(test_out_of_reach) {
   georeport_params before = app.st->p;
   solve("a0: field_resolution_km(T3)=100 km");
   ck_assert_int_eq(app.st->mode, TUI_MODE_SOLVE);
-  ck_assert_ptr_nonnull(strstr(app.st->edit_err, "the range gives"));
+  /* degree 60 resolves 333 km at best: the range's good end is that */
+  ck_assert_ptr_nonnull(strstr(app.st->edit_err, "the range gives < 333 to "));
   ck_assert(memcmp(&before, &app.st->p, sizeof before) == 0);
 }
 END_TEST

@@ -8,12 +8,14 @@
  * and threshold. */
 #include "config.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
 
 #include "app.h"
+#include "georeport/cfgdoc.h"
 #include "georeport/solve.h"
 
 /* Splits "PARAM: GOAL" in place; the goal, or NULL without a colon. */
@@ -39,16 +41,23 @@ static const engine_formation *find_form(const tui_app *a, const char *id) {
   return NULL;
 }
 
-/* What the registry range gives, when no value reaches the target. */
-static void unreachable(tui_state *st, const registry_param *r,
-                        const char *label, double target,
+/* What the registry range gives, when no value reaches the target; an
+ * end where the field resolution is undefined is finer than the panel's
+ * degree resolves. */
+static void unreachable(tui_state *st, const tui_field *fd, const registry_param *r,
+                        const solve_result_name *rn, double target,
                         const solve_outcome *so) {
-  char lo[48], hi[48];
+  char lo[48], hi[48], label[64], least[24];
   registry_format(r, so->lo, lo, sizeof lo);
   registry_format(r, so->hi, hi, sizeof hi);
-  snprintf(st->edit_err, sizeof st->edit_err,
-           "no %s from %s to %s gives %s = %.4g; the range gives %.4g to %.4g",
-           r->name, lo, hi, label, target, so->min, so->max);
+  solve_result_label(rn, label, sizeof label);
+  if (rn->q->field && (isnan(so->at_lo) || isnan(so->at_hi)))
+    snprintf(least, sizeof least, "< %.0f", FIELD_HALF_WAVELENGTH_KM / fd->s.degree);
+  else
+    snprintf(least, sizeof least, "%.4g", so->min);
+  cfg_snprintf(st->edit_err, sizeof st->edit_err, /* cut to the line */
+               "no %s from %s to %s gives %s = %.4g; the range gives %s to %.4g",
+               r->name, lo, hi, label, target, least, so->max);
   st->mode = TUI_MODE_SOLVE;
 }
 
@@ -77,7 +86,7 @@ static void run(tui_app *a, const registry_param *r, const solve_result_name *rn
   solve_outcome so;
   int rc = solve_run(rn, target, r, &st->p, forms, n, &field, &so);
   if (rc == GSL_EDOM) {
-    unreachable(st, r, label, target, &so);
+    unreachable(st, fd, r, rn, target, &so);
   } else if (rc) {
     keep_open(st, "the search failed: ", gsl_strerror(rc));
   } else {
