@@ -23,6 +23,7 @@
 #define OPT_LOG_TOL 1e-3
 /* The requirements are design targets: four digits are plenty. */
 #define REQ_TOL MDM_QUICK_TOL
+#define ROOT_TOL 1e-10 /* in ln of the unknown, for every root here */
 
 int analysis_mdm(const engine_formation *f, const georeport_params *p,
                  double rel_tol, double *mdm) {
@@ -194,12 +195,29 @@ static int brent_root(gsl_function *fn, double lo, double hi, double *root) {
   while (status == GSL_SUCCESS || status == GSL_CONTINUE) {
     if ((status = gsl_root_fsolver_iterate(s)) != GSL_SUCCESS) break;
     status = gsl_root_test_interval(gsl_root_fsolver_x_lower(s),
-                                    gsl_root_fsolver_x_upper(s), 1e-10, 0.0);
+                                    gsl_root_fsolver_x_upper(s), ROOT_TOL, 0.0);
     if (status != GSL_CONTINUE || ++it >= MAX_ITER) break;
   }
   *root = gsl_root_fsolver_root(s);
   gsl_root_fsolver_free(s);
   return status == GSL_CONTINUE ? GSL_EMAXITER : status;
+}
+
+/* Every noise of one kind is linear in its constant (x_T, x_c, a0 scale
+ * each of its spectra), so while the bound is shared log_ratio is
+ * u + const: one step of slope 1 from the centre lands on the root, and
+ * one more objective confirms it.  Anything
+ * else (a formation reading the constant, a root outside the bracket)
+ * goes to Brent. */
+static int homogeneous_root(req_ctx *c, double centre, double here,
+                            double *root) {
+  double u = centre - here;
+  if (!c->bound || !isfinite(u) || u < centre - 80.0 || u > centre + 40.0)
+    return 0;
+  double r = log_ratio(u, c);
+  if (c->status != GSL_SUCCESS || !(fabs(r) <= ROOT_TOL)) return 0;
+  *root = u - r;
+  return 1;
 }
 
 /* Brent on log_ratio about the current value; see requirement. */
@@ -221,7 +239,8 @@ static double search(req_ctx *c, const char **why, int *status) {
   gsl_function fn = {log_ratio, c};
   double root;
   *status = c->status;
-  if (*status == GSL_SUCCESS) *status = brent_root(&fn, centre - 80.0, centre + 40.0, &root);
+  if (*status == GSL_SUCCESS && !homogeneous_root(c, centre, here, &root))
+    *status = brent_root(&fn, centre - 80.0, centre + 40.0, &root);
   if (*status == GSL_SUCCESS) *status = c->status;
   if (*status != GSL_SUCCESS) return GR_NAN;
   *why = NULL;

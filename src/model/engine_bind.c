@@ -191,9 +191,11 @@ static void add_meas(binder *bd, int m, double coef, split_delay d) {
 
 /* Terms with the same delays are summed (exactly cancelling laser terms
  * then vanish); delays within 1e-14 relative (about 50 ulp) are the same
- * delay written as different sums. */
+ * delay written as different sums.  The sort moves pointers to the
+ * (coefficient, big, small) triples: glibc's merge sort copies an 8-byte
+ * element as one word but a 24-byte one byte-wise (a third of a bind). */
 static int cmp_term(const void *a, const void *b) {
-  const double *x = a, *y = b;
+  const double *x = *(const double *const *)a, *y = *(const double *const *)b;
   if (x[1] != y[1]) return (x[1] > y[1]) - (x[1] < y[1]);
   return (x[2] > y[2]) - (x[2] < y[2]);
 }
@@ -202,16 +204,20 @@ static int same(double a, double b) {
   return fabs(a - b) <= 1e-14 * fmax(fabs(a), fabs(b)) + 1e-18;
 }
 
+/* scratch: 3 doubles and a pointer per term */
 static void merge(term_list *t, double *scratch) {
+  const double **order = (const double **)(void *)(scratch + 3 * (size_t)t->n);
+  if (t->n == 0) return;
   for (int k = 0; k < t->n; k++) {
     scratch[3 * k] = t->coef[k];
     scratch[3 * k + 1] = t->big[k];
     scratch[3 * k + 2] = t->small[k];
+    order[k] = scratch + 3 * k;
   }
-  qsort(scratch, (size_t)t->n, 3 * sizeof *scratch, cmp_term);
+  qsort(order, (size_t)t->n, sizeof *order, cmp_term);
   int n = 0;
   for (int k = 0; k < t->n; k++) {
-    double c = scratch[3 * k], B = scratch[3 * k + 1], l = scratch[3 * k + 2];
+    double c = order[k][0], B = order[k][1], l = order[k][2];
     if (n > 0 && same(B, t->big[n - 1])) B = t->big[n - 1]; /* one group */
     if (n > 0 && B == t->big[n - 1] && same(l, t->small[n - 1])) {
       t->coef[n - 1] += c;
@@ -364,7 +370,7 @@ static int merge_all(binder *bd) {
   int most = bd->signal.n;
   for (int i = 0; i < bd->nslots; i++)
     if (bd->slot[i].n > most) most = bd->slot[i].n;
-  double *scratch = malloc(3 * (size_t)most * sizeof *scratch + 1);
+  double *scratch = malloc((size_t)most * (3 * sizeof *scratch + sizeof(double *)) + 1);
   if (!scratch) return GSL_ENOMEM;
   merge(&bd->signal, scratch);
   for (int i = 0; i < bd->nslots; i++) merge(&bd->slot[i], scratch);

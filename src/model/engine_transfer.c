@@ -22,7 +22,9 @@ static void mixed_moments(engine_transfer *h) {
   double size[ENGINE_MMAX + 1][ENGINE_NMOM] = {{0}};
   for (int k = 0; k < h->nterms; k++) {
     double lm = h->coef[k];
-    for (int m = 0; m <= ENGINE_MMAX; m++, lm *= h->small[k]) {
+    /* a term without a small part adds zeros to every m > 0 */
+    int mmax = h->small[k] != 0.0 ? ENGINE_MMAX : 0;
+    for (int m = 0; m <= mmax; m++, lm *= h->small[k]) {
       double t = lm;
       for (int n = 0; n + m < ENGINE_NMOM; n++, t *= h->big[k]) {
         sum[m][n] += t;

@@ -62,38 +62,42 @@ static int formation_row(const engine_formation *f, const georeport_params *p,
   return status;
 }
 
-static const engine_formation *find(const engine_formation *forms, int n,
-                                    const char *id) {
+static int find(const engine_formation *forms, int n, const char *id) {
   for (int i = 0; i < n; i++)
-    if (strcmp(forms[i].def.id, id) == 0) return &forms[i];
-  return NULL;
+    if (strcmp(forms[i].def.id, id) == 0) return i;
+  return -1;
 }
 
-/* O2 and T3 for the headline figures, compiled here when the caller's
- * list lacks them. */
+/* O2 and T3 for the headline figures: their rows' MDMs (the same bound
+ * and tolerance) when the caller's list holds them, else compiled and
+ * computed here. */
 static int headline(const georeport_params *p, const engine_formation *forms,
                     int n, results_set *out) {
   engine_formation own[2];
   const char *ids[2] = {"O2", "T3"};
   const engine_formation *use[2];
-  int compiled[2] = {0, 0}, status = GSL_SUCCESS;
+  int compiled[2] = {0, 0}, row[2], status = GSL_SUCCESS;
   char err[160];
   for (int i = 0; i < 2; i++) {
-    use[i] = find(forms, n, ids[i]);
-    if (!use[i] && status == GSL_SUCCESS) {
+    row[i] = find(forms, n, ids[i]);
+    use[i] = row[i] >= 0 ? &forms[row[i]] : &own[i];
+    if (row[i] < 0 && status == GSL_SUCCESS) {
       status = engine_compile(formation_builtin_find(ids[i]), &own[i], err,
                               sizeof err);
       compiled[i] = status == GSL_SUCCESS;
-      use[i] = &own[i];
     }
   }
-  double m_o2 = GR_NAN, m_t3 = GR_NAN;
+  double m[2] = {GR_NAN, GR_NAN};
   out->f_peak = p->v0 / (2.0 * p->L12);
-  if (status == GSL_SUCCESS) status = analysis_mdm(use[0], p, ANALYSIS_TOL, &m_o2);
-  if (status == GSL_SUCCESS) status = analysis_mdm(use[1], p, ANALYSIS_TOL, &m_t3);
+  for (int i = 0; i < 2 && status == GSL_SUCCESS; i++) {
+    if (row[i] >= 0 && out->f[row[i]].status == GSL_SUCCESS)
+      m[i] = out->f[row[i]].mdm;
+    else
+      status = analysis_mdm(use[i], p, ANALYSIS_TOL, &m[i]);
+  }
   if (status == GSL_SUCCESS)
     status = analysis_snr_ratio(use[1], use[0], p, out->f_peak, &out->snr_ratio);
-  out->tdi_gain = m_o2 / m_t3;
+  out->tdi_gain = m[0] / m[1];
   out->tdi_gain_nondestructive = fmax(1.0, out->tdi_gain);
   for (int i = 0; i < 2; i++)
     if (compiled[i]) engine_formation_free(&own[i]);
