@@ -72,27 +72,31 @@ static double snr_integrand(double u, void *vctx) {
  * a row add less than TAIL_REL of the sum there, the rest of the band
  * (up to e^-90 of the peak at the cutoff) adds less still.  For the
  * quick rule only: a long formation's scan point then stops at a quarter
- * of its ~150 intervals. */
+ * of its ~150 intervals.  TAIL_REL where the tail decides the precise
+ * rule's band; a scan's four digits need TAIL_REL_QUICK only (the rest
+ * of a tail falling by e^-0.6 per interval or faster adds 3 times the
+ * last part at most). */
 #define TAIL_REL 1e-12
+#define TAIL_REL_QUICK 1e-8
 /* The precise rule finds the tail with the quick one first where that
  * pays: on many intervals (a long formation), each worth 21 qagp points
  * and more. */
 #define TAIL_MIN_POINTS 16
 
 static int in_tail(const engine_bound *b, double u_hi, double part,
-                   double sum) {
+                   double sum, double rel) {
   double knee = b->p.v0 / (2.0 * M_PI * b->p.h);
-  return exp(u_hi) > 2.0 * knee && fabs(part) < TAIL_REL * fabs(sum);
+  return exp(u_hi) > 2.0 * knee && fabs(part) < rel * fabs(sum);
 }
 
 /* A fixed Gauss-Legendre rule of `nodes` points on panels of at most
  * per_panel oscillations of the signal (an interval holds several once the
  * break points are capped).  With QUICK_NODES and QUICK_WAVES: enough for
- * the few digits of a scan, at a fraction of the adaptive cost; `tail`:
- * stop in the signal's exponential tail (in_tail). */
+ * the few digits of a scan, at a fraction of the adaptive cost; `tail`
+ * > 0: stop in the signal's exponential tail (in_tail at that level). */
 static int integrate_fixed(const engine_bound *b, const double *u, int n,
                            gsl_function *fn, size_t nodes, double per_panel,
-                           int tail, int *stop, double *out) {
+                           double tail, int *stop, double *out) {
   gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(nodes);
   if (!t) return GSL_ENOMEM;
   double sum = 0.0;
@@ -104,7 +108,7 @@ static int integrate_fixed(const engine_bound *b, const double *u, int n,
     for (int k = 0; k < panels; k++)
       part += gsl_integration_glfixed(fn, u[i] + k * h, u[i] + (k + 1) * h, t);
     sum += part;
-    small = tail && in_tail(b, u[i + 1], part, sum) ? small + 1 : 0;
+    small = tail > 0.0 && in_tail(b, u[i + 1], part, sum, tail) ? small + 1 : 0;
   }
   if (stop) *stop = i; /* u[i]: the last break point reached */
   gsl_integration_glfixed_table_free(t);
@@ -120,7 +124,7 @@ static int confirm_fixed(const engine_bound *b, const double *u, int n,
                          gsl_function *fn, double adaptive, double err,
                          double *out, double *rel_err) {
   double fine;
-  int status = integrate_fixed(b, u, n, fn, 24, 1.0, 0, NULL, &fine);
+  int status = integrate_fixed(b, u, n, fn, 24, 1.0, 0.0, NULL, &fine);
   if (status != GSL_SUCCESS) return status;
   if (!(fabs(fine - adaptive) <= 1e-6 * fabs(fine) + 2.0 * err))
     *rel_err = fine != 0.0 ? fabs(fine - adaptive) / fabs(fine) : HUGE_VAL;
@@ -292,11 +296,12 @@ static int integrate(const engine_bound *b, int kind, double rel_tol,
     return status;
   }
   if (quick)
-    return integrate_fixed(b, u, n, &fn, QUICK_NODES, QUICK_WAVES, 1, NULL, out);
+    return integrate_fixed(b, u, n, &fn, QUICK_NODES, QUICK_WAVES,
+                           tail ? TAIL_REL_QUICK : 0.0, NULL, out);
   if (tail && n > TAIL_MIN_POINTS) { /* qagp up to the tail only */
     double rough;
     int stop, status = integrate_fixed(b, u, n, &fn, QUICK_NODES, QUICK_WAVES,
-                                       1, &stop, &rough);
+                                       TAIL_REL, &stop, &rough);
     if (status != GSL_SUCCESS) return status;
     n = stop + 1;
   }
