@@ -15,6 +15,18 @@
  * cancellation between groups. */
 #define SERIES_RANGE 0.3
 
+/* 1/n! for the moments and the tail bound of the series. */
+static const double *inverse_factorials(void) {
+  static double inv[ENGINE_NMOM + 4];
+  static int ready;
+  if (!ready) { /* idempotent: a race writes the same values */
+    inv[0] = 1.0;
+    for (int n = 1; n < ENGINE_NMOM + 4; n++) inv[n] = inv[n - 1] / n;
+    ready = 1;
+  }
+  return inv;
+}
+
 /* mom[p] = sum_{n+m=p} (sum_k c B^n l^m) / (n! m!), each (n, m) sum
  * zeroed on its own: the structure of zeros is what carries accuracy. */
 static void mixed_moments(engine_transfer *h) {
@@ -32,9 +44,7 @@ static void mixed_moments(engine_transfer *h) {
       }
     }
   }
-  double inv_fact[ENGINE_NMOM];
-  inv_fact[0] = 1.0;
-  for (int n = 1; n < ENGINE_NMOM; n++) inv_fact[n] = inv_fact[n - 1] / n;
+  const double *inv_fact = inverse_factorials();
   for (int p = 0; p < ENGINE_NMOM; p++) h->mom[p] = 0.0;
   for (int m = 0; m <= ENGINE_MMAX; m++)
     for (int n = 0; n + m < ENGINE_NMOM; n++)
@@ -52,7 +62,8 @@ static void group_moments(engine_transfer *h) {
       double t = h->coef[k];
       h->gscale[g] += fabs(t);
       h->gspan[g] = fmax(h->gspan[g], fabs(h->small[k]));
-      for (int m = 0; m < ENGINE_NSMALL; m++, t *= h->small[k] / m) {
+      int mmax = h->small[k] != 0.0 ? ENGINE_NSMALL : 1; /* else zeros */
+      for (int m = 0; m < mmax; m++, t *= h->small[k] / m) {
         sum[m] += t;
         size[m] += fabs(t);
       }
@@ -82,18 +93,6 @@ void engine_transfer_prepare(engine_transfer *h) {
   for (int k = 0; k < h->nterms; k++) h->scale += fabs(h->coef[k]);
   mixed_moments(h);
   group_moments(h);
-}
-
-/* 1/n! for the tail bound of the series. */
-static const double *inverse_factorials(void) {
-  static double inv[ENGINE_NMOM + 4];
-  static int ready;
-  if (!ready) { /* idempotent: a race writes the same values */
-    inv[0] = 1.0;
-    for (int n = 1; n < ENGINE_NMOM + 4; n++) inv[n] = inv[n - 1] / n;
-    ready = 1;
-  }
-  return inv;
 }
 
 /* sum_n mom_n (-i w)^n, four orders at a time ((-i)^n cycles with period
