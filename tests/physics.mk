@@ -64,3 +64,9 @@ TESTS += tests/test_solve_model
 tests_test_solve_model_SOURCES = tests/test_solve_model.c
 tests_test_solve_model_CFLAGS = $(TEST_CFLAGS)
 tests_test_solve_model_LDADD = $(TEST_LDADD)
+# Issue 13 (speed): the result set's short cuts keep its numbers.
+check_PROGRAMS += tests/test_fast_paths
+TESTS += tests/test_fast_paths
+tests_test_fast_paths_SOURCES = tests/test_fast_paths.c
+tests_test_fast_paths_CFLAGS = $(TEST_CFLAGS)
+tests_test_fast_paths_LDADD = $(TEST_LDADD)

@@ -1,0 +1,145 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ * Copyright (C) 2026 The georeport developers */
+/* Issue 13 (speed): the short cuts of the result set keep its numbers.
+ * - A quantum-noise requirement found in one step of slope 1 (analysis.c,
+ *   homogeneous_root) solves eq:req1 = eq:req2: the weighted noise at the
+ *   root equals the quantum one to 1e-9 (the root is good to 1e-10 in ln).
+ * - The scans' quick rule, which stops in the K0 tail at 1e-8 of the sum,
+ *   stays within 1e-7 of the same rule on the whole band (it is asked
+ *   for 1e-4; the tail falls geometrically, so 3e-8 at most).
+ * - The headline's TDI gain is the ratio of the rows' MDMs, bit for bit
+ *   the MDMs computed on their own.
+ * Over formations short and long, at the registry's extremes of the
+ * parameters the searches read. */
+#include <gsl/gsl_errno.h>
+#include <math.h>
+#include <stdio.h>
+
+#include "georeport/analysis.h"
+#include "georeport/mdm.h"
+#include "georeport/registry.h"
+#include "georeport/results.h"
+#include "testutil.h"
+
+static const char *const ids[] = {"O2", "T3", "T3-DM", "T6-DM", "TDI-alpha"};
+#define NIDS (sizeof ids / sizeof ids[0])
+
+/* The parameters a requirement or a scan depends on most. */
+static const char *const walked[] = {"h", "L", "a0", "P0", "aperture", "xT",
+                                     "fk", "ng_an", "lpn_model", "an_model",
+                                     "tdi_noise", "leftover_lpn"};
+#define NWALKED (sizeof walked / sizeof walked[0])
+
+static int set_value(georeport_params *p, const registry_param *r, int k) {
+  char why[200];
+  double v;
+  if (r->kind == PARAM_CHOICE) {
+    if (!r->choices[k]) return -1;
+    v = k;
+  } else {
+    if (k > 2) return -1;
+    v = k == 0 ? r->min : k == 2 ? r->max : sqrt(r->min * r->max);
+    if (r->min <= 0.0) v = k == 1 ? 0.5 * (r->min + r->max) : v;
+  }
+  return registry_set(p, r, v, why, sizeof why);
+}
+
+/* ln(I_kind / I_QN) at the root: eq:req1 over eq:req2. */
+static double req_residual(const engine_formation *f, georeport_params p,
+                           int kind, double root) {
+  engine_bound b;
+  double I, qn;
+  if (kind == NOISE_AN) p.a0 = root;
+  else if (p.lpn_model == LPN_REQUIREMENT) p.xc = root;
+  else p.xT = root;
+  ck_assert_int_eq(engine_bind(f, &p, &b), GSL_SUCCESS);
+  ck_assert_int_eq(mdm_weighted_noise_tol(&b, kind, MDM_QUICK_TOL, &I), GSL_SUCCESS);
+  ck_assert_int_eq(mdm_weighted_noise_tol(&b, NOISE_QN, MDM_QUICK_TOL, &qn), GSL_SUCCESS);
+  engine_bound_free(&b);
+  return log(I / qn);
+}
+
+/* 1 when the point was compared, 0 when it cannot be bound (a
+ * constraint shared by every path). */
+static int check_point(const engine_formation *f, const georeport_params *p,
+                       double *worst_req, double *worst_quick) {
+  analysis_requirements req;
+  if (analysis_qn_requirements(f, p, &req) != GSL_SUCCESS) return 0;
+  double roots[2] = {req.xT, req.a0};
+  int kinds[2] = {NOISE_LPN, NOISE_AN};
+  for (int k = 0; k < 2; k++) {
+    if (!isfinite(roots[k])) continue;
+    double r = fabs(req_residual(f, *p, kinds[k], roots[k]));
+    ck_assert_msg(r <= 1e-9, "%s: %s requirement %g off by %.3g in ln",
+                  f->def.id, kinds[k] == NOISE_AN ? "a0" : "laser", roots[k], r);
+    if (r > *worst_req) *worst_req = r;
+  }
+  engine_bound b;
+  double cut, full;
+  if (engine_bind(f, p, &b) != GSL_SUCCESS) return 0;
+  int s1 = mdm_integral(&b, MDM_QUICK_TOL, &cut);
+  int s2 = mdm_integral_full_band(&b, MDM_QUICK_TOL, &full);
+  engine_bound_free(&b);
+  ck_assert_int_eq(s1, s2);
+  if (s1 != GSL_SUCCESS || full == 0.0) return 0;
+  double rel = fabs(cut / full - 1.0);
+  ck_assert_msg(rel <= 1e-7, "%s: quick rule %.12g, on the whole band %.12g (rel %.3g)",
+                f->def.id, cut, full, rel);
+  if (rel > *worst_quick) *worst_quick = rel;
+  return 1;
+}
+
+START_TEST(test_requirements_and_scans) {
+  engine_formation f;
+  char err[200];
+  static const double lengths[] = {200e3, 3e6};
+  double worst_req = 0.0, worst_quick = 0.0;
+  int compared = 0;
+  gsl_set_error_handler_off();
+  ck_assert_int_eq(engine_compile(formation_builtin_find(ids[_i]), &f, err, sizeof err), 0);
+  for (size_t w = 0; w < NWALKED; w++) {
+    const registry_param *r = registry_find(walked[w]);
+    ck_assert_msg(r != NULL, "no parameter %s", walked[w]);
+    for (int k = 0; k < 8; k++)
+      for (size_t l = 0; l < sizeof lengths / sizeof lengths[0]; l++) {
+        georeport_params p;
+        registry_defaults(&p);
+        p.L12 = p.L23 = lengths[l];
+        if (set_value(&p, r, k) != 0) continue;
+        compared += check_point(&f, &p, &worst_req, &worst_quick);
+      }
+  }
+  engine_formation_free(&f);
+  printf("%s: %d points, requirements within %.2g in ln, quick rule within %.2g\n",
+         ids[_i], compared, worst_req, worst_quick);
+  ck_assert_int_gt(compared, 40); /* the walk did walk */
+}
+END_TEST
+
+START_TEST(test_headline_from_rows) {
+  static results_set r;
+  georeport_params p;
+  registry_defaults(&p);
+  ck_assert_int_eq(results_compute(&p, NULL, 0, 0, &r), GSL_SUCCESS);
+  double m[2];
+  const char *hl[2] = {"O2", "T3"};
+  for (int i = 0; i < 2; i++) {
+    engine_formation f;
+    char err[200];
+    ck_assert_int_eq(engine_compile(formation_builtin_find(hl[i]), &f, err, sizeof err), 0);
+    ck_assert_int_eq(analysis_mdm(&f, &p, ANALYSIS_TOL, &m[i]), GSL_SUCCESS);
+    engine_formation_free(&f);
+  }
+  ck_assert(r.tdi_gain == m[0] / m[1]);
+}
+END_TEST
+
+int main(void) {
+  Suite *s = suite_create("fast_paths");
+  TCase *tc = tcase_create("fast_paths");
+  tcase_set_timeout(tc, 300);
+  tcase_add_loop_test(tc, test_requirements_and_scans, 0, NIDS);
+  tcase_add_test(tc, test_headline_from_rows);
+  suite_add_tcase(s, tc);
+  return testutil_run(s);
+}
