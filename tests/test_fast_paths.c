@@ -9,17 +9,22 @@
  *   for 1e-4; the tail falls geometrically, so 3e-8 at most).
  * - The headline's TDI gain is the ratio of the rows' MDMs, bit for bit
  *   the MDMs computed on their own.
+ * - A bind that reuses an earlier bind's sort order (the optimum's trial
+ *   separations) is bit for bit a fresh bind, also when that order is
+ *   stale or garbage.
  * Over formations short and long, at the registry's extremes of the
  * parameters the searches read. */
 #include <gsl/gsl_errno.h>
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "georeport/analysis.h"
 #include "georeport/mdm.h"
 #include "georeport/registry.h"
 #include "georeport/results.h"
 #include "testutil.h"
+#include "../src/model/engine_internal.h"
 
 static const char *const ids[] = {"O2", "T3", "T3-DM", "T6-DM", "TDI-alpha"};
 #define NIDS (sizeof ids / sizeof ids[0])
@@ -134,12 +139,61 @@ START_TEST(test_headline_from_rows) {
 }
 END_TEST
 
+static void same_transfer(const engine_transfer *a, const engine_transfer *b) {
+  size_t n = (size_t)a->nterms * sizeof(double);
+  ck_assert_int_eq(a->nterms, b->nterms);
+  ck_assert(memcmp(a->coef, b->coef, n) == 0 && memcmp(a->big, b->big, n) == 0 &&
+            memcmp(a->small, b->small, n) == 0);
+  ck_assert(memcmp(a->mom, b->mom, sizeof a->mom) == 0);
+}
+
+static void same_bound(const engine_bound *a, const engine_bound *b) {
+  same_transfer(&a->sig, &b->sig);
+  ck_assert_int_eq(a->nsrc, b->nsrc);
+  for (int i = 0; i < a->nsrc; i++) same_transfer(&a->src[i].h, &b->src[i].h);
+}
+
+/* Each list's order reversed, lengths kept (see engine_sort_order). */
+static void reverse_lists(engine_sort_order *o) {
+  for (int pos = 0; pos < o->n; pos += 1 + o->idx[pos])
+    for (int a = pos + 1, b = pos + o->idx[pos]; a < b; a++, b--) {
+      int t = o->idx[a];
+      o->idx[a] = o->idx[b];
+      o->idx[b] = t;
+    }
+}
+
+START_TEST(test_bind_reuses_order) {
+  static const double lengths[] = {200e3, 3e6, 10.0, 3e6, 1e7};
+  engine_formation f;
+  engine_sort_order order = {NULL, 0, 0};
+  char err[200];
+  ck_assert_int_eq(engine_compile(formation_builtin_find(ids[_i]), &f, err, sizeof err), 0);
+  for (size_t l = 0; l < sizeof lengths / sizeof lengths[0]; l++) {
+    georeport_params p;
+    engine_bound fresh, reused;
+    registry_defaults(&p);
+    p.L12 = p.L23 = lengths[l];
+    p.pair_sep = l == 2 ? 1e3 : p.pair_sep; /* an order the next must redo */
+    if (l == 3) reverse_lists(&order); /* wrong: the bind must notice */
+    ck_assert_int_eq(engine_bind(&f, &p, &fresh), GSL_SUCCESS);
+    ck_assert_int_eq(engine_bind_ordered(&f, &p, &order, &reused), GSL_SUCCESS);
+    same_bound(&fresh, &reused);
+    engine_bound_free(&fresh);
+    engine_bound_free(&reused);
+  }
+  engine_sort_order_free(&order);
+  engine_formation_free(&f);
+}
+END_TEST
+
 int main(void) {
   Suite *s = suite_create("fast_paths");
   TCase *tc = tcase_create("fast_paths");
   tcase_set_timeout(tc, 300);
   tcase_add_loop_test(tc, test_requirements_and_scans, 0, NIDS);
   tcase_add_test(tc, test_headline_from_rows);
+  tcase_add_loop_test(tc, test_bind_reuses_order, 0, NIDS);
   suite_add_tcase(s, tc);
   return testutil_run(s);
 }

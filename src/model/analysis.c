@@ -13,6 +13,7 @@
 #include "georeport/constants.h"
 
 #include "georeport/mdm.h"
+#include "engine_internal.h"
 
 #define SCAN_POINTS 9
 #define SCAN_TOL 1e-4
@@ -40,14 +41,25 @@ typedef struct {
   georeport_params p;
   double tol;
   int status;
+  engine_sort_order order; /* the terms' order, kept from L to L */
 } scan_ctx;
 
-/* ln MDM as a function of ln L, both arms set to L. */
+/* The MDM with both arms set to exp(u). */
+static int mdm_at(scan_ctx *c, double u, double tol, double *mdm) {
+  engine_bound b;
+  c->p.L12 = c->p.L23 = exp(u);
+  int status = engine_bind_ordered(c->f, &c->p, &c->order, &b);
+  if (status != GSL_SUCCESS) return status;
+  status = mdm_minimum_mass(&b, tol, mdm);
+  engine_bound_free(&b);
+  return status;
+}
+
+/* ln MDM as a function of ln L. */
 static double log_mdm_of_log_l(double u, void *vctx) {
   scan_ctx *c = vctx;
   double mdm = GR_NAN;
-  c->p.L12 = c->p.L23 = exp(u);
-  int status = analysis_mdm(c->f, &c->p, c->tol, &mdm);
+  int status = mdm_at(c, u, c->tol, &mdm);
   if (status != GSL_SUCCESS) c->status = status;
   return log(mdm);
 }
@@ -81,21 +93,19 @@ static int brent_min(scan_ctx *c, const double u[3], const double v[3],
   return status == GSL_CONTINUE ? GSL_EMAXITER : status;
 }
 
-int analysis_optimal_separation(const engine_formation *f,
-                                const georeport_params *p, double lo,
-                                double hi, analysis_optimum *out) {
-  scan_ctx c = {f, *p, SCAN_TOL, GSL_SUCCESS};
+static int optimal_separation(scan_ctx *c, double lo, double hi,
+                              analysis_optimum *out) {
   double u[SCAN_POINTS], v[SCAN_POINTS];
   int best = 0;
   for (int i = 0; i < SCAN_POINTS; i++) {
     u[i] = log(lo) + (log(hi) - log(lo)) * i / (SCAN_POINTS - 1);
-    v[i] = log_mdm_of_log_l(u[i], &c);
+    v[i] = log_mdm_of_log_l(u[i], c);
     if (v[i] < v[best]) best = i;
   }
   out->L = out->mdm = GR_NAN;
   out->at_bound = 0;
   out->why = ANALYSIS_WHY_FAILED;
-  if (c.status != GSL_SUCCESS) return c.status;
+  if (c->status != GSL_SUCCESS) return c->status;
   if (!isfinite(v[best])) { /* infinite everywhere: nothing to refine */
     out->why = ANALYSIS_WHY_UNDETECTABLE;
     out->mdm = HUGE_VAL;
@@ -112,8 +122,8 @@ int analysis_optimal_separation(const engine_formation *f,
   if (best == 0 || best == SCAN_POINTS - 1) {
     /* the minimum may still lie inside the last interval: try its middle */
     int in = best == 0 ? 1 : SCAN_POINTS - 2;
-    double mid = 0.5 * (u[best] + u[in]), vm = log_mdm_of_log_l(mid, &c);
-    if (c.status != GSL_SUCCESS) return c.status;
+    double mid = 0.5 * (u[best] + u[in]), vm = log_mdm_of_log_l(mid, c);
+    if (c->status != GSL_SUCCESS) return c->status;
     if (!(vm < v[best])) out->at_bound = best == 0 ? -1 : 1;
     umin = mid;
     int end = best == 0 ? 0 : 2; /* the edge stays one end */
@@ -125,18 +135,25 @@ int analysis_optimal_separation(const engine_formation *f,
     bv[1] = vm;
   }
   if (!out->at_bound) {
-    int status = brent_min(&c, bu, bv, &umin);
+    int status = brent_min(c, bu, bv, &umin);
     if (status != GSL_SUCCESS) return status;
   } else {
     umin = u[best];
   }
-  georeport_params q = *p;
-  q.L12 = q.L23 = exp(umin);
-  int status = analysis_mdm(f, &q, ANALYSIS_TOL, &out->mdm);
+  int status = mdm_at(c, umin, ANALYSIS_TOL, &out->mdm);
   if (status != GSL_SUCCESS) return status;
-  out->L = q.L12;
+  out->L = c->p.L12;
   out->why = NULL;
   return GSL_SUCCESS;
+}
+
+int analysis_optimal_separation(const engine_formation *f,
+                                const georeport_params *p, double lo,
+                                double hi, analysis_optimum *out) {
+  scan_ctx c = {f, *p, SCAN_TOL, GSL_SUCCESS, {NULL, 0, 0}};
+  int status = optimal_separation(&c, lo, hi, out);
+  engine_sort_order_free(&c.order);
+  return status;
 }
 
 /* ln of the eq:req1 integral over the eq:req2 one, as the noise constant

@@ -204,9 +204,35 @@ static int same(double a, double b) {
   return fabs(a - b) <= 1e-14 * fmax(fabs(a), fabs(b)) + 1e-18;
 }
 
-/* scratch: 3 doubles and a pointer per term */
-static void merge(term_list *t, double *scratch) {
+/* x before y in the stable sort of triples at positions px < py? */
+static int in_order(const double *x, const double *y, int px, int py) {
+  if (x[1] != y[1]) return x[1] < y[1];
+  if (x[2] != y[2]) return x[2] < y[2];
+  return px < py;
+}
+
+/* The previous bind's order for this list (at *pos in old), if it still
+ * sorts it: n comparisons instead of n log n. */
+static int reuse_order(const engine_sort_order *old, int pos,
+                       const double *scratch, int n, const double **order) {
+  if (!old || pos + 1 + n > old->n || old->idx[pos] != n) return 0;
+  const int *idx = old->idx + pos + 1;
+  for (int k = 0; k < n; k++) {
+    if (idx[k] < 0 || idx[k] >= n) return 0;
+    if (k > 0 && !in_order(scratch + 3 * idx[k - 1], scratch + 3 * idx[k],
+                           idx[k - 1], idx[k]))
+      return 0;
+  }
+  for (int k = 0; k < n; k++) order[k] = scratch + 3 * idx[k];
+  return 1;
+}
+
+/* scratch: 3 doubles and a pointer per term; old/pos: see reuse_order;
+ * the order used goes to save (its length first), when given. */
+static void merge(term_list *t, double *scratch, const engine_sort_order *old,
+                  int pos, int *save) {
   const double **order = (const double **)(void *)(scratch + 3 * (size_t)t->n);
+  if (save) save[0] = t->n;
   if (t->n == 0) return;
   for (int k = 0; k < t->n; k++) {
     scratch[3 * k] = t->coef[k];
@@ -214,7 +240,10 @@ static void merge(term_list *t, double *scratch) {
     scratch[3 * k + 2] = t->small[k];
     order[k] = scratch + 3 * k;
   }
-  qsort(order, (size_t)t->n, sizeof *order, cmp_term);
+  if (!reuse_order(old, pos, scratch, t->n, order))
+    qsort(order, (size_t)t->n, sizeof *order, cmp_term);
+  if (save)
+    for (int k = 0; k < t->n; k++) save[1 + k] = (int)((order[k] - scratch) / 3);
   int n = 0;
   for (int k = 0; k < t->n; k++) {
     double c = order[k][0], B = order[k][1], l = order[k][2];
@@ -366,16 +395,43 @@ static int pack(binder *bd) {
   return phase_table(b);
 }
 
-static int merge_all(binder *bd) {
+/* Sorts and merges every list; with order, reusing and then replacing
+ * the order of the previous bind (see engine_sort_order). */
+static int merge_all(binder *bd, engine_sort_order *order) {
   int most = bd->signal.n;
-  for (int i = 0; i < bd->nslots; i++)
+  size_t total = 1 + (size_t)bd->signal.n;
+  for (int i = 0; i < bd->nslots; i++) {
     if (bd->slot[i].n > most) most = bd->slot[i].n;
+    total += 1 + (size_t)bd->slot[i].n;
+  }
   double *scratch = malloc((size_t)most * (3 * sizeof *scratch + sizeof(double *)) + 1);
-  if (!scratch) return GSL_ENOMEM;
-  merge(&bd->signal, scratch);
-  for (int i = 0; i < bd->nslots; i++) merge(&bd->slot[i], scratch);
+  int *save = order ? malloc(total * sizeof *save) : NULL;
+  if (!scratch || (order && !save)) {
+    free(scratch);
+    free(save);
+    return GSL_ENOMEM;
+  }
+  int pos = 0;
+  merge(&bd->signal, scratch, order, pos, save);
+  pos += 1 + (save ? save[0] : 0);
+  for (int i = 0; i < bd->nslots; i++) {
+    int here = pos;
+    merge(&bd->slot[i], scratch, order, here, save ? save + here : NULL);
+    pos += 1 + (save ? save[here] : 0);
+  }
   free(scratch);
+  if (order) {
+    free(order->idx);
+    order->idx = save;
+    order->n = order->cap = (int)total;
+  }
   return GSL_SUCCESS;
+}
+
+void engine_sort_order_free(engine_sort_order *order) {
+  free(order->idx);
+  order->idx = NULL;
+  order->n = order->cap = 0;
 }
 
 static void flatten(binder *bd) {
@@ -406,6 +462,11 @@ static double *symbol_tables(const georeport_params *p, int nsym) {
 
 int engine_bind(const engine_formation *f, const georeport_params *p,
                 engine_bound *out) {
+  return engine_bind_ordered(f, p, NULL, out);
+}
+
+int engine_bind_ordered(const engine_formation *f, const georeport_params *p,
+                        engine_sort_order *order, engine_bound *out) {
   enum { NSLOTS = ENGINE_MAX_SOURCES };
   int nsym = engine_symbol_count();
   term_list slots[NSLOTS];
@@ -425,7 +486,7 @@ int engine_bind(const engine_formation *f, const georeport_params *p,
     flatten(&bd);
     if (bd.failed)
       status = bd.failed;
-    else if (merge_all(&bd) == GSL_SUCCESS)
+    else if (merge_all(&bd, order) == GSL_SUCCESS)
       status = pack(&bd);
   }
   free_list(&bd.signal);

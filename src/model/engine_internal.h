@@ -40,4 +40,18 @@ void engine_symbol_values(const georeport_params *p, double light,
                           double transit, double drift, double *out);
 int engine_symbol_count(void);
 
+/* The order engine_bind sorted each term list in, kept by a caller that
+ * binds one formation many times (a search over L): when the previous
+ * order still sorts the new delays (checked term by term, ties by
+ * position as the stable sort leaves them) the bind reuses it instead of
+ * sorting again.  Zero-initialise; engine_sort_order_free releases it. */
+typedef struct {
+  int *idx; /* per list: its length, then its order */
+  int n, cap;
+} engine_sort_order;
+
+int engine_bind_ordered(const engine_formation *f, const georeport_params *p,
+                        engine_sort_order *order, engine_bound *out);
+void engine_sort_order_free(engine_sort_order *order);
+
 #endif
