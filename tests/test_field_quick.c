@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "georeport/field.h"
+#include "../src/field/field_quick.h"
 #include "georeport/field_settings.h"
 #include "georeport/registry.h"
 #include "georeport/sim3d.h"
@@ -125,6 +126,41 @@ START_TEST(fills_every_unknown) {
 }
 END_TEST
 
+/* One workspace over formations, noise and orbits, as the interactive
+ * view uses it: every run equals a fresh field_quick_run (1e-14: the
+ * same operations), the lumped table rebuilt when the orbit changes
+ * (h) and kept when only the formation or the noise does; a problem of
+ * another degree is refused. */
+START_TEST(workspace_reuse) {
+  double love[31] = {0};
+  field_problem pbs[4] = {problem("O2", 30, 30, 8, 0, 500e3, 200e3),
+                          problem("T3", 30, 30, 8, 0, 500e3, 200e3),
+                          problem("O2", 30, 30, 8, 0, 400e3, 200e3),
+                          problem("O2", 30, 30, 8, 1e-11, 500e3, 100e3)};
+  field_quick_ws *w = field_quick_alloc(30);
+  ck_assert_ptr_nonnull(w);
+  for (int pass = 0; pass < 2; pass++)
+    for (int i = 0; i < 4; i++) {
+      field_result a, b;
+      ck_assert_int_eq(field_quick_run_ws(w, &pbs[i], love, 0.01, &a), 0);
+      ck_assert_int_eq(field_quick_run(&pbs[i], love, 0.01, &b), 0);
+      for (size_t j = 0; j < pbs[i].nunknowns; j++) ck_assert_rel(a.sigma[j], b.sigma[j], 1e-14);
+      ck_assert_rel(a.condition, b.condition, 1e-14);
+      field_result_free(&a);
+      field_result_free(&b);
+    }
+  field_problem other = problem("O2", 20, 30, 8, 0, 500e3, 200e3);
+  field_result r;
+  ck_assert_int_eq(field_quick_run_ws(w, &other, love, 0.01, &r), GSL_EBADLEN);
+  field_result_free(&r);
+  ck_assert_ptr_null(field_quick_alloc(FIELD_MAX_DEGREE + 1));
+  field_quick_free(w);
+  field_quick_free(NULL);
+  field_problem_free(&other);
+  for (int i = 0; i < 4; i++) field_problem_free(&pbs[i]);
+}
+END_TEST
+
 /* doc/field.md's settings table is the table's (regenerate it with
  * field_settings_write_doc when a row changes). */
 START_TEST(doc_table_current) {
@@ -161,6 +197,7 @@ int main(void) {
   tcase_add_test(tc, agrees_at_low_inclination);
   tcase_add_test(tc, white_noise_scaling_laws);
   tcase_add_test(tc, fills_every_unknown);
+  tcase_add_test(tc, workspace_reuse);
   tcase_add_test(tc, doc_table_current);
   suite_add_tcase(s, tc);
   return testutil_run(s);

@@ -140,11 +140,11 @@ int field_run(const field_problem *pb, const double *love, double threshold,
  * field_run gives for the same problem (orbit, formation, noise PSD,
  * degree, mission length narcs x arc), from lumped coefficients along the
  * nominal orbit and a normal matrix block-diagonal per order and parity.
- * Fills r as field_run does (timing: partials = the Legendre table, ffts
- * = the lumped coefficients per order,
- * accumulation = the blocks' normals, solution = their solves; condition
- * = the largest block's).  Returns 0, GSL_ESING (a block not positive
- * definite, r->condition set) or GSL_ENOMEM. */
+ * Fills r as field_run does (timing: partials = the lumped coefficients,
+ * Legendre functions and FFTs, ffts = 0, accumulation = the blocks'
+ * normals, solution = their solves; condition = the largest block's).
+ * Returns 0, GSL_ESING (a block not positive definite, r->condition set)
+ * or GSL_ENOMEM.  A reusable workspace: src/field/field_quick.h. */
 int field_quick_run(const field_problem *pb, const double *love, double threshold,
                     field_result *r);
 

@@ -1,14 +1,18 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
  * Copyright (C) 2026 The georeport developers */
 /* Lumped coefficients (field_lumped.h).  Along the orbit with the Earth
- * frame frozen (node on x), sin(phi) = sin u sin i and lambda(u) =
- * atan2(sin u cos i, cos u), so V_lm(u) = GM/a (R/a)^l Pbar_lm(sin phi)
- * e^{i m lambda} has two symmetries: V(u + pi) = (-1)^l V(u) (only k of
- * the parity of l occur) and V(pi - u) = (-1)^m e^{-2 i m lambda(u)}
- * V(u) (the same latitude).  So the Legendre functions are needed at the
- * M/4 + 1 points of u in [0, pi/2] only; per order, one batch of FFTs of
- * length M/2 (FFTW3) on u in [0, pi), each series twisted by e^{-i p u}
- * (p = l mod 2), gives V_lmk at k = 2 k' + p. */
+ * frame frozen (node on x), sin(phi) = sin u sin i and cos(phi)
+ * e^{i lambda} = cos u + i sin u cos i, so V_lm(u) = GM/a (R/a)^l
+ * q_lm(sin phi) (cos phi e^{i lambda})^m, q_lm = Pbar_lm / cos^m phi the
+ * scaled Legendre functions of sphharm.h (their column recursion, run
+ * here on all sample points at once, order by order).  Two symmetries:
+ * V(u + pi) = (-1)^l V(u) (only k of the parity of l occur) and V(pi -
+ * u) = (-1)^m conj V(u) (the same latitude), so the Legendre functions
+ * are needed at the M/4 + 1 points of u in [0, pi/2] only.  Per order,
+ * FFTs of length M/2 (FFTW3) on u in [0, pi), each series twisted by
+ * e^{-i p u} (p = l mod 2), give V_lmk at k = 2 k' + p; since V_lmk /
+ * i^((l+m) mod 2) is real, two degrees share one complex FFT (one as the
+ * real, one as the imaginary part). */
 #include "field_cmplx.h"
 #include "field_lumped.h"
 
@@ -29,82 +33,132 @@ static int smooth_size(int n) {
   }
 }
 
-/* Position of (l, m) in the order-major table: orders m' < m hold
- * N - m' + 1 degrees each. */
-static size_t field_lumped_pos(const field_lumped *fl, int l, int m) {
-  size_t N = (size_t)fl->degree, mm = (size_t)m;
-  return mm * (N + 1) - mm * (mm - 1) / 2 + (size_t)(l - m);
-}
-
-int field_lumped_init(field_lumped *fl, const field_problem *pb) {
+int field_lumped_alloc(field_lumped *fl, int degree) {
   memset(fl, 0, sizeof *fl);
-  fl->degree = pb->s.degree;
-  fl->M2 = smooth_size(fl->degree + 1); /* the l + 1 terms of degree l */
+  int N = fl->degree = degree;
+  fl->M2 = smooth_size(N + 1); /* the l + 1 terms of degree l */
   fl->npts = fl->M2 / 2 + 1;
-  fl->ntri = sphharm_count(fl->degree);
-  fl->p = malloc((size_t)fl->npts * fl->ntri * sizeof *fl->p);
-  fl->lam = malloc((size_t)fl->npts * sizeof *fl->lam);
-  fl->em = malloc((size_t)fl->npts * sizeof *fl->em);
-  fl->tw = malloc((size_t)fl->M2 * sizeof *fl->tw);
-  fl->v = fftw_malloc((size_t)(fl->degree + 1) * (size_t)fl->M2 * sizeof *fl->v);
-  sphharm_ws w;
-  int status = sphharm_alloc(&w, fl->degree);
-  if (!status && (!fl->p || !fl->lam || !fl->v || !fl->em || !fl->tw))
-    status = GSL_ENOMEM;
-  for (int j = 0; j < fl->M2 && !status; j++) fl->tw[j] = cexp(CMPLX(0.0, -M_PI * j / fl->M2));
-  double a = pb->semi_major, ci = cos(pb->inclination), si = sin(pb->inclination);
-  double q = pb->s.radius / a;
-  for (int j = 0; j < fl->npts && !status; j++) {
-    double u = M_PI * j / fl->M2, t = sin(u) * si, f = pb->s.gm / a;
-    fl->lam[j] = atan2(sin(u) * ci, cos(u));
-    sphharm_legendre(&w, t, sqrt(fmax(0.0, 1.0 - t * t)));
-    for (int l = 0; l <= fl->degree; l++, f *= q)
-      for (int m = 0; m <= l; m++)
-        fl->p[field_lumped_pos(fl, l, m) * (size_t)fl->npts + (size_t)j] =
-            f * w.p[sphharm_index(l, m)];
-  }
-  sphharm_free(&w);
-  return status;
+  size_t ntri = sphharm_count(N), np = (size_t)fl->npts, M2 = (size_t)fl->M2;
+  size_t npairs = (size_t)N / 2 + 1, nv = 0;
+  fl->off = malloc(ntri * sizeof *fl->off);
+  for (int m = 0; fl->off && m <= N; m++)
+    for (int l = m; l <= N; l++, nv += (size_t)l + 1) fl->off[sphharm_index(l, m)] = nv;
+  fl->v = malloc(nv * sizeof *fl->v);
+  fl->a = malloc(ntri * sizeof *fl->a);
+  fl->b = malloc(ntri * sizeof *fl->b);
+  /* the points' arrays in one block: c, cm (complex), then t, q, q1, q2 */
+  fl->c = malloc(np * (2 * sizeof *fl->c + 4 * sizeof *fl->t));
+  fl->tw = malloc(M2 * sizeof *fl->tw);
+  fl->z = fftw_malloc(npairs * M2 * sizeof *fl->z);
+  if (!fl->off || !fl->v || !fl->a || !fl->b || !fl->c || !fl->tw || !fl->z)
+    return GSL_ENOMEM;
+  fl->cm = fl->c + np;
+  fl->t = (double *)(void *)(fl->cm + np);
+  fl->q = fl->t + np;
+  fl->q1 = fl->q + np;
+  fl->q2 = fl->q1 + np;
+  sphharm_recursion_coefs(N, fl->a, fl->b);
+  for (size_t j = 0; j < M2; j++) fl->tw[j] = cexp(CMPLX(0.0, -M_PI * (double)j / fl->M2));
+  int n = fl->M2;
+  fftw_complex *d = (fftw_complex *)(void *)fl->z;
+  fl->plan = fftw_plan_many_dft(1, &n, 1, d, NULL, 1, n, d, NULL, 1, n, FFTW_FORWARD,
+                                FFTW_ESTIMATE);
+  return fl->plan ? GSL_SUCCESS : GSL_ENOMEM;
 }
 
-/* Degree l of order m at every sample: u_j from the table (j <= M2/2)
- * and its mirror M2 - j (pi - u_j), twisted by e^{-i u} for odd l; read
- * and written along j. */
-static void fill_degree(field_lumped *fl, int l, const double complex *em) {
-  int M2 = fl->M2, m = fl->m, odd = l % 2;
+/* Degree l of order m (scaled Legendre values q at the points, times f)
+ * into its half of pair column col: the samples u_j and their mirrors
+ * pi - u_j, twisted by e^{-i u} for odd l, rotated by (-i)^((l+m) mod 2)
+ * (real coefficients) and by i for the second degree of the pair. */
+static void fill_degree(field_lumped *fl, int l, int m, double f, double complex *col) {
+  int M2 = fl->M2, odd = l % 2, second = (l - m) % 2;
   double sign = m % 2 ? -1.0 : 1.0;
-  const double *row = fl->p + field_lumped_pos(fl, l, m) * (size_t)fl->npts;
-  double complex *col = fl->v + (size_t)(l - m) * (size_t)M2;
+  double complex rot = (l + m) % 2 ? CMPLX(0.0, -1.0) : 1.0;
+  if (second) rot *= CMPLX(0.0, 1.0);
   for (int j = 0; j < fl->npts; j++) {
-    double complex x = row[j] * em[j];
-    col[j] = odd ? x * fl->tw[j] : x;
-    if (j > 0 && 2 * j < M2) {
-      double complex y = sign * conj(x);
-      col[M2 - j] = odd ? y * fl->tw[M2 - j] : y;
+    double complex x = f * fl->q[j] * fl->cm[j];
+    double complex y = sign * conj(x);
+    if (odd) {
+      x *= fl->tw[j];
+      y *= fl->tw[(M2 - j) % M2];
     }
+    col[j] = second ? col[j] + rot * x : rot * x;
+    if (j > 0 && 2 * j < M2) col[M2 - j] = second ? col[M2 - j] + rot * y : rot * y;
   }
 }
 
-int field_lumped_order(field_lumped *fl, int m) {
-  fl->m = m;
-  for (int j = 0; j < fl->npts; j++) fl->em[j] = cexp(CMPLX(0.0, m * fl->lam[j]));
-  for (int l = m; l <= fl->degree; l++) fill_degree(fl, l, fl->em);
-  int n = fl->M2, howmany = fl->degree - m + 1;
-  fftw_complex *d = (fftw_complex *)(void *)fl->v;
-  fftw_plan plan = fftw_plan_many_dft(1, &n, howmany, d, NULL, 1, n, d, NULL, 1, n,
-                                      FFTW_FORWARD, FFTW_ESTIMATE);
-  if (!plan) return GSL_ENOMEM;
-  fftw_execute(plan);
-  fftw_destroy_plan(plan);
+/* v of degree l from its transformed pair column: the real or the
+ * imaginary part at k' = (k - l mod 2) / 2 modulo M/2, over M/2. */
+static void extract_degree(field_lumped *fl, int l, int m, const double complex *col) {
+  double *v = fl->v + fl->off[sphharm_index(l, m)], inv = 1.0 / fl->M2;
+  int second = (l - m) % 2;
+  for (int k = -l; k <= l; k += 2) {
+    int kp = (k - l % 2) / 2;
+    double complex z = col[kp < 0 ? kp + fl->M2 : kp];
+    v[(k + l) / 2] = (second ? cimag(z) : creal(z)) * inv;
+  }
+}
+
+/* Order m: the recursion in l on every point, the columns, the FFTs. */
+static void build_order(field_lumped *fl, int m, double qmm, const double *f) {
+  int N = fl->degree, np = fl->npts;
+  size_t M2 = (size_t)fl->M2;
+  for (int j = 0; j < np; j++) {
+    fl->cm[j] = m == 0 ? 1.0 : fl->cm[j] * fl->c[j];
+    fl->q2[j] = 0.0;
+    fl->q1[j] = 0.0;
+  }
+  for (int l = m; l <= N; l++) {
+    double a = l >= m + 2 ? fl->a[sphharm_index(l, m)] : 0.0;
+    double b = l >= m + 2 ? fl->b[sphharm_index(l, m)] : 0.0;
+    for (int j = 0; j < np; j++) {
+      double q = l == m ? qmm
+                 : l == m + 1 ? sqrt(2.0 * m + 3) * fl->t[j] * qmm
+                              : a * fl->t[j] * fl->q1[j] - b * fl->q2[j];
+      fl->q2[j] = fl->q1[j];
+      fl->q1[j] = fl->q[j] = q;
+    }
+    fill_degree(fl, l, m, f[l], fl->z + (size_t)((l - m) / 2) * M2);
+  }
+  for (int l = m; l <= N; l += 2) {
+    double complex *col = fl->z + (size_t)((l - m) / 2) * M2;
+    fftw_execute_dft(fl->plan, (fftw_complex *)(void *)col, (fftw_complex *)(void *)col);
+    extract_degree(fl, l, m, col);
+    if (l + 1 <= N) extract_degree(fl, l + 1, m, col);
+  }
+}
+
+int field_lumped_build(field_lumped *fl, const field_problem *pb) {
+  double orbit[4] = {pb->semi_major, pb->inclination, pb->s.gm, pb->s.radius};
+  if (fl->built && !memcmp(orbit, fl->orbit, sizeof orbit)) return GSL_SUCCESS;
+  double ci = cos(pb->inclination), si = sin(pb->inclination);
+  for (int j = 0; j < fl->npts; j++) {
+    double u = M_PI * j / fl->M2;
+    fl->t[j] = sin(u) * si;
+    fl->c[j] = CMPLX(cos(u), sin(u) * ci);
+  }
+  double f[FIELD_MAX_DEGREE + 1], ratio = pb->s.radius / pb->semi_major;
+  f[0] = pb->s.gm / pb->semi_major;
+  for (int l = 1; l <= fl->degree; l++) f[l] = f[l - 1] * ratio;
+  double qmm = 1.0; /* sphharm_scaled's sectoral seed */
+  for (int m = 0; m <= fl->degree; m++) {
+    if (m == 1) qmm = sqrt(3.0);
+    else if (m > 1) qmm *= sqrt((2.0 * m + 1) / (2.0 * m));
+    build_order(fl, m, qmm, f);
+  }
+  memcpy(fl->orbit, orbit, sizeof orbit);
+  fl->built = 1;
   return GSL_SUCCESS;
 }
 
 void field_lumped_free(field_lumped *fl) {
-  free(fl->p);
-  free(fl->lam);
-  free(fl->em);
+  if (fl->plan) fftw_destroy_plan(fl->plan);
+  free(fl->off);
+  free(fl->v);
+  free(fl->a);
+  free(fl->b);
+  free(fl->c);
   free(fl->tw);
-  fftw_free(fl->v);
-  fl->p = fl->lam = NULL;
-  fl->v = fl->em = fl->tw = NULL;
+  fftw_free(fl->z);
+  memset(fl, 0, sizeof *fl);
 }

@@ -5,18 +5,20 @@
  * nominal orbit of field_problem.  Every coefficient's potential along
  * the orbit, with the Earth frame frozen (Lambda = 0), is a trigonometric
  * polynomial in the argument of latitude u; its FFT gives the lumped
- * coefficients V_k, and the line-of-sight gradient difference of a link
- * follows from V_k alone (radial: -(l+1)/a, along track: i k / a, the
- * satellites' lags as phases e^{-i k lag}).  Earth rotation turns term k
- * of order m into the frequency w = k n - m omega.  With frequencies
- * orthogonal over the mission, the normal matrix is block diagonal per
- * order m and parity of l, weighted by T / S(|f|), S the problem's noise
- * PSD.  For m >= 1 the amplitude of C_lm - i S_lm is one complex a_l, so
- * a block is the Hermitian H = sum_f w conj(a) a^T of the complex
- * unknowns (field_hermitian_solve; sigma_C = sigma_S); for m = 0 the
- * real part of it (field_solve). */
+ * coefficients V_k (field_lumped.h), and the line-of-sight gradient
+ * difference of a link follows from V_k alone (radial: -(l+1)/a, along
+ * track: i k / a, the satellites' lags as phases e^{-i k lag}).  Earth
+ * rotation turns term k of order m into the frequency w = k n - m omega.
+ * With frequencies orthogonal over the mission, the normal matrix is
+ * block diagonal per order m and parity of l, weighted by T / S(|f|), S
+ * the problem's noise PSD.  For m >= 1 the amplitude of C_lm - i S_lm is
+ * one complex a_l, so a block is the Hermitian H = sum_f w conj(a) a^T of
+ * the complex unknowns (sigma_C = sigma_S); for m = 0 the real part of
+ * it.  Rows are only defined up to a unit phase each (it cancels in H),
+ * and V_lmk is i^((l+m) mod 2) times a real number: the phase is
+ * dropped, and a block whose rows' link factors share one phase is real. */
 #include "field_cmplx.h"
-#include "georeport/field.h"
+#include "field_quick.h"
 
 #include <cblas.h>
 #include <complex.h>
@@ -27,12 +29,77 @@
 #include <time.h>
 
 #include "field_lumped.h"
-#include "field_quick_solve.h"
+#include "field_spd.h"
+
+/* Link factors whose phases differ by less than this (radians) make a
+ * real row (the imaginary part dropped is below it relative). */
+#define FIELD_QUICK_REAL_TOL 1e-6
+
+struct field_quick_ws {
+  int degree;
+  field_lumped fl;
+  double complex *lagph;   /* e^{-i k lag_s}: [s nk + k + N]               */
+  int ngroups, capgroups;  /* terms of one delay, summed                   */
+  double gtau[ENGINE_LINKS_MAX_TERMS];
+  double complex *gp, *gq; /* [g nk + k + N]: P, Q of the group, delay at
+                              k n folded in                                */
+  double complex *P, *Q;   /* of the order: [k + N]                        */
+  int *krow;               /* a block's rows: term k                       */
+  double complex *pr, *qr, *pr2, *qr2; /* Gamma(l) = pr + (l+1) qr (+ the
+                              -k term's, m = 0), weight included           */
+  double complex *b;       /* design (rows x nl), complex or real          */
+  double complex *nmat;
+  double *bsig, *work;
+};
 
 static double now(void) {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+field_quick_ws *field_quick_alloc(int degree) {
+  if (degree < FIELD_MIN_DEGREE || degree > FIELD_MAX_DEGREE) return NULL;
+  field_quick_ws *w = calloc(1, sizeof *w);
+  if (!w) return NULL;
+  w->degree = degree;
+  size_t s = (size_t)degree + 1, nk = 2 * s - 1;
+  int status = field_lumped_alloc(&w->fl, degree);
+  w->lagph = malloc(FORMATION_MAX_SATS * nk * sizeof *w->lagph);
+  w->P = malloc(nk * sizeof *w->P);
+  w->Q = malloc(nk * sizeof *w->Q);
+  w->krow = malloc(s * sizeof *w->krow);
+  w->pr = malloc(4 * s * sizeof *w->pr);
+  w->b = malloc(s * s * sizeof *w->b);
+  w->nmat = malloc(s * s * sizeof *w->nmat);
+  w->bsig = malloc(s * sizeof *w->bsig);
+  w->work = malloc(field_spd_work(s) * sizeof *w->work);
+  if (status || !w->lagph || !w->P || !w->Q || !w->krow || !w->pr || !w->b ||
+      !w->nmat || !w->bsig || !w->work) {
+    field_quick_free(w);
+    return NULL;
+  }
+  w->qr = w->pr + s;
+  w->pr2 = w->pr + 2 * s;
+  w->qr2 = w->pr + 3 * s;
+  return w;
+}
+
+void field_quick_free(field_quick_ws *w) {
+  if (!w) return;
+  field_lumped_free(&w->fl);
+  free(w->lagph);
+  free(w->gp);
+  free(w->gq);
+  free(w->P);
+  free(w->Q);
+  free(w->krow);
+  free(w->pr);
+  free(w->b);
+  free(w->nmat);
+  free(w->bsig);
+  free(w->work);
+  free(w);
 }
 
 /* The unknown (l, m, C = 0 / S = 1) in field_problem's order. */
@@ -56,206 +123,244 @@ static double psd_at(const field_problem *pb, double f) {
   return (1.0 - t) * pb->psd[k] + t * pb->psd[k + 1];
 }
 
-/* The formation's observable of term k at angular frequency w, as
- * Gamma(l) = P + (l + 1) Q times V_k: each raw link (at a, from b, b
- * trailing a by delta) gives e.(grad V_b - grad V_a) with the unit
- * vector e = (x_b - x_a)/d in the radial/along-track frames of b and a,
- * each end's phase e^{-i k lag}, and the engine's coefficient and delay
- * e^{-i w tau} of every term. */
-static void link_factors(const field_problem *pb, const double complex *lagph, int k,
-                         double w, double complex *P, double complex *Q) {
-  size_t nk = 2 * (size_t)pb->s.degree + 1, ik = (size_t)(k + pb->s.degree);
-  *P = *Q = 0.0;
+/* The terms grouped by delay, so that an order needs one phase e^{i m
+ * omega tau} per group.  Returns 0 or GSL_ENOMEM. */
+static int group_terms(field_quick_ws *w, const field_problem *pb, int *group) {
+  w->ngroups = 0;
+  for (int t = 0; t < pb->nterms; t++) {
+    int g = 0;
+    while (g < w->ngroups && w->gtau[g] != pb->terms[t].delay) g++;
+    if (g == w->ngroups) w->gtau[w->ngroups++] = pb->terms[t].delay;
+    group[t] = g;
+  }
+  if (w->ngroups <= w->capgroups) return GSL_SUCCESS;
+  size_t n = (size_t)w->ngroups * (2 * (size_t)w->degree + 1);
+  free(w->gp);
+  free(w->gq);
+  w->gp = malloc(n * sizeof *w->gp);
+  w->gq = malloc(n * sizeof *w->gq);
+  w->capgroups = w->gp && w->gq ? w->ngroups : 0;
+  return w->capgroups ? GSL_SUCCESS : GSL_ENOMEM;
+}
+
+/* The formation's observable of term k, as Gamma(l) = P + (l + 1) Q
+ * times V_k, per delay group: each raw link (at a, from b, b trailing a
+ * by delta) gives e.(grad V_b - grad V_a) with the unit vector e = (x_b
+ * - x_a)/d in the radial/along-track frames of b and a, each end's phase
+ * e^{-i k lag}, and the engine's coefficient and the delay's e^{-i k n
+ * tau} of every term (e^{i m omega tau} follows per order). */
+static int link_factors(field_quick_ws *w, const field_problem *pb) {
+  int N = w->degree, group[ENGINE_LINKS_MAX_TERMS];
+  size_t nk = 2 * (size_t)N + 1;
+  int status = group_terms(w, pb, group);
+  if (status) return status;
+  for (int s = 0; s < pb->nsats; s++)
+    for (int k = -N; k <= N; k++)
+      w->lagph[(size_t)s * nk + (size_t)(k + N)] = cexp(CMPLX(0.0, -k * pb->lag[s]));
+  memset(w->gp, 0, (size_t)w->ngroups * nk * sizeof *w->gp);
+  memset(w->gq, 0, (size_t)w->ngroups * nk * sizeof *w->gq);
   for (int t = 0; t < pb->nterms; t++) {
     const field_link *L = &pb->links[pb->terms[t].link];
     double la = pb->lag[L->at], lb = pb->lag[L->from], delta = lb - la;
-    double d = 2.0 * fabs(sin(0.5 * delta));
-    double complex ea = lagph[(size_t)L->at * nk + ik], eb = lagph[(size_t)L->from * nk + ik];
-    double tau = pb->terms[t].delay;
-    double complex h = pb->terms[t].coef * (tau != 0.0 ? cexp(CMPLX(0.0, -w * tau)) : 1.0);
-    *P += h * CMPLX(0.0, -k * sin(delta)) * (eb - ea) / d;
-    *Q += h * (-(1.0 - cos(delta))) * (eb + ea) / d;
-  }
-  *P /= pb->semi_major;
-  *Q /= pb->semi_major;
-}
-
-/* One block: order m, degrees l = l0, l0 + 2, ..., N.  Row f of b (ld
- * rows, column-major, complex) is sqrt(T / S(|f|)) times the amplitude at
- * |w| of each degree's C_lm - i S_lm: Re[a e^{i w t}], conjugated for
- * w < 0. */
-typedef struct {
-  int m, l0, nl;
-  double complex *b;
-  size_t ld;
-  const double complex *lagph; /* e^{-i k lag_s}: [s (2N + 1) + k + N] */
-} quick_block;
-
-/* Row row of the block: term k (signed) at angular frequency w. */
-static void amplitudes(const field_problem *pb, const field_lumped *fl,
-                       const quick_block *qb, int k, double w, double s,
-                       int add, size_t row) {
-  double complex P, Q;
-  link_factors(pb, qb->lagph, k, w, &P, &Q);
-  P *= s / fl->M2;
-  Q *= s / fl->M2;
-  const double complex *v = field_lumped_at(fl, qb->l0, k);
-  double complex *dst = qb->b + row;
-  for (int i = 0; i < qb->nl; i++, v += 2 * fl->M2, dst += qb->ld) {
-    int l = qb->l0 + 2 * i;
-    double gr = creal(P) + (l + 1) * creal(Q), gi = cimag(P) + (l + 1) * cimag(Q);
-    double ar = gr * creal(*v) - gi * cimag(*v), ai = gr * cimag(*v) + gi * creal(*v);
-    if (w < 0) ai = -ai;
-    *dst = add ? CMPLX(creal(*dst) + ar, cimag(*dst) + ai) : CMPLX(ar, ai);
-  }
-}
-
-/* The block's rows: every frequency of its parity, m = 0 pairing k with
- * -k (one real cosine series).  Returns the number of rows. */
-static size_t block_design(const field_problem *pb, const field_lumped *fl,
-                           quick_block *qb) {
-  double T = (double)pb->narcs * (double)pb->nsamples * pb->s.step;
-  double n = pb->mean_motion, om = pb->s.omega;
-  int K = pb->s.degree, kmin = qb->m == 0 ? 1 : -K;
-  size_t row = 0;
-  for (int k = kmin; k <= K; k++) {
-    if (((k - qb->l0) % 2 + 2) % 2) continue;
-    double w = k * n - qb->m * om, S = psd_at(pb, fabs(w) / (2.0 * M_PI));
-    if (!(S > 0.0)) continue;
-    double s = sqrt(T / S);
-    amplitudes(pb, fl, qb, k, w, s, 0, row);
-    if (qb->m == 0) amplitudes(pb, fl, qb, -k, -w, s, 1, row);
-    row++;
-  }
-  return row;
-}
-
-typedef struct {
-  double complex *b, *nmat, *lagph;
-  double *br, *bsig;
-  size_t ld;
-} quick_work;
-
-static int work_alloc(quick_work *qw, const field_problem *pb) {
-  int N = pb->s.degree;
-  size_t s = (size_t)N + 1, nk = 2 * (size_t)N + 1;
-  qw->lagph = malloc((size_t)pb->nsats * nk * sizeof *qw->lagph);
-  for (int sat = 0; qw->lagph && sat < pb->nsats; sat++)
-    for (int k = -N; k <= N; k++)
-      qw->lagph[(size_t)sat * nk + (size_t)(k + N)] = cexp(CMPLX(0.0, -k * pb->lag[sat]));
-  qw->ld = 2 * (size_t)N + 1;
-  qw->b = malloc(qw->ld * s * sizeof *qw->b);
-  qw->nmat = malloc(s * s * sizeof *qw->nmat);
-  qw->br = malloc(qw->ld * s * sizeof *qw->br);
-  qw->bsig = malloc(s * sizeof *qw->bsig);
-  return qw->b && qw->nmat && qw->br && qw->bsig && qw->lagph ? GSL_SUCCESS : GSL_ENOMEM;
-}
-
-static void work_free(quick_work *qw) {
-  free(qw->b);
-  free(qw->nmat);
-  free(qw->br);
-  free(qw->bsig);
-  free(qw->lagph);
-}
-
-/* Rows whose amplitudes share one phase per frequency (Gamma_k(l) =
- * P + (l+1) Q with Im(conj(P) Q) = 0, V_lmk real or imaginary for the
- * whole block: every pair or symmetric chain) make H real.  Projects
- * each row onto the phase of its largest entry into the real matrix br
- * (rows x nl, leading dimension ld) and returns 1 when no entry leaves
- * more than FIELD_QUICK_REAL_TOL of the block's largest magnitude
- * imaginary. */
-#define FIELD_QUICK_REAL_TOL 1e-6
-static double norm2(double complex x) { return creal(x) * creal(x) + cimag(x) * cimag(x); }
-
-static int project_real(const quick_block *qb, size_t rows, double *br) {
-  double amax = 0.0, imax = 0.0;
-  for (size_t r = 0; r < rows; r++) {
-    const double complex *row = qb->b + r;
-    double complex ref = 0.0;
-    for (int i = 0; i < qb->nl; i++)
-      if (norm2(row[(size_t)i * qb->ld]) > norm2(ref)) ref = row[(size_t)i * qb->ld];
-    double complex ph = norm2(ref) > 0.0 ? conj(ref) / sqrt(norm2(ref)) : 1.0;
-    for (int i = 0; i < qb->nl; i++) {
-      double complex x = row[(size_t)i * qb->ld] * ph;
-      br[r + (size_t)i * qb->ld] = creal(x);
-      double a2 = norm2(x), i2 = cimag(x) * cimag(x);
-      if (a2 > amax) amax = a2;
-      if (i2 > imax) imax = i2;
+    double d = 2.0 * fabs(sin(0.5 * delta)), sd = sin(delta), cd = 1.0 - cos(delta);
+    double tau = pb->terms[t].delay, c = pb->terms[t].coef / (d * pb->semi_major);
+    const double complex *ea = w->lagph + (size_t)L->at * nk;
+    const double complex *eb = w->lagph + (size_t)L->from * nk;
+    double complex *gp = w->gp + (size_t)group[t] * nk, *gq = w->gq + (size_t)group[t] * nk;
+    for (int k = -N; k <= N; k++) {
+      size_t i = (size_t)(k + N);
+      double complex h =
+          c * (tau != 0.0 ? cexp(CMPLX(0.0, -k * pb->mean_motion * tau)) : 1.0);
+      gp[i] += h * CMPLX(0.0, -k * sd) * (eb[i] - ea[i]);
+      gq[i] += h * (-cd) * (eb[i] + ea[i]);
     }
   }
-  return imax <= FIELD_QUICK_REAL_TOL * FIELD_QUICK_REAL_TOL * amax;
+  return GSL_SUCCESS;
 }
 
-/* The block's normals, solved: m = 0, Re(B^H B) from the real view of
- * B's storage (dsyrk); a real block, its projection (dsyrk); else the
- * Hermitian B^H B (zherk).  sigma scattered to the problem's order
- * (sigma_C = sigma_S for m >= 1). */
-static int block_solve(const quick_block *qb, size_t rows, quick_work *qw,
-                       double *sigma, field_result *r) {
-  size_t nl = (size_t)qb->nl;
-  double cond = HUGE_VAL, *nm = (double *)(void *)qw->nmat;
-  int status = GSL_ESING, n = qb->nl;
-  if (rows && qb->m == 0) {
-    cblas_dsyrk(CblasColMajor, CblasUpper, CblasTrans, n, (int)(2 * rows), 1.0,
-                (const double *)(const void *)qb->b, (int)(2 * qb->ld), 0.0, nm, n);
-    status = field_solve(nl, nm, NULL, qw->bsig, &cond);
-  } else if (rows && project_real(qb, rows, qw->br)) {
-    cblas_dsyrk(CblasColMajor, CblasUpper, CblasTrans, n, (int)rows, 1.0, qw->br,
-                (int)qb->ld, 0.0, nm, n);
-    status = field_solve(nl, nm, NULL, qw->bsig, &cond);
-  } else if (rows) {
-    cblas_zherk(CblasColMajor, CblasUpper, CblasConjTrans, n, (int)rows, 1.0, qb->b,
-                (int)qb->ld, 0.0, qw->nmat, n);
-    status = field_hermitian_solve(nl, qw->nmat, qw->bsig, &cond);
+/* P and Q of order m at every k. */
+static void order_factors(field_quick_ws *w, const field_problem *pb, int m) {
+  size_t nk = 2 * (size_t)w->degree + 1;
+  for (size_t i = 0; i < nk; i++) w->P[i] = w->Q[i] = 0.0;
+  for (int g = 0; g < w->ngroups; g++) {
+    double tau = w->gtau[g];
+    double complex ph = tau != 0.0 ? cexp(CMPLX(0.0, m * pb->s.omega * tau)) : 1.0;
+    const double complex *gp = w->gp + (size_t)g * nk, *gq = w->gq + (size_t)g * nk;
+    for (size_t i = 0; i < nk; i++) {
+      w->P[i] += ph * gp[i];
+      w->Q[i] += ph * gq[i];
+    }
   }
+}
+
+/* One block: order m, degrees l = l0, l0 + 2, ..., N, rows the
+ * frequencies of the parity with a positive PSD. */
+typedef struct {
+  int m, l0, nl;
+  size_t rows;
+  int real;  /* every row's P and Q share one phase: a real design */
+} quick_block;
+
+static double norm2(double complex x) { return creal(x) * creal(x) + cimag(x) * cimag(x); }
+
+static int cophased(double complex P, double complex Q) {
+  double x = creal(P) * cimag(Q) - cimag(P) * creal(Q);
+  return x * x <= FIELD_QUICK_REAL_TOL * FIELD_QUICK_REAL_TOL * norm2(P) * norm2(Q);
+}
+
+/* The block's rows: sqrt(T / S(|f|)) times the link factors of term k at
+ * |w| (conjugated for w < 0); m = 0 pairs k with -k (one real cosine
+ * series), whose factors carry (-1)^l from V_l0,-k's phase. */
+static void block_rows(field_quick_ws *w, const field_problem *pb, quick_block *qb) {
+  double T = (double)pb->narcs * (double)pb->nsamples * pb->s.step;
+  double n = pb->mean_motion, om = pb->s.omega;
+  int K = w->degree, m = qb->m, kmin = m == 0 ? 1 : -K;
+  double par = qb->l0 % 2 ? -1.0 : 1.0;
+  qb->rows = 0;
+  qb->real = m > 0;
+  for (int k = kmin; k <= K; k++) {
+    if (((k - qb->l0) % 2 + 2) % 2) continue;
+    double wk = k * n - m * om, S = psd_at(pb, fabs(wk) / (2.0 * M_PI));
+    if (!(S > 0.0)) continue;
+    double s = sqrt(T / S);
+    double complex P = w->P[k + K], Q = w->Q[k + K];
+    size_t r = qb->rows++;
+    w->krow[r] = k;
+    w->pr[r] = s * (wk < 0 ? conj(P) : P);
+    w->qr[r] = s * (wk < 0 ? conj(Q) : Q);
+    if (m == 0) {
+      w->pr2[r] = par * s * conj(w->P[K - k]);
+      w->qr2[r] = par * s * conj(w->Q[K - k]);
+    } else if (!cophased(P, Q)) {
+      qb->real = 0;
+    }
+  }
+}
+
+/* The design of a real block: each row rotated onto its factors' phase. */
+static void design_real(field_quick_ws *w, const quick_block *qb) {
+  double *br = (double *)(void *)w->b;
+  for (size_t r = 0; r < qb->rows; r++) {
+    double complex P = w->pr[r], Q = w->qr[r], ref = norm2(P) >= norm2(Q) ? P : Q;
+    double complex e = norm2(ref) > 0.0 ? conj(ref) / sqrt(norm2(ref)) : 1.0;
+    w->pr[r] = creal(P * e);
+    w->qr[r] = creal(Q * e);
+  }
+  for (int i = 0; i < qb->nl; i++) {
+    int l = qb->l0 + 2 * i;
+    const double *v = field_lumped_v(&w->fl, l, qb->m);
+    double *col = br + (size_t)i * qb->rows;
+    for (size_t r = 0; r < qb->rows; r++) {
+      int k = w->krow[r];
+      col[r] = k > l || k < -l ? 0.0
+                               : (creal(w->pr[r]) + (l + 1) * creal(w->qr[r])) * v[(k + l) / 2];
+    }
+  }
+}
+
+/* The complex design: Gamma(l) v_lk, and for m = 0 the -k term's too. */
+static void design_complex(field_quick_ws *w, const quick_block *qb) {
+  for (int i = 0; i < qb->nl; i++) {
+    int l = qb->l0 + 2 * i;
+    const double *v = field_lumped_v(&w->fl, l, qb->m);
+    double complex *col = w->b + (size_t)i * qb->rows;
+    for (size_t r = 0; r < qb->rows; r++) {
+      int k = w->krow[r];
+      double complex x = 0.0;
+      if (k <= l && k >= -l) {
+        x = (w->pr[r] + (l + 1) * w->qr[r]) * v[(k + l) / 2];
+        if (qb->m == 0) x += (w->pr2[r] + (l + 1) * w->qr2[r]) * v[(l - k) / 2];
+      }
+      col[r] = x;
+    }
+  }
+}
+
+/* The block's normals: m = 0, Re(B^H B) from the real view of B's
+ * storage (dsyrk); a real block, B^T B (dsyrk); else the Hermitian B^H B
+ * (zherk).  Returns the solver's kind. */
+static int block_normals(field_quick_ws *w, const quick_block *qb) {
+  int n = qb->nl, rows = (int)qb->rows;
+  double *nm = (double *)(void *)w->nmat;
+  if (qb->real) {
+    design_real(w, qb);
+    cblas_dsyrk(CblasColMajor, CblasUpper, CblasTrans, n, rows, 1.0,
+                (const double *)(const void *)w->b, rows, 0.0, nm, n);
+    return FIELD_SPD_REAL;
+  }
+  design_complex(w, qb);
+  if (qb->m == 0) {
+    cblas_dsyrk(CblasColMajor, CblasUpper, CblasTrans, n, 2 * rows, 1.0,
+                (const double *)(const void *)w->b, 2 * rows, 0.0, nm, n);
+    return FIELD_SPD_REAL;
+  }
+  cblas_zherk(CblasColMajor, CblasUpper, CblasConjTrans, n, rows, 1.0, w->b, rows, 0.0,
+              w->nmat, n);
+  return FIELD_SPD_COMPLEX;
+}
+
+/* The block solved, sigma scattered to the problem's order (sigma_C =
+ * sigma_S for m >= 1). */
+static int block_solve(field_quick_ws *w, const quick_block *qb, int kind,
+                       field_result *r) {
+  double cond = HUGE_VAL;
+  int status = qb->rows ? field_spd_solve(kind, (size_t)qb->nl, (double *)(void *)w->nmat,
+                                          NULL, w->bsig, &cond, w->work)
+                        : GSL_ESING;
   if (!(cond <= r->condition)) r->condition = cond;
   for (int i = 0; i < qb->nl && !status; i++) {
     int l = qb->l0 + 2 * i;
-    sigma[unknown_index(l, qb->m, 0)] = qw->bsig[i];
-    if (qb->m > 0) sigma[unknown_index(l, qb->m, 1)] = qw->bsig[i];
+    r->sigma[unknown_index(l, qb->m, 0)] = w->bsig[i];
+    if (qb->m > 0) r->sigma[unknown_index(l, qb->m, 1)] = w->bsig[i];
   }
   return status;
 }
 
 /* Every block (order m, parity of l) built and solved. */
-static int solve_blocks(const field_problem *pb, field_lumped *fl,
-                        quick_work *qw, field_result *r) {
-  int N = pb->s.degree, status = GSL_SUCCESS;
+static int solve_blocks(field_quick_ws *w, const field_problem *pb, field_result *r) {
+  int N = w->degree, status = GSL_SUCCESS;
   for (int m = 0; m <= N && !status; m++) {
-    double t0 = now();
-    status = field_lumped_order(fl, m);
-    r->timing.ffts += now() - t0;
+    double t = now();
+    order_factors(w, pb, m);
     for (int p = 0; p < 2 && !status; p++) {
       int lmin = m < 2 ? 2 : m, l0 = lmin + ((lmin - p) % 2 + 2) % 2;
       if (l0 > N) continue;
-      quick_block qb = {m, l0, (N - l0) / 2 + 1, qw->b, qw->ld, qw->lagph};
-      double t = now();
-      size_t rows = block_design(pb, fl, &qb);
-      r->timing.accumulation += now() - t;
+      quick_block qb = {m, l0, (N - l0) / 2 + 1, 0, 0};
+      block_rows(w, pb, &qb);
+      int kind = qb.rows ? block_normals(w, &qb) : FIELD_SPD_REAL;
+      double t1 = now();
+      r->timing.accumulation += t1 - t;
+      status = block_solve(w, &qb, kind, r);
       t = now();
-      status = block_solve(&qb, rows, qw, r->sigma, r);
-      r->timing.solution += now() - t;
+      r->timing.solution += t - t1;
     }
   }
   return status;
 }
 
-int field_quick_run(const field_problem *pb, const double *love, double threshold,
-                    field_result *r) {
+int field_quick_run_ws(field_quick_ws *w, const field_problem *pb, const double *love,
+                       double threshold, field_result *r) {
   memset(r, 0, sizeof *r);
+  if (pb->s.degree != w->degree) return GSL_EBADLEN;
   r->sigma = malloc(pb->nunknowns * sizeof *r->sigma);
   if (!r->sigma) return GSL_ENOMEM;
-  field_lumped fl;
-  quick_work qw = {0};
   double t = now();
-  int status = field_lumped_init(&fl, pb);
+  int status = field_lumped_build(&w->fl, pb);
   r->timing.partials = now() - t;
-  if (!status) status = work_alloc(&qw, pb);
-  if (!status) status = solve_blocks(pb, &fl, &qw, r);
+  if (!status) status = link_factors(w, pb);
+  if (!status) status = solve_blocks(w, pb, r);
   if (!status) status = field_summarise(pb, love, threshold, r);
-  work_free(&qw);
-  field_lumped_free(&fl);
+  return status;
+}
+
+int field_quick_run(const field_problem *pb, const double *love, double threshold,
+                    field_result *r) {
+  field_quick_ws *w = field_quick_alloc(pb->s.degree);
+  if (!w) {
+    memset(r, 0, sizeof *r);
+    return GSL_ENOMEM;
+  }
+  int status = field_quick_run_ws(w, pb, love, threshold, r);
+  field_quick_free(w);
   return status;
 }

@@ -7,7 +7,7 @@ libgrcore_la_SOURCES += include/georeport/field.h \
 	src/field/field_solve.c src/field/field_summary.c src/field/field_run.c \
 	src/field/field_shard.c \
 	src/field/field_lumped.h src/field/field_lumped.c src/field/field_quick.c \
-	src/field/field_quick_solve.h src/field/field_quick_solve.c
+	src/field/field_quick.h src/field/field_spd.h
 # The load Love numbers the EWH spectra use (read by src/cli/field_love.c).
 fielddatadir = $(pkgdatadir)/data
 dist_fielddata_DATA = data/love_numbers.txt
