@@ -68,57 +68,86 @@ int field_lumped_alloc(field_lumped *fl, int degree) {
 
 /* Degree l of order m (scaled Legendre values q at the points, times f)
  * into its half of pair column col: the samples u_j and their mirrors
- * pi - u_j, twisted by e^{-i u} for odd l, rotated by (-i)^((l+m) mod 2)
- * (real coefficients) and by i for the second degree of the pair. */
-static void fill_degree(field_lumped *fl, int l, int m, double f, double complex *col) {
-  int M2 = fl->M2, odd = l % 2, second = (l - m) % 2;
-  double sign = m % 2 ? -1.0 : 1.0;
-  double complex rot = (l + m) % 2 ? CMPLX(0.0, -1.0) : 1.0;
-  if (second) rot *= CMPLX(0.0, 1.0);
+ * pi - u_j, x(pi - u) = (-1)^m conj x(u), twisted by e^{-i u} for odd l
+ * (e^{-i (pi - u)} = -conj e^{-i u}), rotated by (-i)^((l+m) mod 2) (real
+ * coefficients) and by i for the second degree of the pair: the first
+ * writes the real part of the series, the second adds the imaginary. */
+static inline void fill_points(const field_lumped *fl, const double *q, double f, int odd,
+                               int second, double mirror, double cr, double ci,
+                               double *d) {
+  const double *cm = (const double *)(const void *)fl->cm;
+  const double *tw = (const double *)(const void *)fl->tw;
+  int M2 = fl->M2;
   for (int j = 0; j < fl->npts; j++) {
-    double complex x = f * fl->q[j] * fl->cm[j];
-    double complex y = sign * conj(x);
+    double fq = f * q[j], xr = fq * cm[2 * j], xi = fq * cm[2 * j + 1];
     if (odd) {
-      x *= fl->tw[j];
-      y *= fl->tw[(M2 - j) % M2];
+      double tr = tw[2 * j], ti = tw[2 * j + 1], r = xr * tr - xi * ti;
+      xi = xr * ti + xi * tr;
+      xr = r;
     }
-    col[j] = second ? col[j] + rot * x : rot * x;
-    if (j > 0 && 2 * j < M2) col[M2 - j] = second ? col[M2 - j] + rot * y : rot * y;
+    double zr = cr * xr - ci * xi, zi = cr * xi + ci * xr;
+    /* the mirror: mirror conj(x), rotated; j = 0 and M2/2 are their own */
+    size_t jm = (size_t)(j == 0 ? 0 : M2 - j), i = 2 * (size_t)j;
+    double wr = mirror * zr, wi = -mirror * zi;
+    if (ci != 0.0) wr = -wr, wi = -wi; /* rotation of the conjugate */
+    if (second) {
+      d[i] += zr;
+      d[i + 1] += zi;
+      if (j > 0 && 2 * j < M2) d[2 * jm] += wr, d[2 * jm + 1] += wi;
+    } else {
+      d[i] = zr;
+      d[i + 1] = zi;
+      if (j > 0 && 2 * j < M2) d[2 * jm] = wr, d[2 * jm + 1] = wi;
+    }
   }
+}
+
+static void fill_degree(const field_lumped *fl, int l, int m, const double *q, double f,
+                        double complex *col) {
+  int odd = l % 2, second = (l - m) % 2;
+  double mirror = (m + odd) % 2 ? -1.0 : 1.0;
+  /* the rotation x -> (cr xr - ci xi, cr xi + ci xr) by quarter turns */
+  int rot = ((l + m) % 2 ? 3 : 0) + second;
+  double cr = rot % 2 ? 0.0 : (rot % 4 ? -1.0 : 1.0);
+  double ci = rot % 2 ? (rot % 4 == 1 ? 1.0 : -1.0) : 0.0;
+  double *d = (double *)(void *)col;
+  if (second && odd) fill_points(fl, q, f, 1, 1, mirror, cr, ci, d);
+  else if (second) fill_points(fl, q, f, 0, 1, mirror, cr, ci, d);
+  else if (odd) fill_points(fl, q, f, 1, 0, mirror, cr, ci, d);
+  else fill_points(fl, q, f, 0, 0, mirror, cr, ci, d);
 }
 
 /* v of degree l from its transformed pair column: the real or the
  * imaginary part at k' = (k - l mod 2) / 2 modulo M/2, over M/2. */
 static void extract_degree(field_lumped *fl, int l, int m, const double complex *col) {
   double *v = fl->v + fl->off[sphharm_index(l, m)], inv = 1.0 / fl->M2;
-  int second = (l - m) % 2;
-  for (int k = -l; k <= l; k += 2) {
-    int kp = (k - l % 2) / 2;
-    double complex z = col[kp < 0 ? kp + fl->M2 : kp];
-    v[(k + l) / 2] = (second ? cimag(z) : creal(z)) * inv;
-  }
+  const double *d = (const double *)(const void *)col + (l - m) % 2;
+  int p = l % 2, kp0 = (-l - p) / 2, kp1 = (l - p) / 2, i = 0;
+  for (int kp = kp0; kp < 0; kp++) v[i++] = d[2 * (kp + fl->M2)] * inv;
+  for (int kp = 0; kp <= kp1; kp++) v[i++] = d[2 * kp] * inv;
 }
 
-/* Order m: the recursion in l on every point, the columns, the FFTs. */
+/* Order m: the recursion in l on every point (three rotating rows), the
+ * columns, the FFTs. */
 static void build_order(field_lumped *fl, int m, double qmm, const double *f) {
   int N = fl->degree, np = fl->npts;
   size_t M2 = (size_t)fl->M2;
-  for (int j = 0; j < np; j++) {
-    fl->cm[j] = m == 0 ? 1.0 : fl->cm[j] * fl->c[j];
-    fl->q2[j] = 0.0;
-    fl->q1[j] = 0.0;
-  }
+  double *q = fl->q, *q1 = fl->q1, *q2 = fl->q2, c1 = sqrt(2.0 * m + 3) * qmm;
+  for (int j = 0; j < np; j++) fl->cm[j] = m == 0 ? 1.0 : fl->cm[j] * fl->c[j];
   for (int l = m; l <= N; l++) {
-    double a = l >= m + 2 ? fl->a[sphharm_index(l, m)] : 0.0;
-    double b = l >= m + 2 ? fl->b[sphharm_index(l, m)] : 0.0;
-    for (int j = 0; j < np; j++) {
-      double q = l == m ? qmm
-                 : l == m + 1 ? sqrt(2.0 * m + 3) * fl->t[j] * qmm
-                              : a * fl->t[j] * fl->q1[j] - b * fl->q2[j];
-      fl->q2[j] = fl->q1[j];
-      fl->q1[j] = fl->q[j] = q;
+    if (l == m) {
+      for (int j = 0; j < np; j++) q[j] = qmm;
+    } else if (l == m + 1) {
+      for (int j = 0; j < np; j++) q[j] = c1 * fl->t[j];
+    } else {
+      double a = fl->a[sphharm_index(l, m)], b = fl->b[sphharm_index(l, m)];
+      for (int j = 0; j < np; j++) q[j] = a * fl->t[j] * q1[j] - b * q2[j];
     }
-    fill_degree(fl, l, m, f[l], fl->z + (size_t)((l - m) / 2) * M2);
+    fill_degree(fl, l, m, q, f[l], fl->z + (size_t)((l - m) / 2) * M2);
+    double *x = q2;
+    q2 = q1;
+    q1 = q;
+    q = x;
   }
   for (int l = m; l <= N; l += 2) {
     double complex *col = fl->z + (size_t)((l - m) / 2) * M2;
@@ -128,9 +157,9 @@ static void build_order(field_lumped *fl, int m, double qmm, const double *f) {
   }
 }
 
-int field_lumped_build(field_lumped *fl, const field_problem *pb) {
+void field_lumped_build(field_lumped *fl, const field_problem *pb) {
   double orbit[4] = {pb->semi_major, pb->inclination, pb->s.gm, pb->s.radius};
-  if (fl->built && !memcmp(orbit, fl->orbit, sizeof orbit)) return GSL_SUCCESS;
+  if (fl->built && !memcmp(orbit, fl->orbit, sizeof orbit)) return;
   double ci = cos(pb->inclination), si = sin(pb->inclination);
   for (int j = 0; j < fl->npts; j++) {
     double u = M_PI * j / fl->M2;
@@ -148,7 +177,6 @@ int field_lumped_build(field_lumped *fl, const field_problem *pb) {
   }
   memcpy(fl->orbit, orbit, sizeof orbit);
   fl->built = 1;
-  return GSL_SUCCESS;
 }
 
 void field_lumped_free(field_lumped *fl) {

@@ -38,8 +38,8 @@ typedef struct {
  * planner is not thread-safe. */
 int field_lumped_alloc(field_lumped *fl, int degree);
 /* v for pb's orbit (pb->s.degree == fl->degree); nothing to do when the
- * table already holds it.  Returns 0. */
-int field_lumped_build(field_lumped *fl, const field_problem *pb);
+ * table already holds it. */
+void field_lumped_build(field_lumped *fl, const field_problem *pb);
 void field_lumped_free(field_lumped *fl);
 
 /* v_lmk, k = -l, -l + 2, ..., l, of order m and degree l. */

@@ -54,7 +54,7 @@ struct field_quick_ws {
 
 static double now(void) {
   struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
@@ -237,42 +237,64 @@ static void block_rows(field_quick_ws *w, const field_problem *pb, quick_block *
   }
 }
 
-/* The design of a real block: each row rotated onto its factors' phase. */
+/* The rows of column l (degree l0 + 2 i), |k| <= l: [*lo, *hi), widening
+ * with l (rows ascend in k). */
+static void column_rows(const field_quick_ws *w, const quick_block *qb, int l, size_t *lo,
+                        size_t *hi) {
+  while (*lo > 0 && w->krow[*lo - 1] >= -l) (*lo)--;
+  while (*hi < qb->rows && w->krow[*hi] <= l) (*hi)++;
+}
+
+/* The first row of the block's first column, where column_rows starts. */
+static void first_rows(const field_quick_ws *w, const quick_block *qb, size_t *lo,
+                       size_t *hi) {
+  size_t r = 0;
+  while (r < qb->rows && w->krow[r] < -qb->l0) r++;
+  *lo = *hi = r;
+}
+
+/* The design of a real block: each row rotated onto its factors' phase
+ * (p, q real, over pr2's and qr2's storage); zero where |k| > l. */
 static void design_real(field_quick_ws *w, const quick_block *qb) {
-  double *br = (double *)(void *)w->b;
+  double *br = (double *)(void *)w->b, *p = (double *)(void *)w->pr2;
+  double *q = (double *)(void *)w->qr2;
   for (size_t r = 0; r < qb->rows; r++) {
     double complex P = w->pr[r], Q = w->qr[r], ref = norm2(P) >= norm2(Q) ? P : Q;
     double complex e = norm2(ref) > 0.0 ? conj(ref) / sqrt(norm2(ref)) : 1.0;
-    w->pr[r] = creal(P * e);
-    w->qr[r] = creal(Q * e);
+    p[r] = creal(P * e);
+    q[r] = creal(Q * e);
   }
+  size_t lo, hi;
+  first_rows(w, qb, &lo, &hi);
   for (int i = 0; i < qb->nl; i++) {
     int l = qb->l0 + 2 * i;
-    const double *v = field_lumped_v(&w->fl, l, qb->m);
+    const double *v = field_lumped_v(&w->fl, l, qb->m) + l / 2;
     double *col = br + (size_t)i * qb->rows;
-    for (size_t r = 0; r < qb->rows; r++) {
-      int k = w->krow[r];
-      col[r] = k > l || k < -l ? 0.0
-                               : (creal(w->pr[r]) + (l + 1) * creal(w->qr[r])) * v[(k + l) / 2];
-    }
+    column_rows(w, qb, l, &lo, &hi);
+    for (size_t r = 0; r < lo; r++) col[r] = 0.0;
+    for (size_t r = lo; r < hi; r++)
+      col[r] = (p[r] + (l + 1) * q[r]) * v[(w->krow[r] + l % 2) / 2];
+    for (size_t r = hi; r < qb->rows; r++) col[r] = 0.0;
   }
 }
 
 /* The complex design: Gamma(l) v_lk, and for m = 0 the -k term's too. */
 static void design_complex(field_quick_ws *w, const quick_block *qb) {
+  size_t lo, hi;
+  first_rows(w, qb, &lo, &hi);
   for (int i = 0; i < qb->nl; i++) {
     int l = qb->l0 + 2 * i;
     const double *v = field_lumped_v(&w->fl, l, qb->m);
     double complex *col = w->b + (size_t)i * qb->rows;
-    for (size_t r = 0; r < qb->rows; r++) {
+    column_rows(w, qb, l, &lo, &hi);
+    for (size_t r = 0; r < lo; r++) col[r] = 0.0;
+    for (size_t r = lo; r < hi; r++) {
       int k = w->krow[r];
-      double complex x = 0.0;
-      if (k <= l && k >= -l) {
-        x = (w->pr[r] + (l + 1) * w->qr[r]) * v[(k + l) / 2];
-        if (qb->m == 0) x += (w->pr2[r] + (l + 1) * w->qr2[r]) * v[(l - k) / 2];
-      }
+      double complex x = (w->pr[r] + (l + 1) * w->qr[r]) * v[(k + l) / 2];
+      if (qb->m == 0) x += (w->pr2[r] + (l + 1) * w->qr2[r]) * v[(l - k) / 2];
       col[r] = x;
     }
+    for (size_t r = hi; r < qb->rows; r++) col[r] = 0.0;
   }
 }
 
@@ -345,9 +367,9 @@ int field_quick_run_ws(field_quick_ws *w, const field_problem *pb, const double 
   r->sigma = malloc(pb->nunknowns * sizeof *r->sigma);
   if (!r->sigma) return GSL_ENOMEM;
   double t = now();
-  int status = field_lumped_build(&w->fl, pb);
+  field_lumped_build(&w->fl, pb);
   r->timing.partials = now() - t;
-  if (!status) status = link_factors(w, pb);
+  int status = link_factors(w, pb);
   if (!status) status = solve_blocks(w, pb, r);
   if (!status) status = field_summarise(pb, love, threshold, r);
   return status;
