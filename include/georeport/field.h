@@ -140,8 +140,7 @@ int field_run(const field_problem *pb, const double *love, double threshold,
  * field_run gives for the same problem (orbit, formation, noise PSD,
  * degree, mission length narcs x arc), from lumped coefficients along the
  * nominal orbit and a normal matrix block-diagonal per order and parity.
- * Fills r as field_run does (timing, in CPU seconds of the calling
- * thread: partials = the lumped coefficients,
+ * Fills r as field_run does (timing: partials = the lumped coefficients,
  * Legendre functions and FFTs, ffts = 0, accumulation = the blocks'
  * normals, solution = their solves; condition = the largest block's).
  * Returns 0, GSL_ESING (a block not positive definite, r->condition set)

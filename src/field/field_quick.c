@@ -54,7 +54,7 @@ struct field_quick_ws {
 
 static double now(void) {
   struct timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  clock_gettime(CLOCK_MONOTONIC, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
@@ -272,8 +272,14 @@ static void design_real(field_quick_ws *w, const quick_block *qb) {
     double *col = br + (size_t)i * qb->rows;
     column_rows(w, qb, l, &lo, &hi);
     for (size_t r = 0; r < lo; r++) col[r] = 0.0;
-    for (size_t r = lo; r < hi; r++)
-      col[r] = (p[r] + (l + 1) * q[r]) * v[(w->krow[r] + l % 2) / 2];
+    /* rows of consecutive k (no PSD zero between) read v contiguously */
+    if (hi > lo && w->krow[hi - 1] - w->krow[lo] == 2 * (int)(hi - lo - 1)) {
+      const double *vr = v + (w->krow[lo] + l % 2) / 2 - (ptrdiff_t)lo;
+      for (size_t r = lo; r < hi; r++) col[r] = (p[r] + (l + 1) * q[r]) * vr[r];
+    } else {
+      for (size_t r = lo; r < hi; r++)
+        col[r] = (p[r] + (l + 1) * q[r]) * v[(w->krow[r] + l % 2) / 2];
+    }
     for (size_t r = hi; r < qb->rows; r++) col[r] = 0.0;
   }
 }
