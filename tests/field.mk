@@ -35,3 +35,5 @@ EXTRA_DIST += tests/test_field_quick_cli.sh
 # shards of tests/data/shards are also fuzz_shard's seeds.
 TESTS += tests/test_field_shard_header.sh
 EXTRA_DIST += tests/test_field_shard_header.sh tests/data/shards
+# The quick-look method's results before its speed work (test_field_quick).
+EXTRA_DIST += tests/data/field_quick

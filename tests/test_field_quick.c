@@ -126,6 +126,49 @@ START_TEST(fills_every_unknown) {
 }
 END_TEST
 
+/* The speed work of issue 11 changed how the results are computed, not
+ * what they are: the sigmas and the condition number of a degree-120 case
+ * (the speed target's) and a degree-60 white-noise case equal, to 1e-10,
+ * the values the code before it gave (tests/data/field_quick, a sample of
+ * the unknowns; measured 6e-13 and 2e-14).  Formations with delayed terms
+ * are not among them: their combination cancels at low frequencies, so
+ * that rounding alone moves their low-degree errors (doc/field.md,
+ * "Speed"). */
+#define QUICK_REF_TOL 1e-10
+static void matches(const char *file, const char *id, int degree, double asd) {
+  char path[1024], line[256];
+  snprintf(path, sizeof path, "%s/tests/data/field_quick/%s", testutil_srcdir(), file);
+  FILE *fp = fopen(path, "r");
+  ck_assert_msg(fp != NULL, "%s", path);
+  field_problem pb = problem(id, degree, 30, 30, asd, 500e3, 200e3);
+  double *love = calloc((size_t)degree + 1, sizeof *love);
+  field_result r;
+  ck_assert_int_eq(field_quick_run(&pb, love, 0.01, &r), 0);
+  size_t n = 0, j;
+  double x;
+  while (fgets(line, sizeof line, fp)) {
+    if (sscanf(line, "condition %lf", &x) == 1) {
+      ck_assert_rel(r.condition, x, QUICK_REF_TOL);
+    } else if (sscanf(line, "%zu %lf", &j, &x) == 2) {
+      ck_assert_uint_lt(j, pb.nunknowns);
+      ck_assert_msg(fabs(r.sigma[j] / x - 1) <= QUICK_REF_TOL, "%s: unknown %zu: %.17g, was %.17g",
+                    file, j, r.sigma[j], x);
+      n++;
+    }
+  }
+  fclose(fp);
+  ck_assert_uint_gt(n, pb.nunknowns / 8);
+  field_result_free(&r);
+  free(love);
+  field_problem_free(&pb);
+}
+
+START_TEST(matches_reference) {
+  matches("o2_120.txt", "O2", 120, 0);
+  matches("s2_60_white.txt", "S2", 60, 1e-11);
+}
+END_TEST
+
 /* One workspace over formations, noise and orbits, as the interactive
  * view uses it: every run equals a fresh field_quick_run (1e-14: the
  * same operations), the lumped table rebuilt when the orbit changes
@@ -198,6 +241,7 @@ int main(void) {
   tcase_add_test(tc, white_noise_scaling_laws);
   tcase_add_test(tc, fills_every_unknown);
   tcase_add_test(tc, workspace_reuse);
+  tcase_add_test(tc, matches_reference);
   tcase_add_test(tc, doc_table_current);
   suite_add_tcase(s, tc);
   return testutil_run(s);
