@@ -229,6 +229,7 @@ static int bench_quick(const cli_setup *s) {
     if (!status)
       status = cli_output_close(&out, bench_table(out.fp, c) == 0 &&
                                           cli_bench_sim3d(out.fp, &s->m.p) == 0 &&
+                                          cli_bench_quick(out.fp, &s->m.p) == 0 &&
                                           fputs("\n(the gravity-field recovery: "
                                                 "georeport --bench field)\n",
                                                 out.fp) >= 0);

@@ -45,53 +45,6 @@ static int arc_split(const georeport_params *p, field_timing *tm, size_t *u) {
   return rc ? -1 : 0;
 }
 
-/* The quick-look method (field_quick_run) for O2 at degree N over 30
- * days at 30 s: the best of BENCH_QUICK_REPEATS wall times of the run
- * alone, and of the problem's set-up (the noise PSD per bin) before it. */
-#define BENCH_QUICK_REPEATS 5
-static int quick_time(const georeport_params *p, int degree, double *setup,
-                      double *run) {
-  engine_formation f;
-  char err[200];
-  if (engine_compile(formation_builtin_find("O2"), &f, err, sizeof err)) return -1;
-  field_settings s = {degree, 86400.0, 30.0, BENCH_FIELD_DAYS, 0.0,
-                      SIM3D_GM, SIM3D_RADIUS, SIM3D_OMEGA};
-  double *love = calloc((size_t)degree + 1, sizeof *love);
-  int rc = love ? 0 : -1;
-  *setup = *run = HUGE_VAL;
-  for (int i = 0; i < BENCH_QUICK_REPEATS && !rc; i++) {
-    field_problem pb;
-    field_result r;
-    double t0 = cli_bench_now();
-    rc = field_problem_init(&pb, &f, p, &s);
-    double t1 = cli_bench_now();
-    if (!rc) rc = field_quick_run(&pb, love, 0.01, &r);
-    double t2 = cli_bench_now();
-    if (t1 - t0 < *setup) *setup = t1 - t0;
-    if (t2 - t1 < *run) *run = t2 - t1;
-    if (!rc) field_result_free(&r);
-    field_problem_free(&pb);
-  }
-  free(love);
-  engine_formation_free(&f);
-  return rc ? -1 : 0;
-}
-
-static int bench_quick(FILE *out, const georeport_params *p) {
-  fprintf(out, "\nGravity field, quick-look method (--field --method quick, O2, %d "
-               "days at 30 s; best of %d):\n",
-          BENCH_FIELD_DAYS, BENCH_QUICK_REPEATS);
-  for (int degree = 60; degree <= 120; degree += 60) {
-    double setup, run;
-    if (quick_time(p, degree, &setup, &run)) return -1;
-    char label[64];
-    snprintf(label, sizeof label, "degree %d: field_quick_run", degree);
-    fprintf(out, "%-44s %9.3g ms (problem set-up %.3g ms)\n", label, 1e3 * run,
-            1e3 * setup);
-  }
-  return 0;
-}
-
 int cli_bench_field(FILE *out, const georeport_params *p) {
   field_timing tm = {0, 0, 0, 0};
   size_t u = 0;
@@ -111,7 +64,7 @@ int cli_bench_field(FILE *out, const georeport_params *p) {
           BENCH_FIELD_DAYS * arc + tm.solution,
           100.0 * BENCH_FIELD_DAYS * tm.accumulation /
               (BENCH_FIELD_DAYS * arc + tm.solution));
-  if (bench_quick(out, p)) {
+  if (cli_bench_quick(out, p)) {
     cli_error("--bench: the quick-look field run failed");
     return -1;
   }

@@ -158,6 +158,9 @@ void cli_progress_update(cli_progress *pr, size_t done, size_t total);
 int cli_parse_shard(const char *text, size_t *k, size_t *n);
 /* bench_sim3d.c: the 3D simulation's figures, appended to --bench. */
 int cli_bench_sim3d(FILE *out, const georeport_params *p);
+/* bench_quick.c: the quick-look field method's times, in --bench and
+ * --bench field. */
+int cli_bench_quick(FILE *out, const georeport_params *p);
 /* bench_field.c: the degree-60 field arc's split, --bench field. */
 int cli_bench_field(FILE *out, const georeport_params *p);
 /* bench.c: whether --bench CASE names a case (CASE "field"). */

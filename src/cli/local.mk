@@ -11,7 +11,7 @@ src_georeport_SOURCES = \
 	src/cli/output.c \
 	src/cli/commands.c \
 	src/cli/lists.c \
-	src/cli/bench.c src/cli/bench_sim3d.c src/cli/bench_field.c \
+	src/cli/bench.c src/cli/bench_sim3d.c src/cli/bench_field.c src/cli/bench_quick.c \
 	src/cli/json.h \
 	src/cli/json.c \
 	src/cli/print_table.c \
