@@ -46,14 +46,15 @@ int field_lumped_alloc(field_lumped *fl, int degree) {
   fl->v = malloc(nv * sizeof *fl->v);
   fl->a = malloc(ntri * sizeof *fl->a);
   fl->b = malloc(ntri * sizeof *fl->b);
-  /* the points' arrays in one block: c, cm (complex), then t, q, q1, q2 */
-  fl->c = malloc(np * (2 * sizeof *fl->c + 4 * sizeof *fl->t));
+  /* the points' arrays in one block: c, cm, cmt (complex), t, q, q1, q2 */
+  fl->c = malloc(np * (3 * sizeof *fl->c + 4 * sizeof *fl->t));
   fl->tw = malloc(M2 * sizeof *fl->tw);
   fl->z = fftw_malloc(npairs * M2 * sizeof *fl->z);
   if (!fl->off || !fl->v || !fl->a || !fl->b || !fl->c || !fl->tw || !fl->z)
     return GSL_ENOMEM;
   fl->cm = fl->c + np;
-  fl->t = (double *)(void *)(fl->cm + np);
+  fl->cmt = fl->cm + np;
+  fl->t = (double *)(void *)(fl->cmt + np);
   fl->q = fl->t + np;
   fl->q1 = fl->q + np;
   fl->q2 = fl->q1 + np;
@@ -69,22 +70,16 @@ int field_lumped_alloc(field_lumped *fl, int degree) {
 /* Degree l of order m (scaled Legendre values q at the points, times f)
  * into its half of pair column col: the samples u_j and their mirrors
  * pi - u_j, x(pi - u) = (-1)^m conj x(u), twisted by e^{-i u} for odd l
- * (e^{-i (pi - u)} = -conj e^{-i u}), rotated by (-i)^((l+m) mod 2) (real
+ * (cmt; e^{-i (pi - u)} = -conj e^{-i u}), rotated by (-i)^((l+m) mod 2) (real
  * coefficients) and by i for the second degree of the pair: the first
  * writes the real part of the series, the second adds the imaginary. */
-static inline void fill_points(const field_lumped *fl, const double *q, double f, int odd,
-                               int second, double mirror, double cr, double ci,
-                               double *d) {
-  const double *cm = (const double *)(const void *)fl->cm;
-  const double *tw = (const double *)(const void *)fl->tw;
+static inline void fill_points(const field_lumped *fl, const double *restrict q, double f,
+                               int odd, int second, double mirror, double cr, double ci,
+                               double *restrict d) {
+  const double *restrict cm = (const double *)(const void *)(odd ? fl->cmt : fl->cm);
   int M2 = fl->M2;
   for (int j = 0; j < fl->npts; j++) {
     double fq = f * q[j], xr = fq * cm[2 * j], xi = fq * cm[2 * j + 1];
-    if (odd) {
-      double tr = tw[2 * j], ti = tw[2 * j + 1], r = xr * tr - xi * ti;
-      xi = xr * ti + xi * tr;
-      xr = r;
-    }
     double zr = cr * xr - ci * xi, zi = cr * xi + ci * xr;
     /* the mirror: mirror conj(x), rotated; j = 0 and M2/2 are their own */
     size_t jm = (size_t)(j == 0 ? 0 : M2 - j), i = 2 * (size_t)j;
@@ -132,16 +127,21 @@ static void extract_degree(field_lumped *fl, int l, int m, const double complex 
 static void build_order(field_lumped *fl, int m, double qmm, const double *f) {
   int N = fl->degree, np = fl->npts;
   size_t M2 = (size_t)fl->M2;
-  double *q = fl->q, *q1 = fl->q1, *q2 = fl->q2, c1 = sqrt(2.0 * m + 3) * qmm;
-  for (int j = 0; j < np; j++) fl->cm[j] = m == 0 ? 1.0 : fl->cm[j] * fl->c[j];
+  double *restrict q = fl->q, *restrict q1 = fl->q1, *restrict q2 = fl->q2;
+  const double *restrict t = fl->t;
+  double c1 = sqrt(2.0 * m + 3) * qmm;
+  for (int j = 0; j < np; j++) {
+    fl->cm[j] = m == 0 ? 1.0 : fl->cm[j] * fl->c[j];
+    fl->cmt[j] = fl->cm[j] * fl->tw[j]; /* odd l's twist folded in */
+  }
   for (int l = m; l <= N; l++) {
     if (l == m) {
       for (int j = 0; j < np; j++) q[j] = qmm;
     } else if (l == m + 1) {
-      for (int j = 0; j < np; j++) q[j] = c1 * fl->t[j];
+      for (int j = 0; j < np; j++) q[j] = c1 * t[j];
     } else {
       double a = fl->a[sphharm_index(l, m)], b = fl->b[sphharm_index(l, m)];
-      for (int j = 0; j < np; j++) q[j] = a * fl->t[j] * q1[j] - b * q2[j];
+      for (int j = 0; j < np; j++) q[j] = a * t[j] * q1[j] - b * q2[j];
     }
     fill_degree(fl, l, m, q, f[l], fl->z + (size_t)((l - m) / 2) * M2);
     double *x = q2;

@@ -28,6 +28,7 @@ typedef struct {
   double *a, *b, *t;        /* recursion coefficients, sin phi(u_j)   */
   double *q, *q1, *q2;      /* Pbar_lm / u^m at the npts points       */
   double complex *c, *cm;   /* cos phi e^{i lambda}, its m-th power   */
+  double complex *cmt;      /* cm e^{-i u_j}                          */
   double complex *tw;       /* e^{-i u_j}, j < M2                     */
   double complex *z;        /* pairs of degrees, M2 samples each      */
   void *plan;               /* FFTW plan of one column of z           */

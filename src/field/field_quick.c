@@ -256,8 +256,8 @@ static void first_rows(const field_quick_ws *w, const quick_block *qb, size_t *l
 /* The design of a real block: each row rotated onto its factors' phase
  * (p, q real, over pr2's and qr2's storage); zero where |k| > l. */
 static void design_real(field_quick_ws *w, const quick_block *qb) {
-  double *br = (double *)(void *)w->b, *p = (double *)(void *)w->pr2;
-  double *q = (double *)(void *)w->qr2;
+  double *restrict br = (double *)(void *)w->b, *restrict p = (double *)(void *)w->pr2;
+  double *restrict q = (double *)(void *)w->qr2;
   for (size_t r = 0; r < qb->rows; r++) {
     double complex P = w->pr[r], Q = w->qr[r], ref = norm2(P) >= norm2(Q) ? P : Q;
     double complex e = norm2(ref) > 0.0 ? conj(ref) / sqrt(norm2(ref)) : 1.0;
@@ -269,12 +269,12 @@ static void design_real(field_quick_ws *w, const quick_block *qb) {
   for (int i = 0; i < qb->nl; i++) {
     int l = qb->l0 + 2 * i;
     const double *v = field_lumped_v(&w->fl, l, qb->m) + l / 2;
-    double *col = br + (size_t)i * qb->rows;
+    double *restrict col = br + (size_t)i * qb->rows;
     column_rows(w, qb, l, &lo, &hi);
     for (size_t r = 0; r < lo; r++) col[r] = 0.0;
     /* rows of consecutive k (no PSD zero between) read v contiguously */
     if (hi > lo && w->krow[hi - 1] - w->krow[lo] == 2 * (int)(hi - lo - 1)) {
-      const double *vr = v + (w->krow[lo] + l % 2) / 2 - (ptrdiff_t)lo;
+      const double *restrict vr = v + (w->krow[lo] + l % 2) / 2 - (ptrdiff_t)lo;
       for (size_t r = lo; r < hi; r++) col[r] = (p[r] + (l + 1) * q[r]) * vr[r];
     } else {
       for (size_t r = lo; r < hi; r++)
