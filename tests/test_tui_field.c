@@ -4,7 +4,8 @@
  * field results (src/tui/field.c) reproduce field_quick_run for the
  * view's settings, Kaula's rule carries field_summarise's per-degree
  * factors, the cumulative rms is the root-sum-square of rms_l, the
- * baseline stays pinned while the parameters move on, the worker thread
+ * baseline of every kind (pinned, another mission, another formation),
+ * the memory of quick looks, the worker thread
  * gives what the synchronous path gives and drops stale work, no Love
  * numbers is said; and the keys v and c. */
 #include "config.h"
@@ -107,21 +108,79 @@ START_TEST(test_kaula) {
 }
 END_TEST
 
+/* b: the baseline's curves stay those of the pinned parameters while
+ * the parameters move on. */
 START_TEST(test_baseline_pinned) {
   georeport_params p, q;
   registry_defaults(&p);
   q = p;
   q.h = 400e3;
   ck_assert_int_eq(tui_field_init(&fd, forms, 2, love, 0, -1), 0);
+  ck_assert_ptr_null(tui_field_baseline_of(&fd, 0));
   tui_field_request(&fd, &p, 0, 0);
-  tui_field_pin(&fd, 1, 0);
+  tui_field_baseline(&fd, TUI_FIELD_BASE_PARAMS, &p, -1, "pinned");
   tui_field_request(&fd, &q, 1, 0);
   for (int row = 0; row < 2; row++) {
-    check_against_quick(&fd.baseline[row], row, &p);
+    check_against_quick(tui_field_baseline_of(&fd, row), row, &p);
     check_against_quick(&fd.shown[row], row, &q);
   }
-  tui_field_pin(&fd, 0, 1);
-  ck_assert_int_eq(fd.baseline_on, 0);
+  tui_field_baseline(&fd, TUI_FIELD_BASE_NONE, NULL, -1, "");
+  ck_assert_ptr_null(tui_field_baseline_of(&fd, 0));
+}
+END_TEST
+
+/* B MISSION: another mission's parameters, each row against the same
+ * formation there, or (B grace-fo:T3) every row against one formation
+ * there; B ID: every row against that formation at the current
+ * parameters, following them. */
+START_TEST(test_baseline_kinds) {
+  georeport_params p, other, q;
+  registry_defaults(&p);
+  other = q = p;
+  other.L12 = other.L23 = 100e3;
+  other.a0 = 3e-11;
+  q.h = 450e3;
+  ck_assert_int_eq(tui_field_init(&fd, forms, 2, love, 0, -1), 0);
+  tui_field_request(&fd, &p, 0, 0);
+  tui_field_baseline(&fd, TUI_FIELD_BASE_PARAMS, &other, -1, "other");
+  for (int row = 0; row < 2; row++)
+    check_against_quick(tui_field_baseline_of(&fd, row), row, &other);
+  tui_field_baseline(&fd, TUI_FIELD_BASE_PARAMS, &other, 1, "other:T3");
+  ck_assert_str_eq(fd.base_name, "other:T3");
+  for (int row = 0; row < 2; row++)
+    check_against_quick(tui_field_baseline_of(&fd, row), 1, &other);
+  tui_field_baseline(&fd, TUI_FIELD_BASE_FORMATION, NULL, 0, "O2");
+  tui_field_request(&fd, &q, 1, 1);
+  for (int row = 0; row < 2; row++)
+    check_against_quick(tui_field_baseline_of(&fd, row), 0, &q);
+  ck_assert(tui_field_fresh(&fd, -1));
+}
+END_TEST
+
+/* The memory: parameters seen before, or that change nothing the quick
+ * look reads (M, the point mass of the SNR), give the curves computed
+ * then in a fraction of their time; a parameter that changes the noise
+ * (a0) gives new ones. */
+START_TEST(test_memo) {
+  georeport_params p, m, a;
+  registry_defaults(&p);
+  m = a = p;
+  m.M = 3 * p.M;
+  a.a0 = 2 * p.a0;
+  ck_assert_int_eq(tui_field_init(&fd, forms, 2, love, 0, -1), 0);
+  tui_field_request(&fd, &p, 0, 0);
+  tui_field_curves first = fd.shown[1];
+  tui_field_request(&fd, &a, 1, 0);
+  check_against_quick(&fd.shown[1], 1, &a);
+  ck_assert(fabs(fd.shown[1].v[0][N - 2] / first.v[0][N - 2] - 1) > 1e-3);
+  tui_field_request(&fd, &p, 2, 0); /* back: remembered by the parameters */
+  ck_assert_uint_eq(fd.shown[1].gen, 2);
+  ck_assert_mem_eq(fd.shown[1].v, first.v, sizeof first.v);
+  ck_assert(fd.shown[1].cpu_ms < 0.1 * first.cpu_ms);
+  tui_field_request(&fd, &m, 3, 0); /* by the problem: M is not in it */
+  ck_assert_mem_eq(fd.shown[1].v, first.v, sizeof first.v);
+  ck_assert(fd.shown[1].cpu_ms < 0.5 * first.cpu_ms);
+  check_against_quick(&fd.shown[1], 1, &m);
 }
 END_TEST
 
@@ -196,6 +255,8 @@ static Suite *suite(void) {
   tcase_add_test(tc, test_matches_quick_run);
   tcase_add_test(tc, test_kaula);
   tcase_add_test(tc, test_baseline_pinned);
+  tcase_add_test(tc, test_baseline_kinds);
+  tcase_add_test(tc, test_memo);
   tcase_add_test(tc, test_worker);
   tcase_add_test(tc, test_no_love);
   tcase_add_test(tc, test_keys);

@@ -7,7 +7,9 @@
 # the panel's settings (degree 60, 30 days, 30 s); v shows the panel with
 # its log axis, quantity and unit, Kaula's rule and the degree axis; c
 # cycles the six quantities and back; v returns to the spectrum; q quits
-# with status 0.  Skips (77) only when tmux is not installed.
+# with status 0.  The baseline curve of b, B MISSION, B MISSION:ID and
+# B ID, the resolution column beside a baseline at 80x24.  Skips (77)
+# only when tmux is not installed.
 . "${srcdir:-.}/tests/tmuxlib.sh"
 tmux_test field
 
@@ -80,6 +82,38 @@ check_size() {
   [ "$(cat "$work/status" 2>/dev/null)" = 0 ] || die "${w}x$h: q did not quit with status 0"
 }
 
+# The baseline curve follows every kind of baseline (issue 13's b and
+# B): named in the legend, the table keeping its resolution column and
+# its row position ("rows 1-7 of 12") off the header at 80x24.
+check_baseline() {
+  start 80 24 "cd '$work' && '$bin'; sleep 60"
+  wait_for 'Spectrum O2' || die "baseline: the view did not start"
+  keys v
+  wait_for '(b: baseline)' || die "baseline: no hint without a baseline"
+  screen | grep -E '^ formation' | grep -q 'rows' && die "baseline: row position on the header"
+  screen | grep -Eq 'rows 1-[0-9]+ of [0-9]+' || die "baseline: no row position under the table"
+  keys b
+  wait_for ' -pinned ' || die "b: no pinned baseline curve"
+  ok "80x24: b pins the field panel's baseline curve"
+  keys b B
+  wait_for 'Baseline (B)' || die "B opened no dialog"
+  keys grace-fo Enter
+  wait_for ' -grace-fo ' || die "B grace-fo: no baseline curve of the mission"
+  screen | grep -q 'MDM/grace-fo  *res' || die "B grace-fo: no res column beside MDM/grace-fo"
+  [ "$(cell T3 ' res' 1)" = "$res_want" ] || die "B grace-fo: T3's resolution not $res_want"
+  ok "80x24: B grace-fo: the mission's curve, the res column beside MDM/grace-fo"
+  keys B
+  wait_for 'Baseline (B)' || die "B opened no dialog"
+  keys C-u grace-fo:T3 Enter
+  wait_for ' -grace-fo:T3 ' || die "B grace-fo:T3: no baseline curve"
+  keys B
+  wait_for 'Baseline (B)' || die "B opened no dialog"
+  keys C-u T3 Enter
+  wait_for 'Field O2 .* -T3 ' || die "B T3: O2's panel has no T3 curve"
+  ok "80x24: B grace-fo:T3 and B T3 (a formation) give their baseline curves"
+}
+
 check_size 80 24
 check_size 120 40
+check_baseline
 exit $fail

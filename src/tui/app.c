@@ -147,13 +147,21 @@ void tui_app_key(tui_app *a, int key, const tui_layout *lay) {
   if (lay && lay->too_small && a->st->mode == TUI_MODE_NORMAL &&
       tui_keys_action(key) != TUI_ACT_QUIT)
     return;
-  int pinned = a->st->baseline_on;
+  int before = a->st->baseline_on;
   tui_state_key(a->st, key, &in);
-  /* The field panel's baseline curve is that of the parameters pinned by
-   * b; a baseline of another mission or formation (B) has none yet. */
-  if (a->st->baseline_on != pinned)
-    tui_field_pin(&a->field, a->st->baseline_on == TUI_BASELINE_PINNED,
-                  a->st->param_gen);
+  if (a->st->baseline_on != before) tui_app_field_baseline(a, &a->st->p); /* b */
+}
+
+void tui_app_field_baseline(tui_app *a, const georeport_params *bp) {
+  const tui_state *st = a->st;
+  int kind = TUI_FIELD_BASE_NONE;
+  switch (st->baseline_on) {
+  case TUI_BASELINE_PINNED:
+  case TUI_BASELINE_MISSION: kind = TUI_FIELD_BASE_PARAMS; break;
+  case TUI_BASELINE_FORMATION: kind = TUI_FIELD_BASE_FORMATION; break;
+  default: break;
+  }
+  tui_field_baseline(&a->field, kind, bp, st->baseline_row, st->baseline_name);
 }
 
 void tui_app_view(const tui_app *a, tui_view *v, int rows, int cols) {

@@ -58,6 +58,10 @@ void tui_app_solve(tui_app *a);
 /* baseline.c: makes st->buf (a formation id, a preset, a mission file)
  * the baseline, or keeps the line open with the problem. */
 void tui_app_baseline(tui_app *a);
+/* The field panel's baseline follows the table's (every kind of
+ * tui_baseline_kind): bp, the parameters of a pinned or mission
+ * baseline.  After every change of st's baseline. */
+void tui_app_field_baseline(tui_app *a, const georeport_params *bp);
 /* requests.c: a mission file whose formations must be known ones. */
 int tui_app_load_mission(tui_app *a, const char *path, mission *m, char *err,
                          size_t errlen);

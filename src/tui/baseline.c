@@ -60,6 +60,7 @@ void tui_app_baseline(tui_app *a) {
   int row = form_row(a, text);
   if (row >= 0) {
     tui_state_baseline_formation(st, row, text);
+    tui_app_field_baseline(a, NULL);
     return;
   }
   char *colon = strrchr(text, ':'); /* MISSION:ID */
@@ -82,4 +83,5 @@ void tui_app_baseline(tui_app *a) {
   if (row >= 0) *colon = ':'; /* the name shows what is divided by what */
   const char *slash = strrchr(text, '/');
   tui_state_baseline_mission(st, &r, slash ? slash + 1 : text, row);
+  tui_app_field_baseline(a, &m.p);
 }

@@ -46,11 +46,11 @@ void tui_draw_budget(const tui_view *v);
 void tui_draw_dialog(const tui_view *v);
 /* The field panel in the spectrum's place, and the results table's
  * field columns (draw_field.c): the header at x of line y, the cells of
- * formation row i. */
+ * formation row i; as many columns as fit before the table's end (the
+ * resolution first), their width returned. */
 void tui_draw_field(const tui_view *v);
-#define TUI_FIELD_CELLS_W 18
-void tui_draw_field_header(const tui_view *v, int y, int x);
-void tui_draw_field_cells(const tui_view *v, int y, int x, int i);
+int tui_draw_field_header(const tui_view *v, int y, int x);
+int tui_draw_field_cells(const tui_view *v, int y, int x, int i);
 /* The spectrum's painters, shared with the field panel (draw_plot.c):
  * a canvas at (y0, x0), and decade labels 1eN left of a plot of ph rows
  * under r's first line spanning lo..hi decades. */

@@ -1,10 +1,10 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
  * Copyright (C) 2026 The georeport developers */
 /* The field panel (issue 11): the quick-look degree errors of the
- * selected formation, of the same formation in the pinned baseline and
- * Kaula's rule, log y over the degree l, in the spectrum's place; and
- * the results table's columns of the MDM as equivalent water height and
- * the resolution.  Reads a tui_field (field.h); computes nothing. */
+ * selected formation, of its baseline (the table's: pinned, another
+ * mission, another formation) and Kaula's rule, log y over the degree l,
+ * in the spectrum's place; and the results table's columns of the MDM
+ * as equivalent water height and the resolution.  Reads a tui_field (field.h); computes nothing. */
 #include "config.h"
 
 #include <curses.h>
@@ -90,28 +90,41 @@ static void x_axis(const tui_rect *r, int pw) {
   tui_put(y + 1, r->x, YLAB_W, A_NORMAL, "l");
 }
 
-/* "Field T3  EWH_l [m]", the stale mark, then the legend. */
-static void header(const tui_view *v, const curve_set *cs, const char *id, int stale) {
+/* The legend's items: "-O2 " (braille, in the curve's colour) or
+ * "*=O2 " (markers); "(b: baseline)" while there is none.  Drawn at (y, x)
+ * when draw; returns the width. */
+static int legend(const tui_view *v, const curve_set *cs, int y, int x, int draw) {
   const tui_rect *r = &v->lay.spectrum;
-  int q = v->st->field_q;
-  char title[96];
-  int x = r->x + snprintf(title, sizeof title, "Field %s  %s [%s]%s ", id,
-                          tui_field_quantity_axis(q), tui_field_quantity_unit(q),
-                          stale ? "~" : "");
-  tui_put(r->y, r->x, r->w, tui_attr(TUI_ROLE_HEADER), title);
-  int braille = v->utf8 && !tui_colors_mono();
-  for (int k = 0; k < NCURVES && x < r->x + r->w; k++) {
+  int braille = v->utf8 && !tui_colors_mono(), w = 0;
+  for (int k = 0; k < NCURVES; k++) {
     if (!usable(cs->c[k])) continue;
-    char item[40];
+    char item[80];
     int n = braille ? snprintf(item, sizeof item, "-%s ", cs->name[k])
                     : snprintf(item, sizeof item, "%c=%s ",
                                tui_curve_marker(curve_colour[k]), cs->name[k]);
     int attr = tui_colors_mono() ? (int)A_NORMAL : tui_attr(TUI_ROLE_CURVE + curve_colour[k]);
-    tui_put(r->y, x, r->x + r->w - x, attr, item);
-    x += n;
+    if (draw && x + w < r->x + r->w) tui_put(y, x + w, r->x + r->w - x - w, attr, item);
+    w += n;
   }
-  if (!v->field->baseline_on && x < r->x + r->w)
-    tui_put(r->y, x, r->x + r->w - x, tui_attr(TUI_ROLE_STALE), "(b: baseline)");
+  if (!cs->c[1] && draw && x + w < r->x + r->w)
+    tui_put(y, x + w, r->x + r->w - x - w, tui_attr(TUI_ROLE_STALE), "(b: baseline)");
+  return w + (cs->c[1] ? 0 : 13);
+}
+
+/* "Field T3  EWH_l [m]" and the stale mark, then the legend beside it,
+ * or on the next line when it would be cut there.  Returns the lines
+ * taken. */
+static int header(const tui_view *v, const curve_set *cs, const char *id, int stale) {
+  const tui_rect *r = &v->lay.spectrum;
+  int q = v->st->field_q;
+  char title[96];
+  int n = snprintf(title, sizeof title, "Field %s  %s [%s]%s ", id,
+                   tui_field_quantity_axis(q), tui_field_quantity_unit(q),
+                   stale ? "~" : "");
+  tui_put(r->y, r->x, r->w, tui_attr(TUI_ROLE_HEADER), title);
+  int below = n + legend(v, cs, 0, 0, 0) > r->w;
+  legend(v, cs, r->y + below, below ? r->x + YLAB_W : r->x + n, 1);
+  return 1 + below;
 }
 
 /* Why there is no curve: one line under the header. */
@@ -133,17 +146,21 @@ static int no_curve(const tui_view *v, const tui_field_curves *c, const char *id
 
 void tui_draw_field(const tui_view *v) {
   static tui_canvas cv; /* 160 kB: off the stack */
-  const tui_rect *r = &v->lay.spectrum;
+  tui_rect r0 = v->lay.spectrum, *r = &r0;
   const tui_field *fd = v->field;
-  int row = v->st->frow, q = v->st->field_q, pw = r->w - YLAB_W, ph = r->h - 3;
+  int row = v->st->frow, q = v->st->field_q, pw = r->w - YLAB_W, ph = r->h - 4;
   if (pw < 4 || ph < 2 || row < 0 || row >= fd->nforms) return;
   const char *id = fd->forms[row].def.id;
   const tui_field_curves *cur = &fd->shown[row];
-  curve_set cs = {{cur, fd->baseline_on ? &fd->baseline[row] : NULL, &fd->kaula},
-                  {id, "baseline", "Kaula"}};
+  curve_set cs = {{cur, tui_field_baseline_of(fd, row), &fd->kaula},
+                  {id, fd->base_name, "Kaula"}};
   double lo, hi;
-  header(v, &cs, id, cur->gen != fd->gen);
+  int lines = header(v, &cs, id, cur->gen != fd->gen);
   if (no_curve(v, cur, id) || y_range(&cs, q, &lo, &hi) != 0) return;
+  /* the plot under the header's lines: r is the panel less the first */
+  r->y += lines - 1;
+  r->h -= lines - 1;
+  ph = r->h - 3;
   tui_canvas_init(&cv, pw, ph, v->utf8 && !tui_colors_mono());
   plot(&cv, &cs, q, lo, hi);
   tui_plot_paint(v, &cv, r->y + 1, r->x + YLAB_W);
@@ -151,9 +168,18 @@ void tui_draw_field(const tui_view *v) {
   x_axis(r, pw);
 }
 
-void tui_draw_field_header(const tui_view *v, int y, int x) {
-  int w = v->lay.table.x + v->lay.table.w - x;
-  tui_putf(y, x, w, tui_attr(TUI_ROLE_HEADER), "%-9s%s", "EWH [m]", "res");
+/* The field columns that fit in w: EWH and the resolution, or (a
+ * narrow table with a baseline column) the resolution alone. */
+#define EWH_W 9
+#define RES_W 6 /* "10000~" */
+#define RES_MIN 5 /* "10000": the stale mark may be cut, not the number */
+static int field_columns(int w) { return w >= EWH_W + RES_W ? 2 : w >= RES_MIN ? 1 : 0; }
+
+int tui_draw_field_header(const tui_view *v, int y, int x) {
+  int w = v->lay.table.x + v->lay.table.w - x, n = field_columns(w);
+  if (n) tui_putf(y, x, w, tui_attr(TUI_ROLE_HEADER), "%-*s%s", n == 2 ? EWH_W : 0,
+                  n == 2 ? "EWH [m]" : "", "res");
+  return n == 2 ? EWH_W + RES_W : n ? RES_W : 0;
 }
 
 /* The resolution: stale ('~') until the newest parameters' arrives;
@@ -171,15 +197,18 @@ static void resolution(const tui_field_curves *c, char *buf, size_t len) {
     snprintf(buf, len, "%.0f", c->resolution_km);
 }
 
-void tui_draw_field_cells(const tui_view *v, int y, int x, int i) {
+int tui_draw_field_cells(const tui_view *v, int y, int x, int i) {
   const results_formation *f = &v->c->shown.f[i];
   const tui_field_curves *c = &v->field->shown[i];
-  int w = v->lay.table.x + v->lay.table.w - x;
+  int w = v->lay.table.x + v->lay.table.w - x, n = field_columns(w);
   char ewh[32], res[32];
   tui_format_value(f->mdm_ewh, 0, 0, ewh, sizeof ewh);
   resolution(c, res, sizeof res);
   int stale = c->gen != v->field->gen && c->status != TUI_FIELD_PENDING;
-  tui_put(y, x, w, A_NORMAL, ewh);
-  tui_putf(y, x + 9, w - 9, stale ? tui_attr(TUI_ROLE_STALE) : (int)A_NORMAL, "%s%s", res,
-           stale ? "~" : "");
+  if (n == 2) tui_put(y, x, EWH_W, A_NORMAL, ewh);
+  if (n == 2) x += EWH_W;
+  if (n)
+    tui_putf(y, x, w < RES_W ? w : RES_W, stale ? tui_attr(TUI_ROLE_STALE) : (int)A_NORMAL,
+             "%s%s", res, stale ? "~" : "");
+  return n == 2 ? EWH_W + RES_W : n ? RES_W : 0;
 }

@@ -15,8 +15,9 @@
 #include "georeport/registry.h"
 #include "draw.h"
 
-#define COL_W 11
-#define RATIO_W 16  /* the MDM/baseline column */
+#define COL_W 10     /* "2.05e+18~ ", "143.6 Mt~ ", "Lopt [km] " */
+#define RATIO_W 16  /* the MDM/baseline column at most */
+#define RATIO_MIN 11 /* "x9.756e+01 " */
 
 /* A number in its column: lit while it is new, dim while stale. */
 static void cell(const tui_view *v, int y, int x, int slot, double val, int stale,
@@ -43,6 +44,13 @@ static int id_width(const results_set *r) {
   for (int i = 0; i < r->n; i++)
     if ((int)strlen(r->f[i].id) > w) w = (int)strlen(r->f[i].id);
   return w + 2;
+}
+
+/* The MDM/baseline column: as wide as its header "MDM/NAME", so that
+ * the resolution still fits at 80 columns. */
+static int ratio_width(const tui_view *v) {
+  int n = (int)strlen(v->st->baseline_name) + 5;
+  return n < RATIO_MIN ? RATIO_MIN : n > RATIO_W ? RATIO_W : n;
 }
 
 static void row(const tui_view *v, int y, int i) {
@@ -72,12 +80,12 @@ static void row(const tui_view *v, int y, int i) {
     char num[32];
     tui_format_value(f->mdm, tui_baseline_mdm(v->st, &v->c->shown, i), 1, num,
                      sizeof num);
-    tui_put(y, rx, rw < RATIO_W ? rw : RATIO_W, A_BOLD, num);
-    rx += RATIO_W;
+    tui_put(y, rx, rw < ratio_width(v) ? rw : ratio_width(v), A_BOLD, num);
+    rx += ratio_width(v);
   }
-  tui_draw_field_cells(v, y, rx, i);
+  rx += tui_draw_field_cells(v, y, rx, i) + 2;
   /* an infinite MDM says why (no light, no signal) */
-  int why_x = rx - x + TUI_FIELD_CELLS_W;
+  int why_x = rx - x;
   if (f->mdm_why && v->lay.table.w - w > why_x + 2)
     tui_putf(y, x + why_x, v->lay.table.w - w - why_x, tui_attr(TUI_ROLE_ERROR), "%s",
              f->mdm_why);
@@ -93,15 +101,21 @@ void tui_draw_results(const tui_view *v) {
     snprintf(ratio, sizeof ratio, "MDM/%s", v->st->baseline_name);
   tui_putf(r->y, r->x, r->w, tui_attr(TUI_ROLE_HEADER), " %-*s%-*s%-*s%-*s%-*s%-6s%-*s",
            w - 1, "formation", COL_W, v->st->mass_kg ? "MDM [kg]" : "MDM", COL_W, "SNR(M)",
-           COL_W, "Lopt [km]", COL_W, "MDM@Lopt", "noise", v->st->baseline_on ? RATIO_W : 0,
-           ratio);
+           COL_W, "Lopt [km]", COL_W, "MDM@Lopt", "noise",
+           v->st->baseline_on ? ratio_width(v) : 0, ratio);
   tui_draw_field_header(v, r->y,
-                        r->x + w + 4 * COL_W + 6 + (v->st->baseline_on ? RATIO_W : 0));
+                        r->x + w + 4 * COL_W + 6 + (v->st->baseline_on ? ratio_width(v) : 0));
   int first = tui_table_first(v->st, r->h - 1);
   for (int k = first; k < n && k - first + 1 < r->h; k++)
     if (rows[k] < v->c->shown.n) row(v, r->y + 1 + k - first, rows[k]);
-  if (first > 0 || n - first > r->h - 1)
-    tui_putf(r->y, r->x + r->w - 6, 6, tui_attr(TUI_ROLE_STALE), "%d/%d", first + 1, n);
+  /* a scrolled table says which rows it shows on the free line under
+   * it (on the header it would cover the last column's name) */
+  if (first > 0 || n - first > r->h - 1) {
+    char pos[40];
+    int last = first + r->h - 1 < n ? first + r->h - 1 : n;
+    int len = snprintf(pos, sizeof pos, "rows %d-%d of %d", first + 1, last, n);
+    tui_put(r->y + r->h, r->x + r->w - len, len, tui_attr(TUI_ROLE_STALE), pos);
+  }
 }
 
 /* One headline figure; slot indexes the headline highlights. */

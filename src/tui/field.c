@@ -17,6 +17,8 @@
 #include <gsl/gsl_errno.h>
 
 #include "cache.h"
+#include "field_memo.h"
+#include "state.h"
 #include "georeport/sim3d.h"
 
 /* The mission the panel assumes: the --field defaults' arcs and sampling
@@ -106,31 +108,53 @@ static void kaula(tui_field *fd) {
   field_result_free(&r);
 }
 
-/* One formation's quick-look curves at p. */
-static void compute(const tui_field *fd, int row, const georeport_params *p,
+/* One formation's quick-look curves at p: remembered (field_memo.h), or
+ * computed and remembered.  The worker's thread only (or the caller's
+ * without one). */
+static void compute(tui_field *fd, int row, const georeport_params *p,
                     unsigned long gen, tui_field_curves *out) {
   double c0 = cpu_now();
   field_problem pb;
   field_result r;
   curves_clear(out, gen, GSL_EFAILED);
-  if (!fd->have_love) return;
-  out->status = field_problem_init(&pb, &fd->forms[row], p, &fd->s);
-  if (out->status != GSL_SUCCESS) return;
-  out->status = field_quick_run(&pb, fd->love, fd->threshold, &r);
-  if (out->status == GSL_SUCCESS) curves_from(&r, out);
-  field_result_free(&r);
-  field_problem_free(&pb);
+  const tui_field_curves *known = fd->have_love ? tui_field_memo_params(fd->memo, row, p) : NULL;
+  if (known) {
+    *out = *known;
+  } else if (fd->have_love) {
+    out->status = field_problem_init(&pb, &fd->forms[row], p, &fd->s);
+    if (out->status != GSL_SUCCESS) return;
+    known = tui_field_memo_problem(fd->memo, row, &pb, p);
+    if (known) {
+      *out = *known;
+    } else {
+      out->status = field_quick_run(&pb, fd->love, fd->threshold, &r);
+      if (out->status == GSL_SUCCESS) curves_from(&r, out);
+      field_result_free(&r);
+      tui_field_memo_store(fd->memo, row, &pb, p, out);
+    }
+    field_problem_free(&pb);
+  }
+  out->gen = gen;
   out->cpu_ms = 1e3 * (cpu_now() - c0);
 }
 
-/* The next row the worker owes the newest parameters: the selected one
- * first; -1 when all are done.  Call with the lock held. */
-static int next_row(const tui_field *fd) {
-  if (fd->want_gen == TUI_NO_GEN) return -1;
+/* The work the worker owes: a row of the newest parameters (base 0) or
+ * of the baseline's (base 1); the selected row and its baseline first.
+ * -1 when all is done.  Call with the lock held. */
+static int needs(const tui_field *fd, int row, int base) {
+  if (!base) return fd->want_gen != TUI_NO_GEN && fd->done[row].gen != fd->want_gen;
+  return fd->bwant_gen != TUI_NO_GEN && (fd->bwant_row < 0 || fd->bwant_row == row) &&
+         fd->bdone[row].gen != fd->bwant_gen;
+}
+
+static int next_task(const tui_field *fd, int *base) {
   int first = fd->want_first >= 0 && fd->want_first < fd->nforms ? fd->want_first : 0;
-  if (fd->done[first].gen != fd->want_gen) return first;
-  for (int i = 0; i < fd->nforms; i++)
-    if (fd->done[i].gen != fd->want_gen) return i;
+  int bfirst = fd->bwant_row >= 0 ? fd->bwant_row : first;
+  if (needs(fd, first, *base = 0)) return first;
+  if (needs(fd, bfirst, *base = 1)) return bfirst;
+  for (*base = 0; *base < 2; ++*base)
+    for (int i = 0; i < fd->nforms; i++)
+      if (needs(fd, i, *base)) return i;
   return -1;
 }
 
@@ -139,16 +163,16 @@ static void *run(void *vfd) {
   tui_field_curves *out = malloc(sizeof *out);
   pthread_mutex_lock(&fd->lock);
   for (;;) {
-    int row;
-    while (!fd->stop && (row = next_row(fd)) < 0) pthread_cond_wait(&fd->wake, &fd->lock);
+    int row, base = 0;
+    while (!fd->stop && (row = next_task(fd, &base)) < 0) pthread_cond_wait(&fd->wake, &fd->lock);
     if (fd->stop || !out) break;
-    georeport_params p = fd->want;
-    unsigned long gen = fd->want_gen;
+    georeport_params p = base ? fd->bwant : fd->want;
+    unsigned long gen = base ? fd->bwant_gen : fd->want_gen;
     pthread_mutex_unlock(&fd->lock);
     compute(fd, row, &p, gen, out);
     pthread_mutex_lock(&fd->lock);
-    if (gen == fd->want_gen) { /* else stale: drop it, start on the newer */
-      fd->done[row] = *out;
+    if (gen == (base ? fd->bwant_gen : fd->want_gen)) { /* else stale: drop it */
+      (base ? fd->bdone : fd->done)[row] = *out;
       if (fd->wake_fd >= 0) {
         ssize_t w = write(fd->wake_fd, "f", 1);
         (void)w; /* a full pipe already holds a wake-up */
@@ -158,6 +182,15 @@ static void *run(void *vfd) {
   pthread_mutex_unlock(&fd->lock);
   free(out);
   return NULL;
+}
+
+/* Without a worker: everything owed, now. */
+static void drain(tui_field *fd) {
+  int row, base;
+  while ((row = next_task(fd, &base)) >= 0)
+    compute(fd, row, base ? &fd->bwant : &fd->want, base ? fd->bwant_gen : fd->want_gen,
+            base ? &fd->bdone[row] : &fd->done[row]);
+  tui_field_collect(fd);
 }
 
 int tui_field_init(tui_field *fd, const engine_formation *forms, int nforms,
@@ -171,12 +204,15 @@ int tui_field_init(tui_field *fd, const engine_formation *forms, int nforms,
   fd->threshold = TUI_FIELD_THRESHOLD;
   fd->have_love = love != NULL;
   if (love) memcpy(fd->love, love, sizeof fd->love);
-  fd->gen = fd->want_gen = fd->baseline_gen = TUI_NO_GEN;
+  fd->gen = fd->want_gen = fd->base_gen = fd->bwant_gen = TUI_NO_GEN;
+  fd->base_row = fd->bwant_row = -1;
   fd->wake_fd = wake_fd;
   for (int i = 0; i < RESULTS_MAX_FORMATIONS; i++) {
     curves_clear(&fd->shown[i], TUI_NO_GEN, TUI_FIELD_PENDING);
-    fd->baseline[i] = fd->done[i] = fd->shown[i];
+    fd->base_shown[i] = fd->done[i] = fd->bdone[i] = fd->shown[i];
   }
+  fd->memo = calloc(1, sizeof *fd->memo);
+  if (!fd->memo) fd->have_love = 0; /* says "no field errors" rather than crash */
   if (fd->have_love) kaula(fd);
   else curves_clear(&fd->kaula, 0, GSL_EFAILED);
   if (!threaded) return 0;
@@ -197,62 +233,98 @@ int tui_field_init(tui_field *fd, const engine_formation *forms, int nforms,
 }
 
 void tui_field_free(tui_field *fd) {
-  if (!fd->started) return;
-  pthread_mutex_lock(&fd->lock);
-  fd->stop = 1;
+  if (fd->started) {
+    pthread_mutex_lock(&fd->lock);
+    fd->stop = 1;
+    pthread_cond_signal(&fd->wake);
+    pthread_mutex_unlock(&fd->lock);
+    pthread_join(fd->thread, NULL);
+    pthread_mutex_destroy(&fd->lock);
+    pthread_cond_destroy(&fd->wake);
+    fd->started = 0;
+  }
+  if (fd->memo) tui_field_memo_free(fd->memo);
+  free(fd->memo);
+  fd->memo = NULL;
+}
+
+/* Hands the newest parameters and the baseline's to the worker. */
+static void ask(tui_field *fd, const georeport_params *p, int first) {
+  if (fd->started) pthread_mutex_lock(&fd->lock);
+  if (p) fd->want = *p;
+  fd->want_gen = fd->gen;
+  fd->want_first = first;
+  fd->bwant = fd->base_p;
+  fd->bwant_gen = fd->base_kind == TUI_FIELD_BASE_PARAMS ? fd->base_gen : TUI_NO_GEN;
+  fd->bwant_row = fd->base_row;
+  if (!fd->started) {
+    drain(fd);
+    return;
+  }
   pthread_cond_signal(&fd->wake);
   pthread_mutex_unlock(&fd->lock);
-  pthread_join(fd->thread, NULL);
-  pthread_mutex_destroy(&fd->lock);
-  pthread_cond_destroy(&fd->wake);
-  fd->started = 0;
 }
 
 void tui_field_request(tui_field *fd, const georeport_params *p, unsigned long gen,
                        int first) {
   fd->gen = gen;
-  if (!fd->started) { /* synchronously: every row now */
-    for (int i = 0; i < fd->nforms; i++) compute(fd, i, p, gen, &fd->done[i]);
-    fd->want_gen = gen;
-    tui_field_collect(fd);
-    return;
-  }
-  pthread_mutex_lock(&fd->lock);
-  fd->want = *p;
-  fd->want_gen = gen;
-  fd->want_first = first;
-  pthread_cond_signal(&fd->wake);
-  pthread_mutex_unlock(&fd->lock);
+  ask(fd, p, first);
 }
 
 int tui_field_collect(tui_field *fd) {
   int changed = 0;
   if (fd->started) pthread_mutex_lock(&fd->lock);
   for (int i = 0; i < fd->nforms; i++) {
-    const tui_field_curves *d = &fd->done[i];
+    const tui_field_curves *d = &fd->done[i], *b = &fd->bdone[i];
     if (d->gen == fd->gen && fd->shown[i].gen != fd->gen) {
       fd->shown[i] = *d;
       changed = 1;
     }
-    if (fd->baseline_on && d->gen == fd->baseline_gen && fd->baseline[i].gen != d->gen)
-      fd->baseline[i] = *d;
+    if (b->gen == fd->base_gen && fd->base_shown[i].gen != b->gen) {
+      fd->base_shown[i] = *b;
+      changed = 1;
+    }
   }
   if (fd->started) pthread_mutex_unlock(&fd->lock);
   return changed;
 }
 
+const tui_field_curves *tui_field_baseline_of(const tui_field *fd, int row) {
+  int src = fd->base_row >= 0 && fd->base_row < fd->nforms ? fd->base_row : row;
+  if (row < 0 || row >= fd->nforms) return NULL;
+  switch (fd->base_kind) {
+  case TUI_FIELD_BASE_PARAMS: return &fd->base_shown[src];
+  case TUI_FIELD_BASE_FORMATION: return &fd->shown[src];
+  default: return NULL;
+  }
+}
+
 int tui_field_fresh(const tui_field *fd, int row) {
   if (row >= 0) return row < fd->nforms && fd->shown[row].gen == fd->gen;
-  for (int i = 0; i < fd->nforms; i++)
+  for (int i = 0; i < fd->nforms; i++) {
+    const tui_field_curves *b = tui_field_baseline_of(fd, i);
     if (fd->shown[i].gen != fd->gen) return 0;
+    if (b && fd->base_kind == TUI_FIELD_BASE_PARAMS && b->gen != fd->base_gen) return 0;
+  }
   return 1;
 }
 
-void tui_field_pin(tui_field *fd, int on, unsigned long gen) {
-  fd->baseline_on = on;
-  fd->baseline_gen = on ? gen : TUI_NO_GEN;
-  if (on) memcpy(fd->baseline, fd->shown, sizeof fd->baseline);
-  if (on) tui_field_collect(fd); /* what of gen is done already */
+void tui_field_baseline(tui_field *fd, int kind, const georeport_params *bp, int row,
+                        const char *name) {
+  int params = kind == TUI_FIELD_BASE_PARAMS && bp;
+  if (kind == fd->base_kind && row == fd->base_row && strcmp(name, fd->base_name) == 0 &&
+      (!params || tui_params_equal(bp, &fd->base_p)))
+    return;
+  fd->base_kind = kind == TUI_FIELD_BASE_FORMATION || params ? kind : TUI_FIELD_BASE_NONE;
+  fd->base_row = row >= 0 && row < fd->nforms ? row : -1;
+  snprintf(fd->base_name, sizeof fd->base_name, "%s", name);
+  if (params) {
+    fd->base_p = *bp;
+    fd->base_gen = fd->base_gen == TUI_NO_GEN ? 0 : fd->base_gen + 1;
+    for (int i = 0; i < RESULTS_MAX_FORMATIONS; i++)
+      curves_clear(&fd->base_shown[i], TUI_NO_GEN, TUI_FIELD_PENDING);
+  }
+  ask(fd, NULL, fd->want_first);
 }
 
 int tui_field_wait(tui_field *fd, int row, double timeout_s) {

@@ -3,9 +3,11 @@
 /* The field results of the interactive view (issue 11): the quick-look
  * degree errors (field_quick_run) of every formation at the UI's
  * parameters, computed by a worker thread of their own that always works
- * on the newest parameters, the selected formation first, and wakes the
- * loop through the results cache's pipe.  Also the pinned baseline's
- * curves and Kaula's rule.  Drawing code only reads a tui_field. */
+ * on the newest parameters, the selected formation first, remembers what
+ * it computed (field_memo.h) and wakes the loop through the results
+ * cache's pipe.  Also the baseline's curves (every kind of the table's
+ * baseline: parameters pinned by b, another mission, another formation)
+ * and Kaula's rule.  Drawing code only reads a tui_field. */
 #ifndef GEOREPORT_TUI_FIELD_H
 #define GEOREPORT_TUI_FIELD_H
 #include <pthread.h>
@@ -30,8 +32,18 @@ typedef struct {
   int status;                /* GSL status, or TUI_FIELD_PENDING        */
   double resolution_km;      /* NAN: the threshold is not reached by N  */
   double v[TUI_FQ_COUNT][TUI_FIELD_NL];
-  double cpu_ms;             /* the worker's CPU time it took           */
+  double cpu_ms;             /* the worker's CPU time it took (a result
+                                remembered: the time to find it)        */
 } tui_field_curves;
+
+struct tui_field_memo;
+
+/* What the baseline curve of a row is. */
+typedef enum {
+  TUI_FIELD_BASE_NONE = 0,
+  TUI_FIELD_BASE_PARAMS,     /* at other parameters (b, B mission)       */
+  TUI_FIELD_BASE_FORMATION   /* another formation at the current ones    */
+} tui_field_base_kind;
 
 typedef struct {
   /* set at init, read-only afterwards */
@@ -45,9 +57,13 @@ typedef struct {
   /* owned by the loop's thread */
   unsigned long gen;         /* newest parameters asked for             */
   tui_field_curves shown[RESULTS_MAX_FORMATIONS];
-  int baseline_on;
-  unsigned long baseline_gen; /* the curves to pin when they arrive     */
-  tui_field_curves baseline[RESULTS_MAX_FORMATIONS];
+  int base_kind;             /* tui_field_base_kind                      */
+  int base_row;              /* the formation every row is compared with,
+                                -1: each row with itself                */
+  char base_name[64];        /* the legend's name of the baseline       */
+  georeport_params base_p;   /* PARAMS: the baseline's parameters       */
+  unsigned long base_gen;    /* generation of base_p (its own count)    */
+  tui_field_curves base_shown[RESULTS_MAX_FORMATIONS]; /* at base_p     */
   /* shared with the worker, under lock */
   pthread_t thread;
   int started;
@@ -58,7 +74,12 @@ typedef struct {
   unsigned long want_gen;
   int want_first;            /* the selected row: computed first        */
   tui_field_curves done[RESULTS_MAX_FORMATIONS];
+  georeport_params bwant;    /* the baseline's parameters, rows bwant_row */
+  unsigned long bwant_gen;   /* TUI_NO_GEN: none                        */
+  int bwant_row;
+  tui_field_curves bdone[RESULTS_MAX_FORMATIONS];
   int wake_fd;               /* the loop's pipe (write end), or -1      */
+  struct tui_field_memo *memo; /* the worker's (field_memo.h)           */
 } tui_field;
 
 /* love: k'_l for l = 0..TUI_FIELD_DEGREE, or NULL (the curves then fail
@@ -73,10 +94,17 @@ void tui_field_request(tui_field *fd, const georeport_params *p, unsigned long g
 /* Takes what the worker finished; returns 1 if shown changed. */
 int tui_field_collect(tui_field *fd);
 /* The curves of the newest parameters are in: formation row's, or
- * (row < 0) every formation's. */
+ * (row < 0) every formation's and the baseline's. */
 int tui_field_fresh(const tui_field *fd, int row);
-/* Pins (on) the curves of generation gen as the baseline, or unpins. */
-void tui_field_pin(tui_field *fd, int on, unsigned long gen);
+/* The baseline curves: none (kind NONE), formation row at the
+ * parameters bp (PARAMS: pinned by b, another mission; row -1: each row
+ * the same formation), or formation row at the current parameters
+ * (FORMATION, bp unused).  name labels the curve.  Asks the worker for
+ * what it lacks; the same baseline again changes nothing. */
+void tui_field_baseline(tui_field *fd, int kind, const georeport_params *bp, int row,
+                        const char *name);
+/* Row's baseline curves, NULL without a baseline. */
+const tui_field_curves *tui_field_baseline_of(const tui_field *fd, int row);
 /* Waits until tui_field_fresh(fd, row) (benchmarks, tests); 0 or -1 on
  * timeout. */
 int tui_field_wait(tui_field *fd, int row, double timeout_s);

@@ -63,7 +63,8 @@ static const tui_key table[] = {
      "masses in kg instead of t, kt, Mt, Gt (typed values take both: 0.3 Gt)"},
     {TUI_ACT_FIELD_VIEW, {'v'}, "v",
      "switch the plot between the spectrum and the field panel (quick-look "
-     "degree errors of the selected formation, its b-pinned baseline and "
+     "degree errors to degree 60, where the quick look is checked against "
+     "--field, of the selected formation, its baseline of b or B and "
      "Kaula's rule)"},
     {TUI_ACT_FIELD_QUANTITY, {'c'}, "c",
      "cycle the field panel's quantity: rms, geoid, EWH; per degree, "

@@ -19,6 +19,7 @@ libgrtui_a_SOURCES = \
 	src/tui/app.h src/tui/app.c src/tui/requests.c src/tui/run.c \
 	src/tui/terminal.c \
 	src/tui/field.h src/tui/field.c src/tui/state_field.c src/tui/draw_field.c \
+	src/tui/field_memo.h src/tui/field_memo.c \
 	src/tui/bench.c
 # Issue 13: the solve dialog.
 libgrtui_a_SOURCES += src/tui/solve.c src/tui/baseline.c src/tui/settings.c

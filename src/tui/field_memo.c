@@ -1,0 +1,79 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ * Copyright (C) 2026 The georeport developers */
+/* The field worker's memory of quick looks (field_memo.h). */
+#include "config.h"
+
+#include "field_memo.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "state.h"
+
+static tui_field_memo_entry *hit(tui_field_memo *m, tui_field_memo_entry *e) {
+  e->used = ++m->clock;
+  return e;
+}
+
+const tui_field_curves *tui_field_memo_params(tui_field_memo *m, int row,
+                                              const georeport_params *p) {
+  for (int k = 0; k < TUI_FIELD_MEMO; k++) {
+    tui_field_memo_entry *e = &m->e[row][k];
+    if (e->used && tui_params_equal(&e->p, p)) return &hit(m, e)->c;
+  }
+  return NULL;
+}
+
+/* Everything of a problem the quick look reads besides the view's fixed
+ * settings: compared value by value (the structs' padding is not). */
+static int same_problem(const field_problem *a, const field_problem *b) {
+  if (a->semi_major != b->semi_major || a->inclination != b->inclination ||
+      a->mean_motion != b->mean_motion || a->nsamples != b->nsamples ||
+      a->narcs != b->narcs || a->nsats != b->nsats || a->nlinks != b->nlinks ||
+      a->nterms != b->nterms || a->nbins != b->nbins)
+    return 0;
+  for (int s = 0; s < a->nsats; s++)
+    if (a->lag[s] != b->lag[s]) return 0;
+  for (int l = 0; l < a->nlinks; l++)
+    if (a->links[l].at != b->links[l].at || a->links[l].from != b->links[l].from) return 0;
+  for (int t = 0; t < a->nterms; t++)
+    if (a->terms[t].link != b->terms[t].link || a->terms[t].coef != b->terms[t].coef ||
+        a->terms[t].delay != b->terms[t].delay)
+      return 0;
+  for (size_t k = 0; k <= a->nbins; k++)
+    if (a->psd[k] != b->psd[k]) return 0;
+  return 1;
+}
+
+const tui_field_curves *tui_field_memo_problem(tui_field_memo *m, int row,
+                                               const field_problem *pb,
+                                               const georeport_params *p) {
+  for (int k = 0; k < TUI_FIELD_MEMO; k++) {
+    tui_field_memo_entry *e = &m->e[row][k];
+    if (e->used && same_problem(&e->key, pb)) {
+      e->p = *p; /* the next time at p: without the problem */
+      return &hit(m, e)->c;
+    }
+  }
+  return NULL;
+}
+
+void tui_field_memo_store(tui_field_memo *m, int row, field_problem *pb,
+                          const georeport_params *p, const tui_field_curves *c) {
+  tui_field_memo_entry *e = &m->e[row][0];
+  for (int k = 1; k < TUI_FIELD_MEMO; k++)
+    if (m->e[row][k].used < e->used) e = &m->e[row][k];
+  free(e->key.psd);
+  e->key = *pb;
+  e->key.pl = e->key.pm = e->key.ps = NULL; /* still pb's */
+  pb->psd = NULL;
+  e->p = *p;
+  e->c = *c;
+  hit(m, e);
+}
+
+void tui_field_memo_free(tui_field_memo *m) {
+  for (int i = 0; i < RESULTS_MAX_FORMATIONS; i++)
+    for (int k = 0; k < TUI_FIELD_MEMO; k++) free(m->e[i][k].key.psd);
+  memset(m, 0, sizeof *m);
+}
