@@ -10,12 +10,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "app.h"
 
 #define BENCH_ROWS 40
 #define BENCH_COLS 120
-#define BENCH_FIELD_KEYS 20 /* each waits for every formation's quick look */
+#define BENCH_FIELD_KEYS 12 /* per way of stepping; each waits for every quick look */
 
 static int cmp(const void *x, const void *y) {
   double a = *(const double *)x, b = *(const double *)y;
@@ -38,36 +39,78 @@ static void draw_frame(tui_app *a) {
   doupdate();
 }
 
-/* The field panel shown (issue 11): keystroke to the numbers and a frame,
- * to the selected formation's quick-look curves drawn, and to every
- * formation's resolution; each key starts with every worker idle. */
-static void bench_field(tui_app *a, int nkeys, FILE *out) {
-  double *ms[4];
-  for (int k = 0; k < 4; k++) ms[k] = calloc((size_t)nkeys, sizeof(double));
-  a->st->field_view = 1;
-  draw_frame(a);
-  for (int i = 0; i < nkeys && ms[0] && ms[1] && ms[2] && ms[3]; i++) {
+/* The loop's CPU time [ms]: what a keystroke costs on one core however
+ * busy the machine is (the workers' own is in their results). */
+static double loop_cpu_ms(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * (double)ts.tv_sec + 1e-6 * (double)ts.tv_nsec;
+}
+
+/* The field panel's budget (issue 11): CPU of one core from the key to
+ * the numbers (the loop: state, the quick results, a frame), to the
+ * selected formation's curves drawn (+ its quick look on the field
+ * worker + a frame) and to every formation's resolution (+ every quick
+ * look + the frame that shows the last; results that arrive apart get a
+ * frame each, not counted). */
+#define FIELD_NUMBERS_MS 10.0
+#define FIELD_PANEL_MS 30.0
+
+static void target(FILE *out, const char *label, const char *what, double *ms, int n,
+                   double limit) {
+  qsort(ms, (size_t)n, sizeof *ms, cmp);
+  int p95 = (int)(0.95 * (n - 1) + 0.5);
+  fprintf(out, "tui: field panel, %-31s %-20s median %6.2f  p95 %6.2f  max %6.2f ms"
+               "  (target %2.0f ms: %s)\n",
+          label, what, ms[n / 2], ms[p95], ms[n - 1], limit,
+          ms[n / 2] <= limit ? "met" : "NOT met");
+}
+
+/* One way of stepping: nkeys keys on parameter name, each from idle
+ * workers; dir > 0 steps up every time (new values: no result can be
+ * remembered), dir == 0 back and forth. */
+static void bench_field_keys(tui_app *a, const char *name, int dir, int nkeys,
+                             const char *label, FILE *out) {
+  double *ms[3];
+  for (int k = 0; k < 3; k++) ms[k] = calloc((size_t)nkeys, sizeof(double));
+  tui_state_find(a->st, name);
+  for (int i = 0; i < nkeys && ms[0] && ms[1] && ms[2]; i++) {
     tui_field_wait(&a->field, -1, 60.0);
     tui_cache_wait_full(&a->cache, 10.0, tui_now);
-    double t0 = tui_now();
-    tui_app_key(a, i % 2 ? KEY_LEFT : KEY_RIGHT, NULL);
+    double c0 = loop_cpu_ms();
+    tui_app_key(a, dir > 0 || i % 2 == 0 ? KEY_RIGHT : KEY_LEFT, NULL);
     draw_frame(a);
-    ms[0][i] = 1e3 * (tui_now() - t0);
+    double keyed = loop_cpu_ms() - c0;
     tui_field_wait(&a->field, a->st->frow, 60.0);
+    c0 = loop_cpu_ms();
     draw_frame(a);
-    ms[1][i] = 1e3 * (tui_now() - t0);
-    ms[3][i] = a->field.shown[a->st->frow].cpu_ms;
+    double drawn = loop_cpu_ms() - c0;
     tui_field_wait(&a->field, -1, 60.0);
+    c0 = loop_cpu_ms();
     draw_frame(a);
-    ms[2][i] = 1e3 * (tui_now() - t0);
+    double all = 0.0;
+    for (int r = 0; r < a->field.nforms; r++) all += a->field.shown[r].cpu_ms;
+    ms[0][i] = keyed;
+    ms[1][i] = keyed + a->field.shown[a->st->frow].cpu_ms + drawn;
+    ms[2][i] = keyed + all + (loop_cpu_ms() - c0);
   }
-  if (ms[0] && ms[1] && ms[2] && ms[3]) {
-    stats(out, "field panel: keystroke -> numbers, frame:", ms[0], nkeys);
-    stats(out, "field panel: keystroke -> its curves drawn:", ms[1], nkeys);
-    stats(out, "field panel: keystroke -> every resolution:", ms[2], nkeys);
-    stats(out, "field panel: its quick look, CPU of one core:", ms[3], nkeys);
+  if (ms[0] && ms[1] && ms[2]) {
+    target(out, label, "key -> numbers:", ms[0], nkeys, FIELD_NUMBERS_MS);
+    target(out, label, "key -> its curves:", ms[1], nkeys, FIELD_PANEL_MS);
+    target(out, label, "key -> every res:", ms[2], nkeys, FIELD_NUMBERS_MS);
   }
-  for (int k = 0; k < 4; k++) free(ms[k]);
+  for (int k = 0; k < 3; k++) free(ms[k]);
+}
+
+static void bench_field(tui_app *a, int nkeys, FILE *out) {
+  a->st->field_view = 1;
+  draw_frame(a);
+  fprintf(out, "tui: field panel (%d formations, degree %d): CPU of one core, the loop's "
+               "thread and the field worker's\n",
+          a->field.nforms, TUI_FIELD_DEGREE);
+  bench_field_keys(a, "a0", 1, nkeys, "a0 up (every quick look new)", out);
+  bench_field_keys(a, "a0", 0, nkeys, "a0 back and forth (remembered)", out);
+  bench_field_keys(a, "M", 0, nkeys, "M (read by no quick look)", out);
   a->st->field_view = 0;
 }
 
