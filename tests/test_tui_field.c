@@ -181,6 +181,11 @@ START_TEST(test_memo) {
   ck_assert_mem_eq(fd.shown[1].v, first.v, sizeof first.v);
   ck_assert(fd.shown[1].cpu_ms < 0.5 * first.cpu_ms);
   check_against_quick(&fd.shown[1], 1, &m);
+  double by_problem = fd.shown[1].cpu_ms;
+  tui_field_request(&fd, &p, 4, 0);
+  tui_field_request(&fd, &m, 5, 0); /* M again: by the parameters now */
+  ck_assert_mem_eq(fd.shown[1].v, first.v, sizeof first.v);
+  ck_assert(fd.shown[1].cpu_ms < 0.2 * by_problem);
 }
 END_TEST
 

@@ -110,7 +110,7 @@ static void bench_field(tui_app *a, int nkeys, FILE *out) {
           a->field.nforms, TUI_FIELD_DEGREE);
   bench_field_keys(a, "a0", 1, nkeys, "a0 up (every quick look new)", out);
   bench_field_keys(a, "a0", 0, nkeys, "a0 back and forth (remembered)", out);
-  bench_field_keys(a, "M", 0, nkeys, "M (read by no quick look)", out);
+  bench_field_keys(a, "M", 1, nkeys, "M up (read by no quick look)", out);
   a->st->field_view = 0;
 }
 

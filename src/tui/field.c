@@ -16,6 +16,7 @@
 #include <cblas.h>
 #include <gsl/gsl_errno.h>
 
+#include "../field/field_quick.h"
 #include "cache.h"
 #include "field_memo.h"
 #include "state.h"
@@ -116,18 +117,19 @@ static void compute(tui_field *fd, int row, const georeport_params *p,
   double c0 = cpu_now();
   field_problem pb;
   field_result r;
-  curves_clear(out, gen, GSL_EFAILED);
-  const tui_field_curves *known = fd->have_love ? tui_field_memo_params(fd->memo, row, p) : NULL;
+  curves_clear(out, gen, fd->memo && fd->ws ? GSL_EFAILED : GSL_ENOMEM);
+  int can = fd->have_love && fd->memo && fd->ws;
+  const tui_field_curves *known = can ? tui_field_memo_params(fd->memo, row, p) : NULL;
   if (known) {
     *out = *known;
-  } else if (fd->have_love) {
+  } else if (can) {
     out->status = field_problem_init(&pb, &fd->forms[row], p, &fd->s);
     if (out->status != GSL_SUCCESS) return;
     known = tui_field_memo_problem(fd->memo, row, &pb, p);
     if (known) {
       *out = *known;
     } else {
-      out->status = field_quick_run(&pb, fd->love, fd->threshold, &r);
+      out->status = field_quick_run_ws(fd->ws, &pb, fd->love, fd->threshold, &r);
       if (out->status == GSL_SUCCESS) curves_from(&r, out);
       field_result_free(&r);
       tui_field_memo_store(fd->memo, row, &pb, p, out);
@@ -211,8 +213,11 @@ int tui_field_init(tui_field *fd, const engine_formation *forms, int nforms,
     curves_clear(&fd->shown[i], TUI_NO_GEN, TUI_FIELD_PENDING);
     fd->base_shown[i] = fd->done[i] = fd->bdone[i] = fd->shown[i];
   }
+  /* one workspace, the worker's: the orbit's lumped coefficients are
+   * shared by every formation and kept while h and the inclination stay
+   * (planned here: FFTW plans in one thread at a time) */
   fd->memo = calloc(1, sizeof *fd->memo);
-  if (!fd->memo) fd->have_love = 0; /* says "no field errors" rather than crash */
+  fd->ws = field_quick_alloc(TUI_FIELD_DEGREE);
   if (fd->have_love) kaula(fd);
   else curves_clear(&fd->kaula, 0, GSL_EFAILED);
   if (!threaded) return 0;
@@ -246,6 +251,8 @@ void tui_field_free(tui_field *fd) {
   if (fd->memo) tui_field_memo_free(fd->memo);
   free(fd->memo);
   fd->memo = NULL;
+  if (fd->ws) field_quick_free(fd->ws);
+  fd->ws = NULL;
 }
 
 /* Hands the newest parameters and the baseline's to the worker. */

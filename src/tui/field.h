@@ -80,6 +80,7 @@ typedef struct {
   tui_field_curves bdone[RESULTS_MAX_FORMATIONS];
   int wake_fd;               /* the loop's pipe (write end), or -1      */
   struct tui_field_memo *memo; /* the worker's (field_memo.h)           */
+  struct field_quick_ws *ws; /* the worker's quick-look workspace       */
 } tui_field;
 
 /* love: k'_l for l = 0..TUI_FIELD_DEGREE, or NULL (the curves then fail

@@ -45,14 +45,30 @@ static int same_problem(const field_problem *a, const field_problem *b) {
   return 1;
 }
 
+/* Row's least recently used entry, emptied. */
+static tui_field_memo_entry *oldest(tui_field_memo *m, int row) {
+  tui_field_memo_entry *e = &m->e[row][0];
+  for (int k = 1; k < TUI_FIELD_MEMO; k++)
+    if (m->e[row][k].used < e->used) e = &m->e[row][k];
+  free(e->key.psd);
+  memset(e, 0, sizeof *e);
+  return e;
+}
+
 const tui_field_curves *tui_field_memo_problem(tui_field_memo *m, int row,
                                                const field_problem *pb,
                                                const georeport_params *p) {
   for (int k = 0; k < TUI_FIELD_MEMO; k++) {
     tui_field_memo_entry *e = &m->e[row][k];
-    if (e->used && same_problem(&e->key, pb)) {
-      e->p = *p; /* the next time at p: without the problem */
-      return &hit(m, e)->c;
+    if (e->used && e->key.psd && same_problem(&e->key, pb)) {
+      hit(m, e);
+      /* the next time at p without the problem: an entry of p alone (no
+       * key), so that parameters the formation does not read (a0 of a
+       * formation without accelerometer noise) alternate for free */
+      tui_field_memo_entry *alias = oldest(m, row);
+      alias->p = *p;
+      alias->c = e->c;
+      return &hit(m, alias)->c;
     }
   }
   return NULL;
@@ -60,10 +76,7 @@ const tui_field_curves *tui_field_memo_problem(tui_field_memo *m, int row,
 
 void tui_field_memo_store(tui_field_memo *m, int row, field_problem *pb,
                           const georeport_params *p, const tui_field_curves *c) {
-  tui_field_memo_entry *e = &m->e[row][0];
-  for (int k = 1; k < TUI_FIELD_MEMO; k++)
-    if (m->e[row][k].used < e->used) e = &m->e[row][k];
-  free(e->key.psd);
+  tui_field_memo_entry *e = oldest(m, row);
   e->key = *pb;
   e->key.pl = e->key.pm = e->key.ps = NULL; /* still pb's */
   pb->psd = NULL;

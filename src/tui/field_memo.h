@@ -13,12 +13,13 @@
 #define GEOREPORT_TUI_FIELD_MEMO_H
 #include "field.h"
 
-#define TUI_FIELD_MEMO 8 /* results kept per formation */
+#define TUI_FIELD_MEMO 16 /* results kept per formation */
 
 typedef struct {
   unsigned long used;    /* least recently used goes first; 0: empty */
   georeport_params p;    /* the parameters last asked for            */
-  field_problem key;     /* psd owned; pl, pm, ps not kept           */
+  field_problem key;     /* psd owned (NULL: found by p alone);
+                            pl, pm, ps not kept                      */
   tui_field_curves c;
 } tui_field_memo_entry;
 
