@@ -209,8 +209,12 @@ void tui_draw_budget(const tui_view *v) {
     tui_put(r->y, r->x, r->w, A_NORMAL, line);
     return;
   }
-  tui_putf(r->y, r->x, r->w, tui_attr(TUI_ROLE_HEADER), "Noise budget %s (SNR loss)",
-           v->c->shown.f[row].id);
+  /* the id before the words around it: "T3-DM-Com2" in 28 columns */
+  const char *id = v->c->shown.f[row].id;
+  int idw = (int)strlen(id);
+  tui_putf(r->y, r->x, r->w, tui_attr(TUI_ROLE_HEADER), "%s %s%s",
+           idw + 24 <= r->w ? "Noise budget" : "Budget", id,
+           idw + 18 <= r->w ? " (SNR loss)" : "");
   int bw = r->w - 11;
   for (int k = 0; k < NOISE_COUNT && k + 1 < r->h; k++) {
     int y = r->y + 1 + k, n = (int)lround(share[k] * bw);

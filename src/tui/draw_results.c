@@ -118,9 +118,10 @@ void tui_draw_results(const tui_view *v) {
   }
 }
 
-/* One headline figure; slot indexes the headline highlights. */
-static void figure(const tui_view *v, int y, int x, int w, int slot, const char *label,
-                   double val, double base, const char *unit) {
+/* One headline figure; slot indexes the headline highlights.  Returns
+ * the column after it. */
+static int figure(const tui_view *v, int y, int x, int w, int slot, const char *label,
+                  double val, double base, const char *unit) {
   char num[32], ratio[40] = "";
   if (isfinite(val))
     snprintf(num, sizeof num, "%.3g", val);
@@ -138,6 +139,7 @@ static void figure(const tui_view *v, int y, int x, int w, int slot, const char 
   tui_put(y, x, w, A_NORMAL, label);
   tui_putf(y, x + lw + 1, w - lw - 1, lit ? tui_attr(TUI_ROLE_CHANGED) : (int)A_BOLD, "%s%s%s%s",
            num, unit[0] ? " " : "", unit, ratio);
+  return x + lw + 1 + (int)(strlen(num) + strlen(unit) + (unit[0] != 0) + strlen(ratio));
 }
 
 /* The two readings of "quantum-noise limited" (doc/model.md): the
@@ -219,10 +221,13 @@ void tui_draw_headline(const tui_view *v) {
     return;
   }
   int half = h->w / 2;
-  figure(v, h->y, 1, half - 1, 0, "TDI gain", r->tdi_gain, b->tdi_gain, "");
-  figure(v, h->y, 22, half - 22, 1, "max(1,gain)", r->tdi_gain_nondestructive,
-         b->tdi_gain_nondestructive, "");
-  figure(v, h->y, half, h->w - half, 2, "SNR T3/O2 at v0/2L:", r->snr_ratio, b->snr_ratio, "");
+  /* each after the one before, which a ratio lengthens ("0.444 x0.6501") */
+  int x2 = figure(v, h->y, 1, half - 1, 0, "TDI gain", r->tdi_gain, b->tdi_gain, "") + 1;
+  if (x2 < 22) x2 = 22;
+  int x3 = figure(v, h->y, x2, h->w - x2, 1, "max(1,gain)", r->tdi_gain_nondestructive,
+                  b->tdi_gain_nondestructive, "") + 1;
+  if (x3 < half) x3 = half;
+  figure(v, h->y, x3, h->w - x3, 2, "SNR T3/O2 at v0/2L:", r->snr_ratio, b->snr_ratio, "");
   figure(v, h->y + 1, 1, 27, 3, "P_rx", r->link_coherent.received_power,
          b->link_coherent.received_power, "W");
   figure(v, h->y + 1, 28, 30, 4, "delta_QN", r->link_coherent.delta_qn,
