@@ -8,7 +8,8 @@
 # its log axis, quantity and unit, Kaula's rule and the degree axis; c
 # cycles the six quantities and back; v returns to the spectrum; q quits
 # with status 0.  The baseline curve of b, B MISSION, B MISSION:ID and
-# B ID, the resolution column beside a baseline at 80x24.  Skips (77)
+# B ID, the resolution column beside a baseline at 80x24; at 200x60 the
+# panel beside the noise budget, both titles whole.  Skips (77)
 # only when tmux is not installed.
 . "${srcdir:-.}/tests/tmuxlib.sh"
 tmux_test field
@@ -95,6 +96,14 @@ check_baseline() {
   keys b
   wait_for ' -pinned ' || die "b: no pinned baseline curve"
   ok "80x24: b pins the field panel's baseline curve"
+  # a step makes the headline's ratios long ("0.444 x0.6501"): the
+  # figures after them move on rather than being overwritten
+  keys Right
+  wait_for 'TDI gain [0-9.]* x0\.[0-9]* max(1,gain) [^ ]* x[0-9.]* SNR' ||
+    die "80x24: the headline's figures overlap beside their ratios"
+  keys u
+  wait_for 'TDI gain [0-9.]* x1 ' || die "u did not undo the step"
+  ok "80x24: the headline's figures with their ratios side by side"
   keys b B
   wait_for 'Baseline (B)' || die "B opened no dialog"
   keys grace-fo Enter
@@ -113,7 +122,20 @@ check_baseline() {
   ok "80x24: B grace-fo:T3 and B T3 (a formation) give their baseline curves"
 }
 
+# 200x60: the field panel beside the noise budget, whose title keeps a
+# long formation id in its 28 columns.
+check_wide() {
+  start 200 60 "cd '$work' && '$bin'; sleep 60"
+  wait_for 'Spectrum O2' || die "200x60: the view did not start"
+  keys v Tab G
+  wait_for 'Field TDI-gamma  rms_l \[1\]' || die "200x60: no field panel of TDI-gamma"
+  wait_for 'Budget TDI-gamma (SNR loss)' || die "200x60: the budget's title cut"
+  wait_for ' -TDI-gamma -Kaula (b: baseline)' || die "200x60: legend cut"
+  ok "200x60: field panel, legend and the budget's title of TDI-gamma whole"
+}
+
 check_size 80 24
 check_size 120 40
 check_baseline
+check_wide
 exit $fail
