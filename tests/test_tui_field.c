@@ -189,6 +189,23 @@ START_TEST(test_memo) {
 }
 END_TEST
 
+/* The rows on screen go first, then the others once each; rows out of
+ * range or repeated are dropped. */
+START_TEST(test_order) {
+  ck_assert_int_eq(tui_field_init(&fd, forms, 2, love, 0, -1), 0);
+  ck_assert_int_eq(fd.norder, 2);
+  ck_assert_int_eq(fd.order[0], 0);
+  int shown[] = {1, 1, 7, -1};
+  tui_field_order(&fd, shown, 4);
+  ck_assert_int_eq(fd.norder, 2);
+  ck_assert_int_eq(fd.order[0], 1);
+  ck_assert_int_eq(fd.order[1], 0);
+  tui_field_order(&fd, NULL, 0);
+  ck_assert_int_eq(fd.order[0], 0);
+  ck_assert_int_eq(fd.order[1], 1);
+}
+END_TEST
+
 /* The worker: the newest of two quick requests, through the wake pipe. */
 START_TEST(test_worker) {
   georeport_params p, q;
@@ -262,6 +279,7 @@ static Suite *suite(void) {
   tcase_add_test(tc, test_baseline_pinned);
   tcase_add_test(tc, test_baseline_kinds);
   tcase_add_test(tc, test_memo);
+  tcase_add_test(tc, test_order);
   tcase_add_test(tc, test_worker);
   tcase_add_test(tc, test_no_love);
   tcase_add_test(tc, test_keys);

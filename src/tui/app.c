@@ -108,6 +108,11 @@ void tui_app_refresh(tui_app *a, const tui_layout *lay) {
     tui_field_request(&a->field, &st->p, st->param_gen, st->frow);
     a->field_row = st->frow;
   }
+  /* the rows the table shows before those scrolled away or hidden */
+  int rows[RESULTS_MAX_FORMATIONS], n = tui_visible_rows(st, rows);
+  int first = tui_table_first(st, lay->table.h - 1), shown = n - first;
+  if (shown > lay->table.h - 1) shown = lay->table.h - 1;
+  tui_field_order(&a->field, rows + first, shown < 0 ? 0 : shown);
   tui_field_collect(&a->field);
 }
 

@@ -155,8 +155,8 @@ static int next_task(const tui_field *fd, int *base) {
   if (needs(fd, first, *base = 0)) return first;
   if (needs(fd, bfirst, *base = 1)) return bfirst;
   for (*base = 0; *base < 2; ++*base)
-    for (int i = 0; i < fd->nforms; i++)
-      if (needs(fd, i, *base)) return i;
+    for (int k = 0; k < fd->want_norder; k++)
+      if (needs(fd, fd->want_order[k], *base)) return fd->want_order[k];
   return -1;
 }
 
@@ -208,6 +208,8 @@ int tui_field_init(tui_field *fd, const engine_formation *forms, int nforms,
   if (love) memcpy(fd->love, love, sizeof fd->love);
   fd->gen = fd->want_gen = fd->base_gen = fd->bwant_gen = TUI_NO_GEN;
   fd->base_row = fd->bwant_row = -1;
+  for (int i = 0; i < fd->nforms; i++) fd->order[i] = i;
+  fd->norder = fd->nforms;
   fd->wake_fd = wake_fd;
   for (int i = 0; i < RESULTS_MAX_FORMATIONS; i++) {
     curves_clear(&fd->shown[i], TUI_NO_GEN, TUI_FIELD_PENDING);
@@ -261,6 +263,8 @@ static void ask(tui_field *fd, const georeport_params *p, int first) {
   if (p) fd->want = *p;
   fd->want_gen = fd->gen;
   fd->want_first = first;
+  memcpy(fd->want_order, fd->order, sizeof fd->order);
+  fd->want_norder = fd->norder;
   fd->bwant = fd->base_p;
   fd->bwant_gen = fd->base_kind == TUI_FIELD_BASE_PARAMS ? fd->base_gen : TUI_NO_GEN;
   fd->bwant_row = fd->base_row;
@@ -276,6 +280,21 @@ void tui_field_request(tui_field *fd, const georeport_params *p, unsigned long g
                        int first) {
   fd->gen = gen;
   ask(fd, p, first);
+}
+
+void tui_field_order(tui_field *fd, const int *rows, int n) {
+  int seen[RESULTS_MAX_FORMATIONS] = {0}, order[RESULTS_MAX_FORMATIONS], k = 0;
+  for (int i = 0; i < n; i++)
+    if (rows[i] >= 0 && rows[i] < fd->nforms && !seen[rows[i]]) {
+      seen[rows[i]] = 1;
+      order[k++] = rows[i];
+    }
+  for (int i = 0; i < fd->nforms; i++)
+    if (!seen[i]) order[k++] = i;
+  if (k == fd->norder && memcmp(order, fd->order, (size_t)k * sizeof *order) == 0) return;
+  memcpy(fd->order, order, (size_t)k * sizeof *order);
+  fd->norder = k;
+  ask(fd, NULL, fd->want_first);
 }
 
 int tui_field_collect(tui_field *fd) {

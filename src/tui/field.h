@@ -57,6 +57,8 @@ typedef struct {
   /* owned by the loop's thread */
   unsigned long gen;         /* newest parameters asked for             */
   tui_field_curves shown[RESULTS_MAX_FORMATIONS];
+  int order[RESULTS_MAX_FORMATIONS]; /* rows as the worker takes them  */
+  int norder;
   int base_kind;             /* tui_field_base_kind                      */
   int base_row;              /* the formation every row is compared with,
                                 -1: each row with itself                */
@@ -73,6 +75,8 @@ typedef struct {
   georeport_params want;
   unsigned long want_gen;
   int want_first;            /* the selected row: computed first        */
+  int want_order[RESULTS_MAX_FORMATIONS]; /* then these, in this order */
+  int want_norder;
   tui_field_curves done[RESULTS_MAX_FORMATIONS];
   georeport_params bwant;    /* the baseline's parameters, rows bwant_row */
   unsigned long bwant_gen;   /* TUI_NO_GEN: none                        */
@@ -92,6 +96,9 @@ void tui_field_free(tui_field *fd);
 /* New parameters (generation gen) or a new selected row. */
 void tui_field_request(tui_field *fd, const georeport_params *p, unsigned long gen,
                        int first);
+/* The order of the rows after the selected one: those on screen first
+ * (rows in the table's order, n of them); the rest after them. */
+void tui_field_order(tui_field *fd, const int *rows, int n);
 /* Takes what the worker finished; returns 1 if shown changed. */
 int tui_field_collect(tui_field *fd);
 /* The curves of the newest parameters are in: formation row's, or
