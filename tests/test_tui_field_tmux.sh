@@ -94,7 +94,7 @@ check_baseline() {
   screen | grep -E '^ formation' | grep -q 'rows' && die "baseline: row position on the header"
   screen | grep -Eq 'rows 1-[0-9]+ of [0-9]+' || die "baseline: no row position under the table"
   keys b
-  wait_for ' -pinned ' || die "b: no pinned baseline curve"
+  wait_for ' -pinned x1@60 ' || die "b: no pinned baseline curve (ratio x1 at degree 60)"
   ok "80x24: b pins the field panel's baseline curve"
   # a step makes the headline's ratios long ("0.444 x0.6501"): the
   # figures after them move on rather than being overwritten
@@ -118,7 +118,13 @@ check_baseline() {
   keys B
   wait_for 'Baseline (B)' || die "B opened no dialog"
   keys C-u T3 Enter
-  wait_for 'Field O2 .* -T3 ' || die "B T3: O2's panel has no T3 curve"
+  # O2's rms_60 over T3's: --field --method quick's rms(N) of both
+  "$bin" --field --method quick --formation O2 --formation T3 --degree 60 --days 30 \
+    --step 30 --json >"$work/both.json" || exit 99
+  want=$(tr -d ' \n' <"$work/both.json" | grep -o '"rms":\[[^]]*\]' |
+    awk -F'[][,]' '{ print $(NF - 1) }' | tr '\n' ' ' |
+    awk '{ printf "x%.4g@60", $1 / $2 }')
+  wait_for "Field O2 .* -T3 $want " || die "B T3: O2's panel has no T3 curve with $want"
   ok "80x24: B grace-fo:T3 and B T3 (a formation) give their baseline curves"
 }
 

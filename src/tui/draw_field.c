@@ -95,13 +95,21 @@ static void x_axis(const tui_rect *r, int pw) {
  * when draw; returns the width. */
 static int legend(const tui_view *v, const curve_set *cs, int y, int x, int draw) {
   const tui_rect *r = &v->lay.spectrum;
-  int braille = v->utf8 && !tui_colors_mono(), w = 0;
+  int braille = v->utf8 && !tui_colors_mono(), w = 0, q = v->st->field_q;
   for (int k = 0; k < NCURVES; k++) {
     if (!usable(cs->c[k])) continue;
-    char item[80];
-    int n = braille ? snprintf(item, sizeof item, "-%s ", cs->name[k])
-                    : snprintf(item, sizeof item, "%c=%s ",
-                               tui_curve_marker(curve_colour[k]), cs->name[k]);
+    char item[96], ratio[40] = "";
+    /* the baseline's entry: the formation's value over its at degree N */
+    if (k == 1 && usable(cs->c[0])) {
+      tui_format_value(cs->c[0]->v[q][TUI_FIELD_NL - 1], cs->c[1]->v[q][TUI_FIELD_NL - 1], 1,
+                       ratio, sizeof ratio - 4);
+      snprintf(ratio + strlen(ratio), 4, "@%d", TUI_FIELD_DEGREE);
+    }
+    int n = braille ? snprintf(item, sizeof item, "-%s%s%s ", cs->name[k], ratio[0] ? " " : "",
+                               ratio)
+                    : snprintf(item, sizeof item, "%c=%s%s%s ",
+                               tui_curve_marker(curve_colour[k]), cs->name[k],
+                               ratio[0] ? " " : "", ratio);
     int attr = tui_colors_mono() ? (int)A_NORMAL : tui_attr(TUI_ROLE_CURVE + curve_colour[k]);
     if (draw && x + w < r->x + r->w) tui_put(y, x + w, r->x + r->w - x - w, attr, item);
     w += n;
