@@ -7,7 +7,10 @@
 # the panel's settings (degree 60, 30 days, 30 s); v shows the panel with
 # its log axis, quantity and unit, Kaula's rule and the degree axis; c
 # cycles the six quantities and back; v returns to the spectrum; q quits
-# with status 0.  Skips (77) only when tmux is not installed.
+# with status 0.  The baseline curve of b, B MISSION, B MISSION:ID and
+# B ID, the resolution column beside a baseline at 80x24; at 200x60 the
+# panel beside the noise budget, both titles whole.  Skips (77)
+# only when tmux is not installed.
 . "${srcdir:-.}/tests/tmuxlib.sh"
 tmux_test field
 
@@ -80,6 +83,65 @@ check_size() {
   [ "$(cat "$work/status" 2>/dev/null)" = 0 ] || die "${w}x$h: q did not quit with status 0"
 }
 
+# The baseline curve follows every kind of baseline (issue 13's b and
+# B): named in the legend, the table keeping its resolution column and
+# its row position ("rows 1-7 of 12") off the header at 80x24.
+check_baseline() {
+  start 80 24 "cd '$work' && '$bin'; sleep 60"
+  wait_for 'Spectrum O2' || die "baseline: the view did not start"
+  keys v
+  wait_for '(b: baseline)' || die "baseline: no hint without a baseline"
+  screen | grep -E '^ formation' | grep -q 'rows' && die "baseline: row position on the header"
+  screen | grep -Eq 'rows 1-[0-9]+ of [0-9]+' || die "baseline: no row position under the table"
+  keys b
+  wait_for ' -pinned x1@60 ' || die "b: no pinned baseline curve (ratio x1 at degree 60)"
+  ok "80x24: b pins the field panel's baseline curve"
+  # a step makes the headline's ratios long ("0.444 x0.6501"): the
+  # figures after them move on rather than being overwritten
+  keys Right
+  wait_for 'TDI gain [0-9.]* x0\.[0-9]* max(1,gain) [^ ]* x[0-9.]* SNR' ||
+    die "80x24: the headline's figures overlap beside their ratios"
+  keys u
+  wait_for 'TDI gain [0-9.]* x1 ' || die "u did not undo the step"
+  ok "80x24: the headline's figures with their ratios side by side"
+  keys b B
+  wait_for 'Baseline (B)' || die "B opened no dialog"
+  keys grace-fo Enter
+  wait_for ' -grace-fo ' || die "B grace-fo: no baseline curve of the mission"
+  screen | grep -q 'MDM/grace-fo  *res' || die "B grace-fo: no res column beside MDM/grace-fo"
+  [ "$(cell T3 ' res' 1)" = "$res_want" ] || die "B grace-fo: T3's resolution not $res_want"
+  ok "80x24: B grace-fo: the mission's curve, the res column beside MDM/grace-fo"
+  keys B
+  wait_for 'Baseline (B)' || die "B opened no dialog"
+  keys C-u grace-fo:T3 Enter
+  wait_for ' -grace-fo:T3 ' || die "B grace-fo:T3: no baseline curve"
+  keys B
+  wait_for 'Baseline (B)' || die "B opened no dialog"
+  keys C-u T3 Enter
+  # O2's rms_60 over T3's: --field --method quick's rms(N) of both
+  "$bin" --field --method quick --formation O2 --formation T3 --degree 60 --days 30 \
+    --step 30 --json >"$work/both.json" || exit 99
+  want=$(tr -d ' \n' <"$work/both.json" | grep -o '"rms":\[[^]]*\]' |
+    awk -F'[][,]' '{ print $(NF - 1) }' | tr '\n' ' ' |
+    awk '{ printf "x%.4g@60", $1 / $2 }')
+  wait_for "Field O2 .* -T3 $want " || die "B T3: O2's panel has no T3 curve with $want"
+  ok "80x24: B grace-fo:T3 and B T3 (a formation) give their baseline curves"
+}
+
+# 200x60: the field panel beside the noise budget, whose title keeps a
+# long formation id in its 28 columns.
+check_wide() {
+  start 200 60 "cd '$work' && '$bin'; sleep 60"
+  wait_for 'Spectrum O2' || die "200x60: the view did not start"
+  keys v Tab G
+  wait_for 'Field TDI-gamma  rms_l \[1\]' || die "200x60: no field panel of TDI-gamma"
+  wait_for 'Budget TDI-gamma (SNR loss)' || die "200x60: the budget's title cut"
+  wait_for ' -TDI-gamma -Kaula (b: baseline)' || die "200x60: legend cut"
+  ok "200x60: field panel, legend and the budget's title of TDI-gamma whole"
+}
+
 check_size 80 24
 check_size 120 40
+check_baseline
+check_wide
 exit $fail
