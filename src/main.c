@@ -20,6 +20,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "cli/cli.h"
+#include "georeport/georeport.h"
 #include "model/jobs.h"
 #include "tui/tui.h"
 
@@ -250,7 +251,9 @@ static void print_help(void) {
 }
 
 static void print_version(void) {
-  printf("georeport %s\n", PACKAGE_VERSION);
+  /* The version of the libgeoreport.so it runs on, which need not be
+   * the one it was built with. */
+  printf("georeport %s\nlibgeoreport %s\n", PACKAGE_VERSION, georeport_version());
   fputs("Copyright (C) 2026 the georeport authors.\n"
         "License GPL-3.0-or-later: GNU GPL version 3 or later "
         "<https://gnu.org/licenses/gpl.html>.\n"

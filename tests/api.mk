@@ -3,7 +3,8 @@
 # libgeoreport, its Python module and the examples (issue 14).
 TESTS += tests/test_python.sh tests/test_examples.sh tests/test_install.sh
 EXTRA_DIST += tests/test_python.sh tests/test_examples.sh \
-	tests/test_install.sh tests/python_env.sh tests/test_python.py
+	tests/test_install.sh tests/public_names.awk tests/python_env.sh \
+	tests/test_python.py
 # configure's Python (the tests fall back to /usr/bin/python3) and make
 # (test_install.sh installs into a temporary DESTDIR).
 AM_TESTS_ENVIRONMENT += PYTHON='$(PYTHON)'; MAKE='$(MAKE)'; export PYTHON MAKE;

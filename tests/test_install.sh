@@ -4,11 +4,12 @@
 # The installed tree as a user sees it: make install DESTDIR=TMP, then
 # examples/mdm.c built with nothing but `pkg-config --cflags --libs
 # georeport` (PKG_CONFIG_SYSROOT_DIR maps the .pc's paths into TMP) gives
-# the MDM of --print --json; the library carries its SONAME; only the
-# public header is installed; and `import georeport` from the installed
+# the MDM of --print --json; the library carries its SONAME and exports
+# only the API; only the public header is installed, declaring only
+# georeport_ names; and `import georeport` from the installed
 # $(pythondir) gives the same MDM (skipped without a python3 with numpy).
 set -u
-need="awk pkg-config cc readelf"
+need="awk pkg-config cc readelf nm cmp diff"
 . "${srcdir:-.}/tests/testlib.sh"
 
 dest=$tmp/dest
@@ -27,6 +28,28 @@ case $headers in
     pass "one installed header: $headers" || fail "installed headers: $headers" ;;
   *) fail "installed headers: $headers" ;;
 esac
+# The installed header declares georeport_ / GEOREPORT_ names only, and
+# the shared object exports exactly the functions it declares (the model
+# inside binds locally; the linker's own _init, _fini, _edata, _end,
+# __bss_start are allowed).
+hdr=$(find "$dest" -path '*/georeport/georeport.h' | head -n 1)
+echo '#include <georeport/georeport.h>' >"$tmp/names.c"
+cc -E -dD -I"$(dirname "$(dirname "$hdr")")" "$tmp/names.c" 2>"$err" |
+  awk -v header=georeport/georeport.h -f "$srcdir/tests/public_names.awk" >"$tmp/names"
+foreign=$(awk '$2 !~ /^(georeport_|GEOREPORT_)/ { print $1 " " $2 }' "$tmp/names")
+if [ -s "$tmp/names" ] && [ -z "$foreign" ]; then
+  pass "georeport.h declares $(wc -l <"$tmp/names") names, all georeport_/GEOREPORT_"
+else
+  fail "georeport.h declares foreign names: ${foreign:-none found: $(cat "$err")}"
+fi
+awk '$1 == "function" { print $2 }' "$tmp/names" | sort >"$tmp/declared"
+nm -D --defined-only "$libdir/libgeoreport.so" | awk '{ print $NF }' |
+  grep -v -x -E '_init|_fini|_edata|_end|__bss_start' | sort >"$tmp/exported"
+if [ -s "$tmp/exported" ] && cmp -s "$tmp/declared" "$tmp/exported"; then
+  pass "libgeoreport.so exports the $(wc -l <"$tmp/exported") functions of georeport.h and nothing else"
+else
+  fail "libgeoreport.so exports (>) other than georeport.h declares (<): $(diff "$tmp/declared" "$tmp/exported" | grep '^[<>]' | head -n 5 | tr '\n' ' ')"
+fi
 if readelf -d "$libdir/libgeoreport.so" 2>/dev/null | grep -q 'SONAME.*libgeoreport\.so\.0'; then
   pass "libgeoreport.so: SONAME libgeoreport.so.0"
 else
@@ -42,8 +65,8 @@ else
   fail "bin/georeport has no run path to $inst_libdir"
 fi
 if readelf -d "$bin" 2>/dev/null | grep -q 'NEEDED.*libgeoreport\.so\.0' &&
-   LD_LIBRARY_PATH="$libdir" "$bin" --version | grep -q '^georeport '; then
-  pass "bin/georeport runs on the installed libgeoreport.so.0"
+   LD_LIBRARY_PATH="$libdir" "$bin" --version | grep -q '^libgeoreport [0-9]'; then
+  pass "bin/georeport runs on the installed libgeoreport.so.0 (--version names it)"
 else
   fail "bin/georeport does not use libgeoreport.so.0"
 fi

@@ -5,9 +5,11 @@
 # model's convenience library.  -version-info CURRENT:REVISION:AGE
 # (libtool manual, "Updating version info"): an added function bumps
 # current and age, a changed or removed one current only, and resets age.
-# georeport.h is the one installed header: the model's other symbols are
-# in the shared object (the georeport program is built on them) but no
-# API; -export-symbols-regex '^georeport_' once the program needs no more.
+# georeport.h is the one installed header and the georeport_* functions
+# it declares are all the shared object exports: the model inside
+# (libgrcore.la) binds locally, so it is no ABI and costs no dynamic
+# symbol lookups.  The program and the tests link libgrcore.la
+# themselves (src/cli/local.mk, README "The library").
 lib_LTLIBRARIES += libgeoreport.la
 libgeoreport_la_SOURCES = \
 	src/api/api_internal.h \
@@ -18,7 +20,8 @@ libgeoreport_la_SOURCES = \
 	src/api/api_field.c
 libgeoreport_la_LIBADD = libgrcore.la $(LIBCONFIG_LIBS) $(GSL_LIBS) \
 	$(FIELD_LIBS) -lm
-libgeoreport_la_LDFLAGS = $(AM_LDFLAGS) -version-info 0:0:0 -no-undefined
+libgeoreport_la_LDFLAGS = $(AM_LDFLAGS) -version-info 0:0:0 -no-undefined \
+	-export-symbols-regex '^georeport_'
 georeportincludedir = $(includedir)/georeport
 georeportinclude_HEADERS = include/georeport/georeport.h
 pkgconfigdir = $(libdir)/pkgconfig

@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
  * Copyright (C) 2026 The georeport developers */
 /* --list-params, --list-formations, --list-presets: what georeport knows,
- * straight from the registry, the built-in formations and the presets.
+ * straight from the registry, the built-in formations and the presets
+ * (those through libgeoreport's API).
  * --list-params is pasted into README.md (tests/test_cli.sh compares
  * them), so its output depends on nothing but the registry. */
 #include "config.h"
@@ -11,6 +12,7 @@
 
 #include "cli.h"
 #include "config/registry.h"
+#include "georeport/georeport.h"
 #include "json.h"
 
 /* A Markdown table cell: '|' would end the cell early. */
@@ -146,14 +148,16 @@ static int formations_json(FILE *out) {
   return ferror(out) ? -1 : 0;
 }
 
+/* The presets come through libgeoreport's API, as a user lists them. */
 static int presets_json(FILE *out) {
   json_writer w;
   json_init(&w, out);
   json_begin_object(&w, NULL);
   json_begin_object(&w, "presets");
-  for (size_t i = 0; i < mission_preset_count(); i++) {
-    json_begin_object(&w, mission_preset_name(i));
-    json_string(&w, "help", mission_preset_help(i));
+  const char *name, *help;
+  for (int i = 0; georeport_preset_at(i, &name, &help) == GEOREPORT_OK; i++) {
+    json_begin_object(&w, name);
+    json_string(&w, "help", help);
     json_end_object(&w);
   }
   json_end_object(&w);
@@ -182,8 +186,9 @@ static int print_formations(FILE *out) {
 }
 
 static int print_presets(FILE *out) {
-  for (size_t i = 0; i < mission_preset_count(); i++)
-    fprintf(out, "%-16s %s\n", mission_preset_name(i), mission_preset_help(i));
+  const char *name, *help;
+  for (int i = 0; georeport_preset_at(i, &name, &help) == GEOREPORT_OK; i++)
+    fprintf(out, "%-16s %s\n", name, help);
   return ferror(out) ? -1 : 0;
 }
 

@@ -1,8 +1,11 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Copyright (C) 2026 The georeport developers
 # The georeport program: main.c parses the command line, src/cli holds the
-# commands and the text views.  The model is the installed libgeoreport,
-# linked as any user links it (src/api/local.mk).
+# commands and the text views.  It links the installed libgeoreport as
+# any user does and uses its API where the API says what the program
+# needs (--version, --list-presets); the rest of the model, which
+# libgeoreport exports nothing of, it links privately from libgrcore.la
+# (README "The library").
 bin_PROGRAMS += src/georeport
 src_georeport_SOURCES = \
 	src/main.c \
@@ -28,7 +31,7 @@ src_georeport_SOURCES += src/cli/solve_cmd.c
 # fragments through these two variables.
 src_georeport_SOURCES += $(CLI_BATCH_SOURCES) $(CLI_TUI_SOURCES)
 src_georeport_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(NCURSES_CFLAGS)
-src_georeport_LDADD = libgrtui.a libgrreport.a libgrplot.a libgeoreport.la \
+src_georeport_LDADD = libgrtui.a libgrreport.a libgrplot.a libgrcore.la libgeoreport.la \
 	$(NCURSES_LIBS) $(CAIRO_LIBS) $(LIBCONFIG_LIBS) $(GSL_LIBS) $(FIELD_LIBS) -lm
 # The installed program finds the installed library without ldconfig
 # (libtool leaves out the run path for /usr/local/lib, which ld.so then
