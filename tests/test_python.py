@@ -7,6 +7,7 @@ relative 1e-10 against --spectrum --csv, which prints 11 significant
 digits (half an ulp of the 11th: 5e-11)."""
 
 import csv
+import ctypes
 import io
 import json
 import math
@@ -135,6 +136,24 @@ check(list(f["degree"]) == fj["degree"], "field: degrees 2..6")
 same_json("field: every curve and figure equals --field --json",
           {k: (list(f[k]) if isinstance(f[k], np.ndarray) else f[k])
            for k in want}, want)
+
+# --- field defaults: georeport_field_defaults reads --field's settings
+# table, so they are the defaults --field --json reports (white_asd 0 is
+# the formation's own noise, which the JSON writes as null)
+st, out, err = run("--field", "--method", "quick", "--formation", "T3", "--json")
+fj = json.loads(out)
+d = georeport._FieldSettings()
+georeport._lib.georeport_field_defaults(ctypes.byref(d))
+cli = fj["field"]
+same_json("georeport_field_defaults equal --field --json's defaults",
+          {"degree": d.degree, "arc_s": d.arc_s, "step_s": d.step_s,
+           "days": d.days, "noise": "formation" if d.white_asd == 0 else
+           "white", "white_asd": d.white_asd or None,
+           "ewh_threshold_m": d.ewh_threshold_m},
+          {"degree": fj["degree"][-1], "arc_s": cli["arc_s"],
+           "step_s": cli["step_s"], "days": cli["days"], "noise": cli["noise"],
+           "white_asd": cli["white_asd"],
+           "ewh_threshold_m": cli["ewh_threshold_m"]})
 
 # --- bad names and values raise with the library's (the program's) words
 def raises(what, fn, status, cli_args):

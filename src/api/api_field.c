@@ -11,14 +11,19 @@
 #include <gsl/gsl_errno.h>
 
 #include "api_internal.h"
-#include "field/field.h"
+#include "config/field_settings.h"
 #include "config/love_file.h"
-#include "sim3d/sim3d.h"
+#include "field/field.h"
 
 #define API_FIELD_MAX_SAMPLES 1e7 /* per arc, as --field */
 
+/* --field's defaults are its settings table's (field_config_default):
+ * the API restates none of them. */
 void georeport_field_defaults(georeport_field_settings *s) {
-  georeport_field_settings d = {30, 86400.0, 30.0, 3.0, 0.0, 0.01};
+  field_config c;
+  field_config_default(&c);
+  georeport_field_settings d = {c.s.degree, c.s.arc, c.s.step, c.s.days,
+                                c.s.white_asd, c.threshold};
   *s = d;
 }
 
@@ -47,9 +52,14 @@ static int check(georeport_mission *m, const georeport_field_settings *s) {
 
 static int problem(georeport_mission *m, const engine_formation *f,
                    const georeport_field_settings *g, field_problem *pb) {
-  field_settings s = {g->degree, g->arc_s, g->step_s, g->days, g->white_asd,
-                      SIM3D_GM, SIM3D_RADIUS, SIM3D_OMEGA};
-  int st = field_problem_init(pb, f, &m->m.p, &s);
+  field_config c; /* the Earth of --field's defaults, the caller's rest */
+  field_config_default(&c);
+  c.s.degree = g->degree;
+  c.s.arc = g->arc_s;
+  c.s.step = g->step_s;
+  c.s.days = g->days;
+  c.s.white_asd = g->white_asd;
+  int st = field_problem_init(pb, f, &m->m.p, &c.s);
   if (st == GSL_EINVAL)
     return api_fail(m, GEOREPORT_EINVAL, "formation %s: a link joins two "
                     "satellites at the same place on the orbit (no line of "
