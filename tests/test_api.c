@@ -155,12 +155,35 @@ START_TEST(test_lists_and_statuses) {
   ck_assert_str_eq(georeport_strerror(GEOREPORT_ENOTFOUND), "not found");
   ck_assert_str_eq(georeport_strerror(99), "unknown status");
   ck_assert_str_eq(georeport_version(), PACKAGE_VERSION);
-  georeport_field_settings s;
-  georeport_field_defaults(&s);
-  s.days = 0.5; /* less than one arc */
+}
+END_TEST
+
+/* georeport_field checks its settings with --field's table: the same
+ * limits and words as the command line (tests/test_python.py compares
+ * them with the program's). */
+static void field_refused(georeport_field_settings s, const char *words) {
   ck_assert_refused(georeport_field(m, "T3", &s, NULL, NULL, NULL, NULL, NULL,
                                     NULL),
-                    GEOREPORT_EINVAL, "hold no whole arc");
+                    GEOREPORT_EINVAL, words);
+}
+
+START_TEST(test_field_settings_checked) {
+  georeport_field_settings d, s;
+  georeport_field_defaults(&d);
+  s = d, s.days = 0.5; /* less than one arc */
+  field_refused(s, "days, --field --days: 0.5 days hold no whole --arc");
+  s = d, s.arc_s = s.days = 400 * 86400.0; /* --arc's limit: 366 days */
+  field_refused(s, "arc_s, --field --arc: expected a number above 0 and at "
+                   "most 3.16224e+07 s, got '34560000'");
+  s = d, s.step_s = 1e-3;
+  field_refused(s, "step_s, --field --step: 86400000 samples per --arc");
+  s = d, s.degree = 361;
+  field_refused(s, "degree, --field --degree: expected an integer from 2 to 360");
+  s = d, s.white_asd = -1;
+  field_refused(s, "white_asd, --field --noise: expected white:ASD");
+  s = d, s.ewh_threshold_m = NAN;
+  field_refused(s, "ewh_threshold_m, --field --ewh-threshold: expected a "
+                   "number above 0");
 }
 END_TEST
 
@@ -175,6 +198,7 @@ int main(void) {
   tcase_add_test(tc, test_evaluate_agrees);
   tcase_add_test(tc, test_spectrum_and_sweep);
   tcase_add_test(tc, test_lists_and_statuses);
+  tcase_add_test(tc, test_field_settings_checked);
   suite_add_tcase(s, tc);
   return testutil_run(s);
 }

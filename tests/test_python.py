@@ -155,6 +155,17 @@ same_json("georeport_field_defaults equal --field --json's defaults",
            "white_asd": cli["white_asd"],
            "ewh_threshold_m": cli["ewh_threshold_m"]})
 
+# and its checks are --field's: the program's words for an arc above
+# --arc's limit
+try:
+    georeport.Mission().field("T3", arc=400 * 86400.0, days=400)
+    check(False, "field: an arc of 400 days raises")
+except georeport.GeoreportError as e:
+    st, out, err = run("--field", "--arc", "34560000", "--days", "400")
+    cli = err.strip().replace("georeport: ", "", 1)
+    check(st == 2 and cli and cli in str(e),
+          "field: an arc of 400 days raises with --field's words: %s" % e)
+
 # --- bad names and values raise with the library's (the program's) words
 def raises(what, fn, status, cli_args):
     try:

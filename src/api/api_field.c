@@ -4,7 +4,7 @@
  * (src/field), with --field's defaults and its checks of the settings. */
 #include "config.h"
 
-#include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -14,8 +14,6 @@
 #include "config/field_settings.h"
 #include "config/love_file.h"
 #include "field/field.h"
-
-#define API_FIELD_MAX_SAMPLES 1e7 /* per arc, as --field */
 
 /* --field's defaults are its settings table's (field_config_default):
  * the API restates none of them. */
@@ -27,39 +25,56 @@ void georeport_field_defaults(georeport_field_settings *s) {
   *s = d;
 }
 
-static int check(georeport_mission *m, const georeport_field_settings *s) {
-  if (s->degree < FIELD_MIN_DEGREE || s->degree > FIELD_MAX_DEGREE)
-    return api_fail(m, GEOREPORT_EINVAL, "degree %d: expected %d to %d",
-                    s->degree, FIELD_MIN_DEGREE, FIELD_MAX_DEGREE);
-  const double v[] = {s->arc_s, s->step_s, s->days, s->ewh_threshold_m};
-  const char *const name[] = {"arc_s", "step_s", "days", "ewh_threshold_m"};
-  for (size_t i = 0; i < sizeof v / sizeof *v; i++)
-    if (!(v[i] > 0.0) || !isfinite(v[i]))
-      return api_fail(m, GEOREPORT_EINVAL, "%s = %g: expected a number above 0",
-                      name[i], v[i]);
-  if (!(s->white_asd >= 0.0) || !isfinite(s->white_asd))
-    return api_fail(m, GEOREPORT_EINVAL, "white_asd = %g: expected 0 (the "
-                    "formation's noise) or a number above 0", s->white_asd);
-  double n = floor(s->arc_s / s->step_s + 1e-9);
-  if (n < FIELD_MIN_SAMPLES || n > API_FIELD_MAX_SAMPLES)
-    return api_fail(m, GEOREPORT_EINVAL, "step_s: %.0f samples per arc; need "
-                    "%d to %.0f", n, FIELD_MIN_SAMPLES, API_FIELD_MAX_SAMPLES);
-  if (s->days * 86400.0 < s->arc_s * (1 - 1e-9))
-    return api_fail(m, GEOREPORT_EINVAL, "days: %g days hold no whole arc of "
-                    "%g s", s->days, s->arc_s);
+/* The caller's settings over --field's defaults (the Earth, the method). */
+static void to_config(const georeport_field_settings *g, field_config *c) {
+  field_config_default(c);
+  c->s.degree = g->degree;
+  c->s.arc = g->arc_s;
+  c->s.step = g->step_s;
+  c->s.days = g->days;
+  c->s.white_asd = g->white_asd;
+  c->threshold = g->ewh_threshold_m;
+}
+
+/* The georeport_field_settings member of each table setting the API
+ * has (by its place in field_config); NULL: the API keeps the default. */
+static const char *member_name(const field_setting *t) {
+  static const struct {
+    size_t offset;
+    const char *name;
+  } names[] = {
+      {offsetof(field_config, s.degree), "degree"},
+      {offsetof(field_config, s.arc), "arc_s"},
+      {offsetof(field_config, s.step), "step_s"},
+      {offsetof(field_config, s.days), "days"},
+      {offsetof(field_config, s.white_asd), "white_asd"},
+      {offsetof(field_config, threshold), "ewh_threshold_m"},
+  };
+  for (size_t i = 0; i < sizeof names / sizeof *names; i++)
+    if (names[i].offset == t->offset) return names[i].name;
+  return NULL;
+}
+
+/* --field's checks (its settings table), the messages naming the
+ * member and the option. */
+static int check(georeport_mission *m, const field_config *c) {
+  char err[400];
+  for (size_t i = 0; i < field_setting_count(); i++) {
+    const field_setting *t = field_setting_at(i);
+    if (member_name(t) && field_setting_check(t, c, err, sizeof err))
+      return api_fail(m, GEOREPORT_EINVAL, "%s, --field %s: %s",
+                      member_name(t), t->option, err);
+  }
+  const field_setting *which = NULL;
+  if (field_settings_check(c, &which, err, sizeof err))
+    return api_fail(m, GEOREPORT_EINVAL, "%s, --field %s: %s",
+                    member_name(which), which->option, err);
   return GEOREPORT_OK;
 }
 
 static int problem(georeport_mission *m, const engine_formation *f,
-                   const georeport_field_settings *g, field_problem *pb) {
-  field_config c; /* the Earth of --field's defaults, the caller's rest */
-  field_config_default(&c);
-  c.s.degree = g->degree;
-  c.s.arc = g->arc_s;
-  c.s.step = g->step_s;
-  c.s.days = g->days;
-  c.s.white_asd = g->white_asd;
-  int st = field_problem_init(pb, f, &m->m.p, &c.s);
+                   const field_config *c, field_problem *pb) {
+  int st = field_problem_init(pb, f, &m->m.p, &c->s);
   if (st == GSL_EINVAL)
     return api_fail(m, GEOREPORT_EINVAL, "formation %s: a link joins two "
                     "satellites at the same place on the orbit (no line of "
@@ -114,7 +129,9 @@ int georeport_field(georeport_mission *m, const char *id,
                     double *geoid, double *cumulative_geoid, double *ewh,
                     double *cumulative_ewh, georeport_field_summary *summary) {
   api_begin(m);
-  int st = check(m, s);
+  field_config c;
+  to_config(s, &c);
+  int st = check(m, &c);
   engine_formation *f = NULL;
   if (!st) st = api_compile_new(m, id, &f);
   if (st) return st;
@@ -122,7 +139,7 @@ int georeport_field(georeport_mission *m, const char *id,
   field_result r;
   memset(&r, 0, sizeof r);
   double *love = malloc((size_t)(s->degree + 1) * sizeof *love);
-  st = love ? problem(m, f, s, &pb)
+  st = love ? problem(m, f, &c, &pb)
             : api_fail(m, GEOREPORT_ENOMEM, "out of memory");
   if (!st) {
     st = run(m, &pb, f->def.id, s, love, &r);

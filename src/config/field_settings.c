@@ -96,6 +96,13 @@ static int number(const char *text, double *v) {
   return !errno && end != text && !*end && isfinite(*v);
 }
 
+/* Within s's range: an integer's closed, a real's open below. */
+static int in_range(const field_setting *s, double v) {
+  if (s->kind == FIELD_SET_INT || s->kind == FIELD_SET_CHOICE)
+    return v == floor(v) && v >= s->min && v <= s->max;
+  return v > s->min && v <= s->max;
+}
+
 int field_setting_parse(const field_setting *s, const char *text, field_config *c,
                         char *err, size_t errlen) {
   double v;
@@ -110,14 +117,22 @@ int field_setting_parse(const field_setting *s, const char *text, field_config *
     num = text + 6;
   }
   if (!number(num, &v)) return refuse(s, text, err, errlen);
-  if (s->kind == FIELD_SET_INT) {
-    if (v != floor(v) || v < s->min || v > s->max) return refuse(s, text, err, errlen);
-    *(int *)member(c, s) = (int)v;
-    return 0;
-  }
-  if (!(v > s->min && v <= s->max)) return refuse(s, text, err, errlen);
-  *(double *)member(c, s) = v;
+  if (!in_range(s, v)) return refuse(s, text, err, errlen);
+  if (s->kind == FIELD_SET_INT) *(int *)member(c, s) = (int)v;
+  else *(double *)member(c, s) = v;
   return 0;
+}
+
+int field_setting_check(const field_setting *s, const field_config *c, char *err,
+                        size_t errlen) {
+  const void *p = (const char *)c + s->offset;
+  int whole = s->kind == FIELD_SET_INT || s->kind == FIELD_SET_CHOICE;
+  double v = whole ? *(const int *)p : *(const double *)p;
+  if (s->kind == FIELD_SET_NOISE && v == 0) return 0; /* the formation's own */
+  if (in_range(s, v)) return 0;
+  char got[32];
+  snprintf(got, sizeof got, "%.15g", v);
+  return refuse(s, got, err, errlen);
 }
 
 int field_settings_check(const field_config *c, const field_setting **which,

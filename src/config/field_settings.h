@@ -53,6 +53,12 @@ const field_setting *field_setting_by_option(const char *option);
  * ..." in err (the caller prefixes the option). */
 int field_setting_parse(const field_setting *s, const char *text, field_config *c,
                         char *err, size_t errlen);
+/* Checks the value c holds for s as field_setting_parse checks text (a
+ * white_asd of 0 is the formation's own noise): 0, or -1 with "expected
+ * ..., got ..." in err.  For callers that fill a field_config in
+ * themselves (libgeoreport's georeport_field). */
+int field_setting_check(const field_setting *s, const field_config *c, char *err,
+                        size_t errlen);
 /* The constraints between settings (samples per arc, a whole arc in the
  * days).  0, or -1 with the setting to blame in *which and the problem
  * in err. */
