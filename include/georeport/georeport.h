@@ -220,7 +220,9 @@ typedef struct {
 
 /* Field error spectra of formation id: each array holds degree - 1
  * values, l = 2 .. degree (any may be NULL): rms per coefficient, geoid
- * [m], cumulative geoid [m], EWH [m], cumulative EWH [m]. */
+ * [m], cumulative geoid [m], EWH [m], cumulative EWH [m].  The settings
+ * are checked as --field checks its options (doc/field.md's table):
+ * GEOREPORT_EINVAL with the member, the option and --field's words. */
 int georeport_field(georeport_mission *m, const char *id,
                     const georeport_field_settings *s, double *rms,
                     double *geoid, double *cumulative_geoid, double *ewh,
