@@ -8,6 +8,8 @@ EXTRA_DIST += tests/test_python.sh tests/test_examples.sh \
 # configure's Python (the tests fall back to /usr/bin/python3) and make
 # (test_install.sh installs into a temporary DESTDIR).
 AM_TESTS_ENVIRONMENT += PYTHON='$(PYTHON)'; MAKE='$(MAKE)'; export PYTHON MAKE;
+# test_reproducible.sh: the one path compiled into the program on purpose.
+AM_TESTS_ENVIRONMENT += pkgdatadir='$(pkgdatadir)'; export pkgdatadir;
 # The C API linked as users link it.
 check_PROGRAMS += tests/test_api
 TESTS += tests/test_api

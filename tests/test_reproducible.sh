@@ -23,8 +23,19 @@ objcopy -O binary --only-section=.rodata "$exe" "$tmp/rodata" 2>"$err" ||
 # build path is georeport's own then.
 paths="$src_abs $build_abs"
 [ -n "${sanitized:-}" ] && paths=$build_abs
+# The installed data folder ($(pkgdatadir), which the program links
+# from src/config/datadir.c) is the one path compiled in on purpose;
+# under make distcheck the prefix lies inside the source tree, so its
+# occurrences are taken out first.
+holds() {
+  tr '\000' '\n' <"$tmp/rodata" | awk -v p="$1" -v d="${pkgdatadir:-}" '
+    { while (d != "" && (i = index($0, d)) > 0)
+        $0 = substr($0, 1, i - 1) substr($0, i + length(d))
+      if (index($0, p)) found = 1 }
+    END { exit !found }'
+}
 for path in $paths; do
-  if grep -q -F -- "$path" "$tmp/rodata"; then
+  if holds "$path"; then
     fail "$path is compiled into $exe"
   else
     pass "no '$path' in the program's constants"
