@@ -516,6 +516,44 @@ START_TEST(legend_lines_apart_in_every_theme) {
 }
 END_TEST
 
+/* A reference line's style is its dash in every theme: the print theme
+ * drew the dotted optimum lines of slots 2 and 3 solid (dotted advanced
+ * by dotted); a line without a style keeps its role's dash. */
+START_TEST(vline_style_is_its_dash) {
+  theme th[16];
+  int nth = load_themes(th, 16);
+  static const char *const names[] = {"paper", "sim3d", "mission"};
+  int styled = 0, plain = 0;
+  for (int k = 0; k < nth; k++)
+    for (int n = 0; n < 3; n++) {
+      report r;
+      mission m;
+      load_report(names[n], NULL, &r, &m);
+      for (int i = 0; i < r.nfig; i++)
+        for (int j = 0; j < r.fig[i].npanels; j++) {
+          const report_panel *pn = &r.fig[i].panels[j];
+          for (int l = 0; l < pn->nvlines; l++) {
+            const report_vline *v = &pn->vlines[l];
+            plot_style s = report_vline_style(&th[k], v);
+            int want = v->dash >= 0 ? v->dash
+                       : v->color >= 0
+                           ? theme_palette_dash(&th[k], v->color)
+                           : theme_role_line(&th[k], v->role, 0).dash;
+            ck_assert_msg(s.dash == want, "%s/%s/%s line %d: dash %d, not %d",
+                          names[n], r.fig[i].id, th[k].name, l, s.dash, want);
+            styled += v->dash >= 0;
+            plain += v->dash < 0;
+          }
+        }
+      report_free(&r);
+    }
+  /* the shipped reports have both kinds: the optima dotted, the design
+   * point in its role's dash */
+  ck_assert_int_gt(styled, 0);
+  ck_assert_int_gt(plain, 0);
+}
+END_TEST
+
 static Suite *suite(void) {
   Suite *s = suite_create("theme_figures");
   TCase *tc = tcase_create("core");
@@ -527,6 +565,7 @@ static Suite *suite(void) {
   tcase_add_test(tc, legend_lines_apart_in_every_theme);
   tcase_add_test(tc, monte_carlo_legend);
   tcase_add_test(tc, sim3d_grid_refined_at_optima);
+  tcase_add_test(tc, vline_style_is_its_dash);
   suite_add_tcase(s, tc);
   return s;
 }

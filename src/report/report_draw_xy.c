@@ -66,6 +66,15 @@ static double vline_at(const report_panel *pn, const report_panel_data *d,
   return (double)NAN;
 }
 
+/* A line's style is its dash, not a variant of its slot's: "dotted"
+ * marks a curve's optimum in the curve's colour, dotted in every theme
+ * (print gives slots 2 and 3 dotted, which a variant turned solid). */
+plot_style report_vline_style(const theme *t, const report_vline *v) {
+  plot_style s = report_line_style(t, v->color, v->role, 0, NULL);
+  if (v->dash >= 0) s.dash = v->dash;
+  return s;
+}
+
 void report_draw_marks(plot_axes *ax, const report_panel *pn,
                        const report_panel_data *d, int lines) {
   for (int i = 0; !lines && i < pn->nhatch; i++) {
@@ -77,7 +86,7 @@ void report_draw_marks(plot_axes *ax, const report_panel *pn,
     const report_vline *v = &pn->vlines[i];
     double at = vline_at(pn, d, i);
     if (!isfinite(at)) continue; /* the model found no value: no line */
-    plot_style s = report_line_style(ax->t, v->color, v->role, v->dash, NULL);
+    plot_style s = report_vline_style(ax->t, v);
     plot_vline(ax, at / pn->x.factor, &s, v->label[0] ? v->label : NULL);
   }
 }

@@ -268,6 +268,9 @@ void report_axes_init(plot_axes *ax, const report_draw_ctx *c,
  * the theme's own): theme_curve_line / theme_role_line. */
 plot_style report_line_style(const theme *t, int slot, int role, int variant,
                              const char *label);
+/* The style of reference line v: its slot's or role's colour, its own
+ * `style` as the dash (the slot's or role's when it has none). */
+plot_style report_vline_style(const theme *t, const report_vline *v);
 /* plot_axes_layout (errors name the figure) and plot_axes_draw. */
 int report_axes_layout(plot_axes *ax, const report_draw_ctx *c,
                        const report_panel *pn, char *err, size_t errlen);

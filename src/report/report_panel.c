@@ -143,6 +143,7 @@ static int read_vline(rl_ctx *c, const config_setting_t *e, int i,
     v->at = 0.0; /* computed */
   }
   if (!rc) rc = rl_string(c, e, "label", v->label, sizeof v->label);
+  v->dash = -1; /* none given: the slot's or role's own dash */
   if (!rc) rc = rl_dash(c, e, "style", &v->dash);
   v->color = -1;
   v->role = THEME_ROLE_REFERENCE;
