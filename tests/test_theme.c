@@ -81,6 +81,34 @@ START_TEST(print_uses_dashes) {
 }
 END_TEST
 
+/* A spectrum in the print theme (two inks): the total noise lies on the
+ * dominant noise, so every noise differs from it in dash; the
+ * non-gravitational acceleration runs beside the quantum noise in
+ * noise_spec a), and they were both dotted (grey and black). */
+START_TEST(print_spectrum_dashes) {
+  char path[1024], err[256];
+  path_of(path, sizeof path, "themes/print.theme");
+  theme t;
+  ck_assert_int_eq(theme_load(path, &t, err, sizeof err), 0);
+  static const int noise[] = {THEME_ROLE_NOISE_AN, THEME_ROLE_NOISE_LPN,
+                              THEME_ROLE_NOISE_QN, THEME_ROLE_NOISE_NG};
+  int total = theme_role_line(&t, THEME_ROLE_TOTAL_NOISE, 0).dash;
+  int ngref = theme_role_line(&t, THEME_ROLE_NG_REFERENCE, 0).dash;
+  for (int i = 0; i < 4; i++) {
+    theme_line a = theme_role_line(&t, noise[i], 0);
+    ck_assert_msg(a.dash != total, "%s shares the total noise's dash",
+                  theme_role_name(noise[i]));
+    for (int j = 0; j < i; j++) {
+      theme_line b = theme_role_line(&t, noise[j], 0);
+      ck_assert_msg(a.dash != b.dash || fabs(a.color.r - b.color.r) > 0.25,
+                    "%s and %s", theme_role_name(noise[i]),
+                    theme_role_name(noise[j]));
+    }
+  }
+  ck_assert_int_ne(theme_role_line(&t, THEME_ROLE_NOISE_QN, 0).dash, ngref);
+}
+END_TEST
+
 /* A variant advances the slot's dash: distinct within a slot whatever
  * the slot's own dash (the colour-blind theme's slot 5 is dashed, and
  * its two delta_QN lines were both drawn dashed). */
@@ -195,6 +223,7 @@ static Suite *suite(void) {
   tcase_add_test(tc, shipped_themes_load);
   tcase_add_test(tc, paper_matches_default);
   tcase_add_test(tc, print_uses_dashes);
+  tcase_add_test(tc, print_spectrum_dashes);
   tcase_add_test(tc, variants_compose);
   tcase_add_test(tc, colours_parse);
   tcase_add_test(tc, bad_files);
