@@ -315,6 +315,33 @@ START_TEST(ref_label_avoids_curves) {
 }
 END_TEST
 
+/* A curve running just above a horizontal reference line along its
+ * whole length: the label goes below the line (the "1 cm EWH" of the
+ * mission report's field figure sat on a curve above it). */
+START_TEST(ref_label_takes_the_other_side) {
+  canvas c;
+  canvas_open(&c, 0, 0);
+  double X0 = plot_x_to_page(&c.ax, 0), X1 = plot_x_to_page(&c.ax, 10);
+  double Y = plot_y_to_page(&c.ax, 5);
+  double x[2] = {0, 10};
+  double yc = plot_page_to_y(&c.ax, Y - 6); /* 6 pt above the line */
+  double y[2] = {yc, yc};
+  plot_style s = plot_style_palette(&c.t, 0, NULL);
+  plot_line(&c.ax, x, y, 2, &s);
+  plot_style v = plot_style_palette(&c.t, 1, NULL);
+  ck_assert_int_eq(plot_hline(&c.ax, 5, &v, "1 cm EWH"), 0);
+  int above = 0, below = 0;
+  for (double X = X0 + 1; X < X1 - 1; X += 0.5)
+    for (double d = 2; d < 5; d += 0.5) {
+      above += same(pixel(&c, X, Y - d), v.color, 0.3);
+      below += same(pixel(&c, X, Y + d), v.color, 0.3);
+    }
+  ck_assert_int_gt(below, 5);
+  ck_assert_int_eq(above, 0);
+  canvas_close(&c);
+}
+END_TEST
+
 /* The legend picker, on boxes and segments in page points. */
 static const plot_rect BOX = {0, 0, 200, 100};
 enum { LW = 50, LH = 30 };
@@ -630,6 +657,7 @@ static Suite *suite(void) {
   tcase_add_test(tc, legend_pick_outside);
   tcase_add_test(tc, legend_columns_fit);
   tcase_add_test(tc, ref_label_avoids_curves);
+  tcase_add_test(tc, ref_label_takes_the_other_side);
   tcase_add_test(tc, cover_length_clips);
   tcase_add_test(tc, reference_line_on_edge_marked);
   tcase_add_test(tc, deterministic_pdf_svg);

@@ -231,50 +231,65 @@ int plot_hatch_region(plot_axes *ax, double x0, double x1, double y0,
   return PLOT_OK;
 }
 
-/* The text of a reference line beside it, on the side that stays inside
- * the box, recorded so that the legend leaves it readable. */
-/* Where along its line (0 the usual end: the top of a vertical line, the
- * right of a horizontal one; then the other end, then the middle) a
- * label box of the given size crosses the least of the curves drawn. */
-static double label_along(const plot_axes *ax, int vertical, double across,
-                          double w, double h) {
+/* Where beside its line a label box of w x h goes: on the side first
+ * named (across[0]; across[1] the other, if it stays inside the box),
+ * at the usual end (the top of a vertical line, the right of a
+ * horizontal one), the other end, the middle or the quarters, wherever
+ * it crosses the least of the curves and labels drawn (the "1 cm EWH"
+ * of a field figure sat on a curve at all three places of one side). */
+static void label_place(const plot_axes *ax, int vertical,
+                        const double across[2], double w, double h,
+                        double *at_across, double *at_along) {
   double len = vertical ? ax->ph : ax->pw, ext = vertical ? h : w;
   double start = vertical ? ax->py : ax->px;
-  const double at[3] = {vertical ? start + 4 : start + len - 4 - ext,
-                        vertical ? start + len - 4 - ext : start + 4,
-                        start + (len - ext) / 2};
-  double best = at[0], least = HUGE_VAL;
-  for (int k = 0; k < 3; k++) {
-    plot_rect r = vertical ? (plot_rect){across, at[k], w, h}
-                           : (plot_rect){at[k], across, w, h};
-    double c = plot_cover_length(&r, ax->seg, ax->nseg);
-    if (c < least - 1e-9) {
-      least = c;
-      best = at[k];
+  double lo = vertical ? ax->px : ax->py, hi = lo + (vertical ? ax->pw : ax->ph);
+  double wide = vertical ? w : h; /* the box's extent across the line */
+  double end = vertical ? start + 4 : start + len - 4 - ext;
+  double other = vertical ? start + len - 4 - ext : start + 4;
+  const double at[5] = {end, other, start + (len - ext) / 2,
+                        start + (len - ext) / 4, start + 3 * (len - ext) / 4};
+  double least = HUGE_VAL;
+  *at_across = across[0];
+  *at_along = at[0];
+  for (int side = 0; side < 2; side++) {
+    if (side && (across[1] < lo || across[1] + wide > hi)) continue;
+    for (int k = 0; k < 5; k++) {
+      plot_rect r = vertical ? (plot_rect){across[side], at[k], w, h}
+                             : (plot_rect){at[k], across[side], w, h};
+      double c = plot_cover_length(&r, ax->seg, ax->nseg);
+      if (c < least - 1e-9) {
+        least = c;
+        *at_across = across[side];
+        *at_along = at[k];
+      }
     }
   }
-  return best;
 }
 
+/* The text of a reference line beside it, on the side that stays inside
+ * the box, recorded so that the legend leaves it readable. */
 static void ref_text(plot_axes *ax, int vertical, double f, double X0,
                      double Y0, const plot_style *s, const char *text) {
   cairo_t *cr = ax->cr;
-  double tw, th, fs = ax->t->font_legend;
+  double tw, th, fs = ax->t->font_legend, a, b;
   plot_text_size(cr, ax->t, text, fs, 0, &tw, &th);
+  int flip = f > 0.9; /* near the far edge: left of, or below, the line */
   if (vertical) {
-    int left = f > 0.9;
-    double bx = left ? X0 - 2 - th : X0 + 2;
-    double y = label_along(ax, 1, bx, th, tw);
-    plot_text(cr, ax->t, X0 + (left ? -2 : 2), y, text, fs, s->color,
+    const double side[2] = {flip ? X0 - 2 - th : X0 + 2,
+                            flip ? X0 + 2 : X0 - 2 - th};
+    label_place(ax, 1, side, th, tw, &a, &b);
+    int left = a < X0;
+    plot_text(cr, ax->t, X0 + (left ? -2 : 2), b, text, fs, s->color,
               left ? PLOT_ANCHOR_SE : PLOT_ANCHOR_NE, M_PI / 2, 0);
-    plot_seg_box(ax, bx, y, th, tw);
+    plot_seg_box(ax, a, b, th, tw);
   } else {
-    int below = f > 0.9;
-    double by = below ? Y0 + 1.5 : Y0 - 1.5 - th;
-    double x = label_along(ax, 0, by, tw, th);
-    plot_text(cr, ax->t, x + tw, Y0 + (below ? 1.5 : -1.5), text, fs,
+    const double side[2] = {flip ? Y0 + 1.5 : Y0 - 1.5 - th,
+                            flip ? Y0 - 1.5 - th : Y0 + 1.5};
+    label_place(ax, 0, side, tw, th, &a, &b);
+    int below = a > Y0;
+    plot_text(cr, ax->t, b + tw, Y0 + (below ? 1.5 : -1.5), text, fs,
               s->color, below ? PLOT_ANCHOR_NE : PLOT_ANCHOR_SE, 0, 0);
-    plot_seg_box(ax, x, by, tw, th);
+    plot_seg_box(ax, b, a, tw, th);
   }
 }
 
