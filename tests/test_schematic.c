@@ -13,6 +13,7 @@
 #include "georeport/registry.h"
 #include "georeport/schematic.h"
 #include "testutil.h"
+#include "../src/plot/plot_internal.h" /* plot_record_texts */
 #include "../src/plot/schematic_internal.h"
 
 /* Draws kind on a recording surface; returns the inked area [pt^2]. */
@@ -31,6 +32,81 @@ static double ink(const char *kind, const schematic_args *a, const theme *t,
   cairo_surface_destroy(s);
   return iw * ih;
 }
+
+/* The labels of every schematic kind stand apart: no two text boxes
+ * overlap (less the logical boxes' leading, 18 % of a line above and
+ * below, and 0.5 pt at the sides).  Drawn in the default and print
+ * themes at print text sizes (8 pt labels, 7 pt ticks) and at the
+ * widths the paper report gives them (a double-column figure's half,
+ * 252 pt, and its whole, 504 pt; six-sat-drift only the whole): the
+ * 2L12 of tdisuper a) (ii) ran into its heading. */
+#define MAX_LABELS 256
+typedef struct {
+  int n;
+  plot_rect box[MAX_LABELS];
+  char text[MAX_LABELS][64];
+} labels;
+
+static void seen_label(const plot_rect *b, const char *markup, void *ctx) {
+  labels *l = ctx;
+  if (l->n >= MAX_LABELS) return;
+  double dy = 0.10 * b->h, dx = 0.5;
+  l->box[l->n] = (plot_rect){b->x + dx, b->y + dy, b->w - 2 * dx,
+                             b->h - 2 * dy};
+  snprintf(l->text[l->n], sizeof l->text[0], "%s", markup);
+  l->n++;
+}
+
+static int overlap(const plot_rect *a, const plot_rect *b) {
+  return a->x < b->x + b->w && b->x < a->x + a->w && a->y < b->y + b->h &&
+         b->y < a->y + a->h;
+}
+
+START_TEST(labels_apart) {
+  char path[1024], err[256] = "";
+  theme th[2];
+  theme_default(&th[0]);
+  snprintf(path, sizeof path, "%s/themes/print.theme", testutil_srcdir());
+  ck_assert_msg(theme_load(path, &th[1], err, sizeof err) == 0, "%s", err);
+  georeport_params p;
+  registry_defaults(&p);
+  int checked = 0, bad = 0;
+  for (int k = 0; k < 2; k++) {
+    theme t = th[k];
+    t.font_label = 8;
+    t.font_tick = t.font_legend = t.font_caption = 7;
+    t.font_title = 9;
+    for (int i = 0; i < schematic_kind_count(); i++)
+      for (int wi = 0; wi < 2; wi++) {
+        const char *kind = schematic_kind_name(i);
+        int six = strcmp(kind, "six-sat-drift") == 0;
+        if (six && !wi) continue; /* six pairs need a full 7 in column */
+        const char *fid = six ? "T6-DM" : "T3";
+        schematic_args a = {formation_builtin_find(fid), &p, SCHEMATIC_NOISES};
+        double w = wi ? 504 : 252, h = w / schematic_kind_aspect(kind);
+        labels l = {0};
+        cairo_surface_t *s =
+            cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, NULL);
+        cairo_t *cr = cairo_create(s);
+        ck_assert_int_eq(plot_record_texts(cr, seen_label, &l), 0);
+        ck_assert_msg(schematic_draw(cr, &t, kind, &a, 0, 0, w, h, err,
+                                     sizeof err) == 0, "%s: %s", kind, err);
+        for (int x = 0; x < l.n; x++)
+          for (int y = 0; y < x; y++)
+            if (overlap(&l.box[x], &l.box[y])) {
+              fprintf(stderr, "%s (%s, %.0f pt): \"%s\" and \"%s\" overlap\n",
+                      kind, th[k].name, w, l.text[x], l.text[y]);
+              bad++;
+            }
+        checked += l.n;
+        cairo_destroy(cr);
+        cairo_surface_destroy(s);
+      }
+  }
+  ck_assert_int_eq(bad, 0);
+  ck_assert_int_gt(checked, 100); /* the labels were seen */
+}
+END_TEST
 
 /* fig:scheme b) tells its four noises apart in every theme: the print
  * theme's palette made laser and accelerometer noise (and quantum and
@@ -301,6 +377,7 @@ static Suite *suite(void) {
   tcase_add_test(tc, errors);
   tcase_add_test(tc, removed_noises);
   tcase_add_test(tc, noise_styles_apart_in_every_theme);
+  tcase_add_test(tc, labels_apart);
   suite_add_tcase(s, tc);
   return s;
 }

@@ -44,6 +44,14 @@ void plot_legend_errorbar(cairo_t *cr, const theme *t, const plot_style *s,
 void plot_legend_draw(plot_axes *ax);
 /* Hands the finished axes to the recorder of plot_record_legends. */
 void plot_record_axes(const plot_axes *ax);
+/* For tests: fn gets the box (device space) of every label a schematic
+ * draws on cr, so that a test sees labels that overlap. */
+typedef void (*plot_text_fn)(const plot_rect *box, const char *markup,
+                             void *ctx);
+int plot_record_texts(cairo_t *cr, plot_text_fn fn, void *ctx);
+/* Hands a label's box (user space of cr) to that recorder, if any. */
+void plot_record_text(cairo_t *cr, double x, double y, double w, double h,
+                      const char *markup);
 /* Draws the colour bar recorded by plot_heatmap (plot_axes_finish). */
 void plot_colorbar_draw(plot_axes *ax);
 /* Width reserved right of the box for a colour bar [pt]. */

@@ -33,6 +33,10 @@ theme_color sch_noise_color(const sch_ctx *c, int which) {
 void sch_text(const sch_ctx *c, double x, double y, const char *markup,
               double size, theme_color col, int anchor) {
   plot_text(c->cr, c->t, x, y, markup, size / c->s, col, anchor, 0, 0);
+  double w, h;
+  plot_text_size(c->cr, c->t, markup, size / c->s, 0, &w, &h);
+  double fx = anchor % 3 * 0.5, fy = anchor / 3 * 0.5;
+  plot_record_text(c->cr, x - fx * w, y - fy * h, w, h, markup);
 }
 
 double sch_text_width(const sch_ctx *c, const char *markup, double size) {

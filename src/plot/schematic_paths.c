@@ -80,13 +80,15 @@ int sch_tdi_paths(const sch_ctx *c) {
   const theme_color cA[1] = {ca}, cB[1] = {cb};
   static const char *const tA[1] = {"2L<sub>12</sub>"};
   static const char *const tB[1] = {"2L<sub>23</sub>"};
-  double e1 = bar(c, x0, 134, la, cA, 1, tA);
-  double e2 = bar(c, x0, 160, lb, cB, 1, tB);
-  detector(c, e1 + 2, 134);
-  detector(c, e2 + 2, 160);
-  sch_text(c, x0 - 6, 147, "laser", t->font_tick,
+  /* the bars low enough that the first one's label clears the heading
+   * at print size (the 2L12 touched it) */
+  double e1 = bar(c, x0, 140, la, cA, 1, tA);
+  double e2 = bar(c, x0, 166, lb, cB, 1, tB);
+  detector(c, e1 + 2, 140);
+  detector(c, e2 + 2, 166);
+  sch_text(c, x0 - 6, 153, "laser", t->font_tick,
            sch_noise_color(c, SCH_LASER), PLOT_ANCHOR_E);
-  sch_text(c, c->W - 6, 147,
+  sch_text(c, c->W - 6, 153,
            "unequal lengths:\nlaser phase noise\ndoes not cancel",
            t->font_tick, fg, PLOT_ANCHOR_E);
   (void)e2;

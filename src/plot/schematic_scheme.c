@@ -49,10 +49,13 @@ int sch_geometry(const sch_ctx *c) {
   sch_arrow(c, x1 - 28, ys + 3, x2 + 28, ys + 3, red, 0.9, 1, 0);
   sch_satellite(c, x1, ys, 20, body_color());
   sch_satellite(c, x2, ys, 20, body_color());
-  sch_text(c, x1, ys + 10, "S<sub>1</sub>", t->font_label, t->foreground,
-           PLOT_ANCHOR_N);
-  sch_text(c, x2, ys + 10, "S<sub>2</sub>", t->font_label, t->foreground,
-           PLOT_ANCHOR_N);
+  /* each name on the outer side of its satellite: the distance line to
+   * the point mass and the x dimension arrive from the inner side (they
+   * crossed S1's name) */
+  sch_text(c, x1 + 4, ys + 10, "S<sub>1</sub>", t->font_label, t->foreground,
+           PLOT_ANCHOR_NW);
+  sch_text(c, x2 - 4, ys + 10, "S<sub>2</sub>", t->font_label, t->foreground,
+           PLOT_ANCHOR_NE);
   /* non-gravitational forces (blue), flight direction */
   theme_color blue = sch_noise_color(c, SCH_NG);
   for (int k = 0; k < 2; k++) {
