@@ -356,6 +356,69 @@ START_TEST(headline_agreement) {
 }
 END_TEST
 
+/* Rows follow their text: under a fixed 24 pt row the two-line cases and
+ * values of the headline table sat on the rules.  Drawn at 3 px/pt (as
+ * a PNG, hinted) in the default theme, every rule (a pixel row grey over
+ * most of the width) has 1 pt (2 to 4 px) free of ink above and below. */
+START_TEST(table_rows_follow_text) {
+  computed c;
+  compute_paper_figure("headline", &c);
+  theme t;
+  theme_default(&t);
+  report_draw_ctx dc = {&c.r, c.f, &c.d, &c.m.p, &t, NULL};
+  double w, h, w0, h0, s = 3.0;
+  report_figure_size_of(&dc, &w, &h);
+  report_figure_size(c.f, &w0, &h0);
+  ck_assert_double_gt(h, h0); /* wrapped rows: taller than one line each */
+  int W = (int)ceil(w * s), H = (int)ceil(h * s);
+  cairo_surface_t *img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, W, H);
+  cairo_t *cr = cairo_create(img);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_scale(cr, s, s);
+  dc.cr = cr;
+  char err[512] = "";
+  ck_assert_msg(report_draw_figure(&dc, 0, 0, w, h, err, sizeof err) == 0,
+                "%s", err);
+  cairo_surface_flush(img);
+  const unsigned char *px = cairo_image_surface_get_data(img);
+  int stride = cairo_image_surface_get_stride(img);
+  /* grey: a rule row (the 0.3 pt rules are faint when antialiased);
+   * dark: ink of text */
+  int *grey = calloc((size_t)H, sizeof *grey);
+  int *dark = calloc((size_t)H, sizeof *dark);
+  for (int y = 0; y < H; y++)
+    for (int x = 0; x < W; x++) {
+      const unsigned char *p = px + y * stride + 4 * x;
+      grey[y] += p[0] + p[1] + p[2] < 3 * 235;
+      dark[y] += p[0] + p[1] + p[2] < 3 * 160;
+    }
+  int rules = 0;
+  for (int y = 0; y < H; y++) {
+    if (grey[y] < W * 0.8) continue;
+    int end = y;
+    while (end + 1 < H && grey[end + 1] >= W * 0.8) end++;
+    for (int k = 1; k <= 3; k++) {
+      /* a faint antialiased edge row of the rule itself is allowed */
+      if (y - k - 1 >= 0)
+        ck_assert_msg(dark[y - k - 1] == 0, "ink %d px above the rule at "
+                      "%.1f pt", k + 1, y / s);
+      if (end + k + 1 < H)
+        ck_assert_msg(dark[end + k + 1] == 0, "ink %d px below the rule at "
+                      "%.1f pt", k + 1, end / s);
+    }
+    rules++;
+    y = end;
+  }
+  ck_assert_int_eq(rules, c.f->panels[0].nrows + 1);
+  free(grey);
+  free(dark);
+  cairo_destroy(cr);
+  cairo_surface_destroy(img);
+  computed_free(&c);
+}
+END_TEST
+
 /* The mission report marks the design point on every sweep panel: a
  * design line whose computed column is the mission's value of the x
  * parameter (here at the grace-next preset, so not a default); the
@@ -566,6 +629,7 @@ static Suite *suite(void) {
   tcase_add_test(tc, monte_carlo_legend);
   tcase_add_test(tc, sim3d_grid_refined_at_optima);
   tcase_add_test(tc, vline_style_is_its_dash);
+  tcase_add_test(tc, table_rows_follow_text);
   suite_add_tcase(s, tc);
   return s;
 }

@@ -31,7 +31,23 @@ static int columns_of(const report_figure *f) {
   return n < fit ? n : fit > 1 ? fit : 1;
 }
 
-static double cell_height(const report_panel *pn, double cw) {
+static const report_panel_data *data_of(const report_figure_data *d, int i) {
+  for (int k = 0; d && k < d->npanels; k++)
+    if (d->p[k].panel == i) return &d->p[k];
+  return NULL;
+}
+
+/* With c's data and theme a table has its measured height (its rows
+ * follow their text); without, an estimate of one line a row. */
+static double cell_height(const report_draw_ctx *c, int i, double cw) {
+  const report_panel *pn = &c->f->panels[i];
+  const report_panel_data *d = c->d && c->t ? data_of(c->d, i) : NULL;
+  if (pn->type == REPORT_TABLE && d) {
+    theme pt = c->f->width > 0 ? report_print_theme(c->t) : *c->t;
+    report_draw_ctx pc = *c;
+    pc.t = &pt;
+    return report_table_height(&pc, pn, d, cw);
+  }
   if (pn->type == REPORT_TABLE) return 70.0 + TABLE_ROW_H * pn->nrows;
   if (pn->type == REPORT_SCHEMATIC) {
     double a = schematic_kind_aspect(pn->kind);
@@ -42,13 +58,19 @@ static double cell_height(const report_panel *pn, double cw) {
 }
 
 void report_figure_size(const report_figure *f, double *w, double *h) {
+  report_draw_ctx c = {NULL, f, NULL, NULL, NULL, NULL};
+  report_figure_size_of(&c, w, h);
+}
+
+void report_figure_size_of(const report_draw_ctx *c, double *w, double *h) {
+  const report_figure *f = c->f;
   int cols = columns_of(f), rows = (f->npanels + cols - 1) / cols;
   double cw = f->width > 0 ? f->width / cols : CELL_W;
   if (!(f->width > 0) && f->npanels == 1 && f->panels[0].type == REPORT_TABLE)
     cw = 2 * CELL_W;
   double hmax = 0;
   for (int i = 0; i < f->npanels; i++)
-    hmax = fmax(hmax, cell_height(&f->panels[i], cw));
+    hmax = fmax(hmax, cell_height(c, i, cw));
   *w = cw * cols;
   *h = hmax * rows;
 }
@@ -134,11 +156,6 @@ int report_axes_layout(plot_axes *ax, const report_draw_ctx *c,
   return 0;
 }
 
-static const report_panel_data *data_of(const report_figure_data *d, int i) {
-  for (int k = 0; d && k < d->npanels; k++)
-    if (d->p[k].panel == i) return &d->p[k];
-  return NULL;
-}
 
 static int draw_schematic(const report_draw_ctx *c, const report_panel *pn,
                           double x, double y, double w, double h, char *err,

@@ -239,6 +239,12 @@ int report_draw_map(const report_draw_ctx *c, const report_panel *pn,
 int report_draw_table(const report_draw_ctx *c, const report_panel *pn,
                       const report_panel_data *d, double x, double y,
                       double w, double h, char *err, size_t errlen);
+/* The height a table panel w wide takes: each row as high as its
+ * tallest (wrapped) cell, measured in c's theme. */
+double report_table_height(const report_draw_ctx *c, const report_panel *pn,
+                           const report_panel_data *d, double w);
+/* report_figure_size, with c's data and theme measuring tables. */
+void report_figure_size_of(const report_draw_ctx *c, double *w, double *h);
 /* Range of the columns of a role in display units (finite, > 0 on log
  * axes), with a margin. */
 /* The same over the curves of one side (right: 0 left, 1 right, -1 both;

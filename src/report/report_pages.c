@@ -117,7 +117,7 @@ int report_page_summary(const report_draw_ctx *c, const report_figure *table,
     report_draw_ctx tc = *c;
     tc.f = table;
     tc.d = td;
-    report_figure_size(table, &fw, &fh);
+    report_figure_size_of(&tc, &fw, &fh);
     double s = fmin(tw / fw, h * 0.6 / fh);
     cairo_save(c->cr);
     cairo_translate(c->cr, MARGIN, y);
@@ -152,7 +152,7 @@ int report_page_figure(const report_draw_ctx *c, int number, double w,
   double top = MARGIN * 0.6 + c->t->font_title * 2.2;
   plot_text_size(c->cr, c->t, c->f->caption, c->t->font_caption, tw, &cw, &ch);
   double avail = h - top - ch - MARGIN * 0.9;
-  report_figure_size(c->f, &fw, &fh);
+  report_figure_size_of(c, &fw, &fh);
   double dh = fmin(avail, fh * tw / fw);
   int rc;
   if (c->f->width > 0) {

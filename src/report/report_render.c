@@ -20,7 +20,7 @@ int report_render_figure(const report_draw_ctx *c, const char *path,
   plot_output o;
   double w, h;
   char why[512];
-  report_figure_size(c->f, &w, &h);
+  report_figure_size_of(c, &w, &h);
   if (plot_surface_open(&o, path, format, w, h, dpi, why, sizeof why))
     return report_fail(c->r, 0, REPORT_EFAIL, err, errlen, "%s", why);
   set_title(&o, c->f->title, c->r->title);
