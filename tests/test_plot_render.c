@@ -342,6 +342,29 @@ START_TEST(ref_label_takes_the_other_side) {
 }
 END_TEST
 
+/* Curves just above and just below along the whole line: no place beside
+ * it is free, and its text becomes a legend entry in the line's style. */
+START_TEST(ref_label_to_legend_when_hemmed_in) {
+  canvas c;
+  canvas_open(&c, 0, 0);
+  double Y = plot_y_to_page(&c.ax, 5);
+  double x[2] = {0, 10};
+  plot_style s = plot_style_palette(&c.t, 0, NULL);
+  for (int k = -1; k <= 1; k += 2) {
+    double yc = plot_page_to_y(&c.ax, Y + 6 * k), y[2] = {yc, yc};
+    plot_line(&c.ax, x, y, 2, &s);
+  }
+  plot_style v = plot_style_palette(&c.t, 1, NULL);
+  v.dash = PLOT_DASH_DOTTED;
+  int n0 = c.ax.nlegend;
+  ck_assert_int_eq(plot_hline(&c.ax, 5, &v, "1 cm EWH"), 0);
+  ck_assert_int_eq(c.ax.nlegend, n0 + 1);
+  ck_assert_str_eq(c.ax.legend[n0].text, "1 cm EWH");
+  ck_assert_int_eq(c.ax.legend[n0].style.dash, PLOT_DASH_DOTTED);
+  canvas_close(&c);
+}
+END_TEST
+
 /* The legend picker, on boxes and segments in page points. */
 static const plot_rect BOX = {0, 0, 200, 100};
 enum { LW = 50, LH = 30 };
@@ -658,6 +681,7 @@ static Suite *suite(void) {
   tcase_add_test(tc, legend_columns_fit);
   tcase_add_test(tc, ref_label_avoids_curves);
   tcase_add_test(tc, ref_label_takes_the_other_side);
+  tcase_add_test(tc, ref_label_to_legend_when_hemmed_in);
   tcase_add_test(tc, cover_length_clips);
   tcase_add_test(tc, reference_line_on_edge_marked);
   tcase_add_test(tc, deterministic_pdf_svg);

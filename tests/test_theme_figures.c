@@ -82,6 +82,15 @@ static void check_panel(const plot_axes *ax, void *ctx) {
                   ax->legend_below ? "below" : "right of", 100 * share,
                   ax->legend_below ? "height" : "width");
   }
+  /* ... in the room its axes left (the 1 cm EWH line's text, moved to
+   * the legend in the smaller axes, made it a row taller than the room
+   * and it ran into the x axis's title) */
+  if (ax->legend_at == PLOT_LEGEND_OUTSIDE && ax->legend_pos == PLOT_LEGEND_OUTSIDE &&
+      ax->legend_room_bh > 0 && ax->legend_below)
+    ck_assert_msg(b->h <= ax->legend_room_bh + 0.5,
+                  "%s panel %s \"%s\": the legend below is %.1f pt high, "
+                  "its room %.1f pt", t->where, ax->panel, ax->title, b->h,
+                  ax->legend_room_bh);
   int inside = b->x >= ax->px && b->y >= ax->py &&
                b->x + b->w <= ax->px + ax->pw && b->y + b->h <= ax->py + ax->ph;
   ck_assert_msg(ax->legend_at != PLOT_LEGEND_OUTSIDE || !inside,

@@ -237,9 +237,9 @@ int plot_hatch_region(plot_axes *ax, double x0, double x1, double y0,
  * horizontal one), the other end, the middle or the quarters, wherever
  * it crosses the least of the curves and labels drawn (the "1 cm EWH"
  * of a field figure sat on a curve at all three places of one side). */
-static void label_place(const plot_axes *ax, int vertical,
-                        const double across[2], double w, double h,
-                        double *at_across, double *at_along) {
+static double label_place(const plot_axes *ax, int vertical,
+                          const double across[2], double w, double h,
+                          double *at_across, double *at_along) {
   double len = vertical ? ax->ph : ax->pw, ext = vertical ? h : w;
   double start = vertical ? ax->py : ax->px;
   double lo = vertical ? ax->px : ax->py, hi = lo + (vertical ? ax->pw : ax->ph);
@@ -264,10 +264,13 @@ static void label_place(const plot_axes *ax, int vertical,
       }
     }
   }
+  return least;
 }
 
-/* The text of a reference line beside it, on the side that stays inside
- * the box, recorded so that the legend leaves it readable. */
+/* The text of a reference line beside it, where it crosses nothing
+ * drawn, recorded so that the legend leaves it readable; where every
+ * place beside the line crosses a curve (the 1 cm EWH line of
+ * design_field runs between two curves), a legend entry instead. */
 static void ref_text(plot_axes *ax, int vertical, double f, double X0,
                      double Y0, const plot_style *s, const char *text) {
   cairo_t *cr = ax->cr;
@@ -277,7 +280,10 @@ static void ref_text(plot_axes *ax, int vertical, double f, double X0,
   if (vertical) {
     const double side[2] = {flip ? X0 - 2 - th : X0 + 2,
                             flip ? X0 + 2 : X0 - 2 - th};
-    label_place(ax, 1, side, th, tw, &a, &b);
+    if (label_place(ax, 1, side, th, tw, &a, &b) > 0) {
+      plot_legend_add(ax, 0, s, text);
+      return;
+    }
     int left = a < X0;
     plot_text(cr, ax->t, X0 + (left ? -2 : 2), b, text, fs, s->color,
               left ? PLOT_ANCHOR_SE : PLOT_ANCHOR_NE, M_PI / 2, 0);
@@ -285,7 +291,10 @@ static void ref_text(plot_axes *ax, int vertical, double f, double X0,
   } else {
     const double side[2] = {flip ? Y0 + 1.5 : Y0 - 1.5 - th,
                             flip ? Y0 - 1.5 - th : Y0 + 1.5};
-    label_place(ax, 0, side, tw, th, &a, &b);
+    if (label_place(ax, 0, side, tw, th, &a, &b) > 0) {
+      plot_legend_add(ax, 0, s, text);
+      return;
+    }
     int below = a > Y0;
     plot_text(cr, ax->t, b + tw, Y0 + (below ? 1.5 : -1.5), text, fs,
               s->color, below ? PLOT_ANCHOR_NE : PLOT_ANCHOR_SE, 0, 0);

@@ -132,6 +132,14 @@ void report_axes_finish(plot_axes *ax, const report_draw_ctx *c) {
     fit->h = ax->legend_h;
     fit->bw = ax->legend_bw;
     fit->bh = ax->legend_bh;
+  } else if (fit && fit->outside && ax->legend_pos == PLOT_LEGEND_OUTSIDE &&
+             ax->nlegend > 0) {
+    /* the legend may have grown in the smaller axes (a reference line's
+     * text that found no free place beside it): the room it needs */
+    fit->w = fmax(fit->w, ax->legend_w);
+    fit->h = fmax(fit->h, ax->legend_h);
+    fit->bw = fmax(fit->bw, ax->legend_bw);
+    fit->bh = fmax(fit->bh, ax->legend_bh);
   }
 }
 
@@ -204,21 +212,35 @@ static int draw_panel_once(const report_draw_ctx *c, int i, double x,
   }
 }
 
+/* The panel on a recording surface, telling fit about its legend. */
+static int draw_panel_recorded(const report_draw_ctx *c, int i, double x,
+                               double y, double w, double h,
+                               report_legend_fit *fit, char *err,
+                               size_t errlen) {
+  report_draw_ctx dc = *c;
+  cairo_surface_t *rec =
+      cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, NULL);
+  dc.cr = cairo_create(rec);
+  cairo_set_user_data(dc.cr, &fit_key, fit, NULL);
+  int rc = draw_panel_once(&dc, i, x, y, w, h, err, errlen);
+  cairo_destroy(dc.cr);
+  cairo_surface_destroy(rec);
+  return rc;
+}
+
 /* The panel, first on a recording surface to see whether its legend
  * fits inside; if not, again with the legend outside. */
 static int draw_panel(const report_draw_ctx *c, int i, double x, double y,
                       double w, double h, char *err, size_t errlen) {
   report_legend_fit fit = {0, 0, 0, 0, 0, 0};
-  report_draw_ctx dc = *c;
-  cairo_surface_t *rec =
-      cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, NULL);
-  dc.cr = cairo_create(rec);
-  cairo_set_user_data(dc.cr, &fit_key, &fit, NULL);
-  int rc = draw_panel_once(&dc, i, x, y, w, h, err, errlen);
-  cairo_destroy(dc.cr);
-  cairo_surface_destroy(rec);
+  int rc = draw_panel_recorded(c, i, x, y, w, h, &fit, err, errlen);
   if (rc) return rc;
   fit.outside = fit.full;
+  /* outside: once more, to see whether the legend grows in the axes
+   * that its room leaves */
+  if (fit.outside)
+    rc = draw_panel_recorded(c, i, x, y, w, h, &fit, err, errlen);
+  if (rc) return rc;
   cairo_set_user_data(c->cr, &fit_key, &fit, NULL);
   cairo_save(c->cr);
   rc = draw_panel_once(c, i, x, y, w, h, err, errlen);

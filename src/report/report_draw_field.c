@@ -83,7 +83,10 @@ static void threshold_line(plot_axes *ax, const report_panel *pn) {
   char label[64], num[32];
   report_format_value(pn->field.threshold * 100, num, sizeof num);
   snprintf(label, sizeof label, "%s cm EWH", num);
-  plot_style s = report_line_style(ax->t, -1, THEME_ROLE_REFERENCE, 2, NULL);
+  /* dashed: Kaula's rule takes the role dash-dot; dotted was the print
+   * theme's slot 3 (alpha_T6,DM), which the line's legend entry, when
+   * no place beside it is free, then could not be told from */
+  plot_style s = report_line_style(ax->t, -1, THEME_ROLE_REFERENCE, 1, NULL);
   plot_hline(ax, pn->field.threshold / pn->y.factor, &s, label);
 }
 

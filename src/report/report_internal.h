@@ -178,8 +178,9 @@ int report_curve_quantity(const report_panel *pn, const report_curve *c);
 
 /* ---- drawing (report_draw*.c) ---- */
 /* A panel whose legend covers curves wherever it goes inside is drawn
- * twice: first to learn that (full) and the legend's size, then with the
- * legend outside and room for it.  report_draw_figure hangs it on the
+ * first to learn that (full) and the legend's size, then once more with
+ * the legend outside (its size may grow in the smaller axes: the larger
+ * counts), then with room for it.  report_draw_figure hangs it on the
  * panel's cairo_t (user data), for report_axes_init / _finish. */
 typedef struct {
   int full;          /* out: an inside legend found no free spot        */
