@@ -82,6 +82,15 @@ static void check_panel(const plot_axes *ax, void *ctx) {
                   ax->legend_below ? "below" : "right of", 100 * share,
                   ax->legend_below ? "height" : "width");
   }
+  /* ... in the room its axes left (the 1 cm EWH line's text, moved to
+   * the legend in the smaller axes, made it a row taller than the room
+   * and it ran into the x axis's title) */
+  if (ax->legend_at == PLOT_LEGEND_OUTSIDE && ax->legend_pos == PLOT_LEGEND_OUTSIDE &&
+      ax->legend_room_bh > 0 && ax->legend_below)
+    ck_assert_msg(b->h <= ax->legend_room_bh + 0.5,
+                  "%s panel %s \"%s\": the legend below is %.1f pt high, "
+                  "its room %.1f pt", t->where, ax->panel, ax->title, b->h,
+                  ax->legend_room_bh);
   int inside = b->x >= ax->px && b->y >= ax->py &&
                b->x + b->w <= ax->px + ax->pw && b->y + b->h <= ax->py + ax->ph;
   ck_assert_msg(ax->legend_at != PLOT_LEGEND_OUTSIDE || !inside,
@@ -356,6 +365,69 @@ START_TEST(headline_agreement) {
 }
 END_TEST
 
+/* Rows follow their text: under a fixed 24 pt row the two-line cases and
+ * values of the headline table sat on the rules.  Drawn at 3 px/pt (as
+ * a PNG, hinted) in the default theme, every rule (a pixel row grey over
+ * most of the width) has 1 pt (2 to 4 px) free of ink above and below. */
+START_TEST(table_rows_follow_text) {
+  computed c;
+  compute_paper_figure("headline", &c);
+  theme t;
+  theme_default(&t);
+  report_draw_ctx dc = {&c.r, c.f, &c.d, &c.m.p, &t, NULL};
+  double w, h, w0, h0, s = 3.0;
+  report_figure_size_of(&dc, &w, &h);
+  report_figure_size(c.f, &w0, &h0);
+  ck_assert_double_gt(h, h0); /* wrapped rows: taller than one line each */
+  int W = (int)ceil(w * s), H = (int)ceil(h * s);
+  cairo_surface_t *img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, W, H);
+  cairo_t *cr = cairo_create(img);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_scale(cr, s, s);
+  dc.cr = cr;
+  char err[512] = "";
+  ck_assert_msg(report_draw_figure(&dc, 0, 0, w, h, err, sizeof err) == 0,
+                "%s", err);
+  cairo_surface_flush(img);
+  const unsigned char *px = cairo_image_surface_get_data(img);
+  int stride = cairo_image_surface_get_stride(img);
+  /* grey: a rule row (the 0.3 pt rules are faint when antialiased);
+   * dark: ink of text */
+  int *grey = calloc((size_t)H, sizeof *grey);
+  int *dark = calloc((size_t)H, sizeof *dark);
+  for (int y = 0; y < H; y++)
+    for (int x = 0; x < W; x++) {
+      const unsigned char *p = px + y * stride + 4 * x;
+      grey[y] += p[0] + p[1] + p[2] < 3 * 235;
+      dark[y] += p[0] + p[1] + p[2] < 3 * 160;
+    }
+  int rules = 0;
+  for (int y = 0; y < H; y++) {
+    if (grey[y] < W * 0.8) continue;
+    int end = y;
+    while (end + 1 < H && grey[end + 1] >= W * 0.8) end++;
+    for (int k = 1; k <= 3; k++) {
+      /* a faint antialiased edge row of the rule itself is allowed */
+      if (y - k - 1 >= 0)
+        ck_assert_msg(dark[y - k - 1] == 0, "ink %d px above the rule at "
+                      "%.1f pt", k + 1, y / s);
+      if (end + k + 1 < H)
+        ck_assert_msg(dark[end + k + 1] == 0, "ink %d px below the rule at "
+                      "%.1f pt", k + 1, end / s);
+    }
+    rules++;
+    y = end;
+  }
+  ck_assert_int_eq(rules, c.f->panels[0].nrows + 1);
+  free(grey);
+  free(dark);
+  cairo_destroy(cr);
+  cairo_surface_destroy(img);
+  computed_free(&c);
+}
+END_TEST
+
 /* The mission report marks the design point on every sweep panel: a
  * design line whose computed column is the mission's value of the x
  * parameter (here at the grace-next preset, so not a default); the
@@ -516,6 +588,44 @@ START_TEST(legend_lines_apart_in_every_theme) {
 }
 END_TEST
 
+/* A reference line's style is its dash in every theme: the print theme
+ * drew the dotted optimum lines of slots 2 and 3 solid (dotted advanced
+ * by dotted); a line without a style keeps its role's dash. */
+START_TEST(vline_style_is_its_dash) {
+  theme th[16];
+  int nth = load_themes(th, 16);
+  static const char *const names[] = {"paper", "sim3d", "mission"};
+  int styled = 0, plain = 0;
+  for (int k = 0; k < nth; k++)
+    for (int n = 0; n < 3; n++) {
+      report r;
+      mission m;
+      load_report(names[n], NULL, &r, &m);
+      for (int i = 0; i < r.nfig; i++)
+        for (int j = 0; j < r.fig[i].npanels; j++) {
+          const report_panel *pn = &r.fig[i].panels[j];
+          for (int l = 0; l < pn->nvlines; l++) {
+            const report_vline *v = &pn->vlines[l];
+            plot_style s = report_vline_style(&th[k], v);
+            int want = v->dash >= 0 ? v->dash
+                       : v->color >= 0
+                           ? theme_palette_dash(&th[k], v->color)
+                           : theme_role_line(&th[k], v->role, 0).dash;
+            ck_assert_msg(s.dash == want, "%s/%s/%s line %d: dash %d, not %d",
+                          names[n], r.fig[i].id, th[k].name, l, s.dash, want);
+            styled += v->dash >= 0;
+            plain += v->dash < 0;
+          }
+        }
+      report_free(&r);
+    }
+  /* the shipped reports have both kinds: the optima dotted, the design
+   * point in its role's dash */
+  ck_assert_int_gt(styled, 0);
+  ck_assert_int_gt(plain, 0);
+}
+END_TEST
+
 static Suite *suite(void) {
   Suite *s = suite_create("theme_figures");
   TCase *tc = tcase_create("core");
@@ -527,6 +637,8 @@ static Suite *suite(void) {
   tcase_add_test(tc, legend_lines_apart_in_every_theme);
   tcase_add_test(tc, monte_carlo_legend);
   tcase_add_test(tc, sim3d_grid_refined_at_optima);
+  tcase_add_test(tc, vline_style_is_its_dash);
+  tcase_add_test(tc, table_rows_follow_text);
   suite_add_tcase(s, tc);
   return s;
 }

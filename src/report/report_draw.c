@@ -31,7 +31,23 @@ static int columns_of(const report_figure *f) {
   return n < fit ? n : fit > 1 ? fit : 1;
 }
 
-static double cell_height(const report_panel *pn, double cw) {
+static const report_panel_data *data_of(const report_figure_data *d, int i) {
+  for (int k = 0; d && k < d->npanels; k++)
+    if (d->p[k].panel == i) return &d->p[k];
+  return NULL;
+}
+
+/* With c's data and theme a table has its measured height (its rows
+ * follow their text); without, an estimate of one line a row. */
+static double cell_height(const report_draw_ctx *c, int i, double cw) {
+  const report_panel *pn = &c->f->panels[i];
+  const report_panel_data *d = c->d && c->t ? data_of(c->d, i) : NULL;
+  if (pn->type == REPORT_TABLE && d) {
+    theme pt = c->f->width > 0 ? report_print_theme(c->t) : *c->t;
+    report_draw_ctx pc = *c;
+    pc.t = &pt;
+    return report_table_height(&pc, pn, d, cw);
+  }
   if (pn->type == REPORT_TABLE) return 70.0 + TABLE_ROW_H * pn->nrows;
   if (pn->type == REPORT_SCHEMATIC) {
     double a = schematic_kind_aspect(pn->kind);
@@ -42,13 +58,19 @@ static double cell_height(const report_panel *pn, double cw) {
 }
 
 void report_figure_size(const report_figure *f, double *w, double *h) {
+  report_draw_ctx c = {NULL, f, NULL, NULL, NULL, NULL};
+  report_figure_size_of(&c, w, h);
+}
+
+void report_figure_size_of(const report_draw_ctx *c, double *w, double *h) {
+  const report_figure *f = c->f;
   int cols = columns_of(f), rows = (f->npanels + cols - 1) / cols;
   double cw = f->width > 0 ? f->width / cols : CELL_W;
   if (!(f->width > 0) && f->npanels == 1 && f->panels[0].type == REPORT_TABLE)
     cw = 2 * CELL_W;
   double hmax = 0;
   for (int i = 0; i < f->npanels; i++)
-    hmax = fmax(hmax, cell_height(&f->panels[i], cw));
+    hmax = fmax(hmax, cell_height(c, i, cw));
   *w = cw * cols;
   *h = hmax * rows;
 }
@@ -110,6 +132,14 @@ void report_axes_finish(plot_axes *ax, const report_draw_ctx *c) {
     fit->h = ax->legend_h;
     fit->bw = ax->legend_bw;
     fit->bh = ax->legend_bh;
+  } else if (fit && fit->outside && ax->legend_pos == PLOT_LEGEND_OUTSIDE &&
+             ax->nlegend > 0) {
+    /* the legend may have grown in the smaller axes (a reference line's
+     * text that found no free place beside it): the room it needs */
+    fit->w = fmax(fit->w, ax->legend_w);
+    fit->h = fmax(fit->h, ax->legend_h);
+    fit->bw = fmax(fit->bw, ax->legend_bw);
+    fit->bh = fmax(fit->bh, ax->legend_bh);
   }
 }
 
@@ -134,11 +164,6 @@ int report_axes_layout(plot_axes *ax, const report_draw_ctx *c,
   return 0;
 }
 
-static const report_panel_data *data_of(const report_figure_data *d, int i) {
-  for (int k = 0; d && k < d->npanels; k++)
-    if (d->p[k].panel == i) return &d->p[k];
-  return NULL;
-}
 
 static int draw_schematic(const report_draw_ctx *c, const report_panel *pn,
                           double x, double y, double w, double h, char *err,
@@ -187,21 +212,35 @@ static int draw_panel_once(const report_draw_ctx *c, int i, double x,
   }
 }
 
+/* The panel on a recording surface, telling fit about its legend. */
+static int draw_panel_recorded(const report_draw_ctx *c, int i, double x,
+                               double y, double w, double h,
+                               report_legend_fit *fit, char *err,
+                               size_t errlen) {
+  report_draw_ctx dc = *c;
+  cairo_surface_t *rec =
+      cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, NULL);
+  dc.cr = cairo_create(rec);
+  cairo_set_user_data(dc.cr, &fit_key, fit, NULL);
+  int rc = draw_panel_once(&dc, i, x, y, w, h, err, errlen);
+  cairo_destroy(dc.cr);
+  cairo_surface_destroy(rec);
+  return rc;
+}
+
 /* The panel, first on a recording surface to see whether its legend
  * fits inside; if not, again with the legend outside. */
 static int draw_panel(const report_draw_ctx *c, int i, double x, double y,
                       double w, double h, char *err, size_t errlen) {
   report_legend_fit fit = {0, 0, 0, 0, 0, 0};
-  report_draw_ctx dc = *c;
-  cairo_surface_t *rec =
-      cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, NULL);
-  dc.cr = cairo_create(rec);
-  cairo_set_user_data(dc.cr, &fit_key, &fit, NULL);
-  int rc = draw_panel_once(&dc, i, x, y, w, h, err, errlen);
-  cairo_destroy(dc.cr);
-  cairo_surface_destroy(rec);
+  int rc = draw_panel_recorded(c, i, x, y, w, h, &fit, err, errlen);
   if (rc) return rc;
   fit.outside = fit.full;
+  /* outside: once more, to see whether the legend grows in the axes
+   * that its room leaves */
+  if (fit.outside)
+    rc = draw_panel_recorded(c, i, x, y, w, h, &fit, err, errlen);
+  if (rc) return rc;
   cairo_set_user_data(c->cr, &fit_key, &fit, NULL);
   cairo_save(c->cr);
   rc = draw_panel_once(c, i, x, y, w, h, err, errlen);

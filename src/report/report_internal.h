@@ -178,8 +178,9 @@ int report_curve_quantity(const report_panel *pn, const report_curve *c);
 
 /* ---- drawing (report_draw*.c) ---- */
 /* A panel whose legend covers curves wherever it goes inside is drawn
- * twice: first to learn that (full) and the legend's size, then with the
- * legend outside and room for it.  report_draw_figure hangs it on the
+ * first to learn that (full) and the legend's size, then once more with
+ * the legend outside (its size may grow in the smaller axes: the larger
+ * counts), then with room for it.  report_draw_figure hangs it on the
  * panel's cairo_t (user data), for report_axes_init / _finish. */
 typedef struct {
   int full;          /* out: an inside legend found no free spot        */
@@ -239,6 +240,12 @@ int report_draw_map(const report_draw_ctx *c, const report_panel *pn,
 int report_draw_table(const report_draw_ctx *c, const report_panel *pn,
                       const report_panel_data *d, double x, double y,
                       double w, double h, char *err, size_t errlen);
+/* The height a table panel w wide takes: each row as high as its
+ * tallest (wrapped) cell, measured in c's theme. */
+double report_table_height(const report_draw_ctx *c, const report_panel *pn,
+                           const report_panel_data *d, double w);
+/* report_figure_size, with c's data and theme measuring tables. */
+void report_figure_size_of(const report_draw_ctx *c, double *w, double *h);
 /* Range of the columns of a role in display units (finite, > 0 on log
  * axes), with a margin. */
 /* The same over the curves of one side (right: 0 left, 1 right, -1 both;
@@ -268,6 +275,9 @@ void report_axes_init(plot_axes *ax, const report_draw_ctx *c,
  * the theme's own): theme_curve_line / theme_role_line. */
 plot_style report_line_style(const theme *t, int slot, int role, int variant,
                              const char *label);
+/* The style of reference line v: its slot's or role's colour, its own
+ * `style` as the dash (the slot's or role's when it has none). */
+plot_style report_vline_style(const theme *t, const report_vline *v);
 /* plot_axes_layout (errors name the figure) and plot_axes_draw. */
 int report_axes_layout(plot_axes *ax, const report_draw_ctx *c,
                        const report_panel *pn, char *err, size_t errlen);
