@@ -256,7 +256,7 @@ static void print_version(void) {
   /* The version of the libgeoreport.so it runs on, which need not be
    * the one it was built with. */
   printf("georeport %s\nlibgeoreport %s\n", PACKAGE_VERSION, georeport_version());
-  fputs("Copyright (C) 2026 the georeport authors.\n"
+  fputs("Copyright (C) 2026 The georeport developers.\n"
         "License GPL-3.0-or-later: GNU GPL version 3 or later "
         "<https://gnu.org/licenses/gpl.html>.\n"
         "This is free software: you are free to change and redistribute it.\n"

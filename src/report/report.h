@@ -100,7 +100,7 @@ typedef struct {
 typedef struct {
   double at;                  /* [SI], NaN when computed               */
   char label[REPORT_STR];
-  int dash;                   /* plot_dash                             */
+  int dash;                   /* plot_dash, -1 = the slot's or role's */
   int color;                  /* palette slot, -1 = the role's        */
   int role;                   /* theme_role (default: reference)       */
   int quantity;               /* quantity_t, -1 = fixed `at`, or
