@@ -404,6 +404,24 @@ START_TEST(labelled_ticks_any_range) {
 }
 END_TEST
 
+/* Ten decades: minors at 2..9 x 10^n when a decade has 30 pt or more,
+ * only the decades (labelled or not) when it has less. */
+START_TEST(log_minors_thinned_on_short_axes) {
+  plot_ticks t;
+  plot_ticks_log(1e-5, 1e5, 6, &t);
+  ck_assert_ptr_nonnull(find_tick(&t, 2e-3));
+  int before = t.n, majors = count_major(&t);
+  plot_ticks_thin_log(&t, 1e-5, 1e5, 10 * PLOT_LOG_MINOR_DECADE_PT);
+  ck_assert_int_eq(t.n, before); /* 30 pt a decade: kept */
+  plot_ticks_thin_log(&t, 1e-5, 1e5, 150.0);
+  ck_assert_int_eq(count_major(&t), majors);
+  ck_assert_int_eq(t.n, 11); /* 1e-5 .. 1e5, every decade */
+  ck_assert_ptr_null(find_tick(&t, 2e-3));
+  ck_assert_ptr_nonnull(find_tick(&t, 1e-3));
+  assert_sorted_in(&t, 1e-5, 1e5);
+}
+END_TEST
+
 static Suite *suite(void) {
   Suite *s = suite_create("plot_ticks");
   TCase *tc = tcase_create("core");
@@ -421,6 +439,7 @@ static Suite *suite(void) {
   tcase_add_test(tc, marching_squares);
   tcase_add_test(tc, marching_squares_log);
   tcase_add_test(tc, log_one_format_per_axis);
+  tcase_add_test(tc, log_minors_thinned_on_short_axes);
   suite_add_tcase(s, tc);
   return s;
 }

@@ -69,6 +69,14 @@ int plot_ticks_linear(double min, double max, int target, plot_ticks *out);
  * Returns 0 or PLOT_EINVAL (non-positive or non-finite bounds). */
 int plot_ticks_log(double min, double max, int target, plot_ticks *out);
 
+/* Drops the 2..9 x 10^n minor ticks of a log axis drawn len pt long when
+ * a decade is shorter than PLOT_LOG_MINOR_DECADE_PT: the 8-9 gap (0.05
+ * decade) would be under 1.5 pt and the minors merge into a bar (issue
+ * 12: ten decades on a single-column panel).  Unlabelled decade ticks
+ * stay. */
+#define PLOT_LOG_MINOR_DECADE_PT 30.0
+void plot_ticks_thin_log(plot_ticks *t, double min, double max, double len);
+
 /* Formats a tick value as Pango markup, locale-independently.
  * Linear (is_log = 0): with as many decimals as the step needs
  * ("0.375", "-3", "1.5"), "0" for values within step*1e-9 of zero, and

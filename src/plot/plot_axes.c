@@ -104,9 +104,10 @@ static int check_axis(plot_axis *a, const char *which, char *err,
 static void axis_ticks(const plot_axis *a, double len, double per,
                        plot_ticks *t) {
   int target = a->target_ticks > 0 ? a->target_ticks : (int)(len / per + 0.5);
-  if (a->scale == PLOT_LOG)
+  if (a->scale == PLOT_LOG) {
     plot_ticks_log(a->min, a->max, target, t);
-  else
+    plot_ticks_thin_log(t, a->min, a->max, len);
+  } else
     plot_ticks_linear(a->min, a->max, target, t);
 }
 

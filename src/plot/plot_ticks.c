@@ -209,3 +209,15 @@ int plot_ticks_log(double min, double max, int target, plot_ticks *out) {
   sort_ticks(out);
   return PLOT_OK;
 }
+
+void plot_ticks_thin_log(plot_ticks *t, double min, double max, double len) {
+  double decades = fabs(log10(max / min));
+  if (!(decades > 0) || len / decades >= PLOT_LOG_MINOR_DECADE_PT) return;
+  int k = 0;
+  for (int i = 0; i < t->n; i++) {
+    double e = log10(t->t[i].value);
+    int decade = fabs(e - nearbyint(e)) < 1e-9;
+    if (t->t[i].major || decade) t->t[k++] = t->t[i];
+  }
+  t->n = k;
+}
