@@ -57,7 +57,8 @@ static const tui_key table[] = {
      "when it lies on an edge of the search, marked < or >)"},
     {TUI_ACT_SOLVE, {'s'}, "s",
      "solve: set a parameter so that a result reaches a value; type "
-     "PARAM: RESULT=VALUE, e.g. P0: qn_share(O2)=0.5 or L: mdm_kg(T3)=0.3 Gt "
+     "PARAM: RESULT=VALUE, e.g. P0: qn_share(O2)=0.5, L: mdm_kg(T3)=0.3 Gt "
+     "or a0: field_resolution_km(O2)=1500 (the field panel's quick look) "
      "(names as --print --json; the range is the registry's)"},
     {TUI_ACT_MASS_KG, {'K'}, "K",
      "masses in kg instead of t, kt, Mt, Gt (typed values take both: 0.3 Gt)"},
