@@ -39,7 +39,8 @@ static int set_value(georeport_params *p, const registry_param *r, int k) {
   char why[200];
   double v;
   if (r->kind == PARAM_CHOICE) {
-    if (!r->choices[k]) return -1;
+    for (int j = 0; j <= k; j++) /* NULL-terminated: never read past it */
+      if (!r->choices[j]) return -1;
     v = k;
   } else {
     if (k > 2) return -1;

@@ -369,7 +369,8 @@ static char *apply(const char *t, edits *ed) {
   size_t len = 0, at = 0;
   FILE *f = open_memstream(&buf, &len);
   if (!f) return NULL;
-  qsort(ed->v, (size_t)ed->n, sizeof *ed->v, by_start);
+  if (ed->n > 1) /* no edits: v may be NULL, which qsort may not get */
+    qsort(ed->v, (size_t)ed->n, sizeof *ed->v, by_start);
   for (int i = 0; i < ed->n; i++) {
     fwrite(t + at, 1, ed->v[i].start - at, f);
     fputs(ed->v[i].text, f);
