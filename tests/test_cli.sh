@@ -205,4 +205,11 @@ printf 'mission = {\n L = "3 kg"; };\n' | "$prog" --print -c - >"$out" 2>"$err"
 [ $? -eq 2 ] && grep -q '^georeport: <stdin>:2: L: ' "$err" &&
   pass "-c - error names <stdin>:2" || fail "-c - error: $(cat "$err")"
 
+# A zero prints as zero: 100 mrad pointing leaves no squeezing, which
+# came out as "-0.00e+00 dB".
+if run 0 "--print pointing 100 mrad" --print --set "pointing=100 mrad"; then
+  grep -q -- '-0\.00e+00' "$out" && fail "--print shows -0.00e+00" ||
+    pass "--print: no negative zero"
+fi
+
 finish

@@ -22,6 +22,7 @@ static const char *const header_params[] = {
 /* "inf" for an undetectable mass, "-" for a missing figure; the
  * footnotes say why. */
 static void sci(double v, char *buf, size_t len) {
+  if (v == 0) v = 0.0; /* -0 (e.g. no squeezing left) prints as 0 */
   if (isfinite(v))
     snprintf(buf, len, "%.2e", v);
   else
