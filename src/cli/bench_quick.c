@@ -19,17 +19,12 @@
 #include <time.h>
 
 #include "field/field_quick.h"
+#include "model/cpu_clock.h"
 #include "cli.h"
 #include "sim3d/sim3d.h"
 
 #define BENCH_QUICK_DAYS 30
 #define BENCH_QUICK_REPEATS 9
-
-static double thread_cpu(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 typedef struct {
   double setup, run, kept; /* seconds, best of the repeats */
@@ -42,14 +37,14 @@ static int quick_once(const engine_formation *f, const georeport_params *p,
                       quick_times *t) {
   field_problem pb;
   field_result r, rk;
-  double t0 = thread_cpu();
+  double t0 = cpu_clock_thread();
   int rc = field_problem_init(&pb, f, p, s);
-  double t1 = thread_cpu();
+  double t1 = cpu_clock_thread();
   if (rc) return rc;
   rc = field_quick_run(&pb, love, 0.01, &r);
-  double t2 = thread_cpu();
+  double t2 = cpu_clock_thread();
   if (!rc) rc = field_quick_run_ws(w, &pb, love, 0.01, &rk);
-  double t3 = thread_cpu();
+  double t3 = cpu_clock_thread();
   t->setup = fmin(t->setup, t1 - t0);
   t->run = fmin(t->run, t2 - t1);
   t->kept = fmin(t->kept, t3 - t2);

@@ -24,7 +24,8 @@ libgrcore_la_SOURCES = \
 	src/model/optimum_cache.c \
 	src/model/optimum_cache.h \
 	src/model/parallel.h \
-	src/model/jobs.h
+	src/model/jobs.h \
+	src/model/cpu_clock.h
 libgrcore_la_SOURCES += \
 	src/model/params.h src/model/constants.h \
 	src/model/spectra.h src/model/optics.h \

@@ -13,6 +13,7 @@
 #include <time.h>
 
 #include "app.h"
+#include "model/cpu_clock.h"
 
 #define BENCH_ROWS 40
 #define BENCH_COLS 120
@@ -41,11 +42,7 @@ static void draw_frame(tui_app *a) {
 
 /* The loop's CPU time [ms]: what a keystroke costs on one core however
  * busy the machine is (the workers' own is in their results). */
-static double loop_cpu_ms(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e3 * (double)ts.tv_sec + 1e-6 * (double)ts.tv_nsec;
-}
+static double loop_cpu_ms(void) { return 1e3 * cpu_clock_thread(); }
 
 /* The field panel's budget (issue 11): CPU of one core from the key to
  * the numbers (the loop: state, the quick results, a frame), to the

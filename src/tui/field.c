@@ -17,6 +17,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "field/field_quick.h"
+#include "model/cpu_clock.h"
 #include "cache.h"
 #include "field_memo.h"
 #include "state.h"
@@ -46,14 +47,6 @@ static int quantity_ok(int q) { return q >= 0 && q < TUI_FQ_COUNT; }
 const char *tui_field_quantity_name(int q) { return quantity_ok(q) ? quantities[q].name : ""; }
 const char *tui_field_quantity_axis(int q) { return quantity_ok(q) ? quantities[q].axis : ""; }
 const char *tui_field_quantity_unit(int q) { return quantity_ok(q) ? quantities[q].unit : ""; }
-
-/* The calling thread's CPU time [s]: what a computation costs whatever
- * else the machine runs. */
-static double cpu_now(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static void curves_clear(tui_field_curves *c, unsigned long gen, int status) {
   c->gen = gen;
@@ -114,7 +107,7 @@ static void kaula(tui_field *fd) {
  * without one). */
 static void compute(tui_field *fd, int row, const georeport_params *p,
                     unsigned long gen, tui_field_curves *out) {
-  double c0 = cpu_now();
+  double c0 = cpu_clock_thread();
   field_problem pb;
   field_result r;
   curves_clear(out, gen, fd->memo && fd->ws ? GSL_EFAILED : GSL_ENOMEM);
@@ -137,7 +130,7 @@ static void compute(tui_field *fd, int row, const georeport_params *p,
     field_problem_free(&pb);
   }
   out->gen = gen;
-  out->cpu_ms = 1e3 * (cpu_now() - c0);
+  out->cpu_ms = 1e3 * (cpu_clock_thread() - c0);
 }
 
 /* The work the worker owes: a row of the newest parameters (base 0) or
