@@ -4,7 +4,7 @@
 TEST_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 TEST_LDADD = libgrcore.la $(CHECK_LIBS) $(LIBCONFIG_LIBS) $(GSL_LIBS) $(FIELD_LIBS) -lm
 AM_TESTS_ENVIRONMENT = srcdir='$(srcdir)'; top_builddir='$(top_builddir)'; sanitized='$(SAN_CFLAGS)'; export srcdir top_builddir sanitized;
-EXTRA_DIST += tests/testutil.h
+EXTRA_DIST += tests/testutil.h tests/testwalk.h
 include tests/physics.mk
 include tests/config.mk
 include tests/cli.mk

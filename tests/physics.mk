@@ -70,3 +70,15 @@ TESTS += tests/test_fast_paths
 tests_test_fast_paths_SOURCES = tests/test_fast_paths.c
 tests_test_fast_paths_CFLAGS = $(TEST_CFLAGS)
 tests_test_fast_paths_LDADD = $(TEST_LDADD)
+
+check_PROGRAMS += tests/test_mdm_adapt
+TESTS += tests/test_mdm_adapt
+tests_test_mdm_adapt_SOURCES = tests/test_mdm_adapt.c
+tests_test_mdm_adapt_CFLAGS = $(TEST_CFLAGS)
+tests_test_mdm_adapt_LDADD = $(TEST_LDADD)
+
+check_PROGRAMS += tests/test_optimum_walk
+TESTS += tests/test_optimum_walk
+tests_test_optimum_walk_SOURCES = tests/test_optimum_walk.c
+tests_test_optimum_walk_CFLAGS = $(TEST_CFLAGS)
+tests_test_optimum_walk_LDADD = $(TEST_LDADD)

@@ -12,27 +12,13 @@
 #include "model/mdm.h"
 #include "config/registry.h"
 #include "testutil.h"
+#include "testwalk.h"
 
 static const char *const ids[] = {"O2", "T3", "T3-DM", "T6-DM", "TDI-alpha"};
 #define NIDS (sizeof ids / sizeof ids[0])
 /* 3000 km: ~40 signal nulls below the K0 cutoff at the defaults, so the
  * cut applies; the walk's L values move it. */
 #define WALK_L 3.0e6
-
-static double value_at(const registry_param *r, int k) {
-  if (r->kind == PARAM_CHOICE) return k;
-  if (k == 0) return r->min;
-  if (k == 2) return r->max;
-  if (r->step == STEP_LOG && r->min > 0.0) return sqrt(r->min * r->max);
-  return 0.5 * (r->min + r->max);
-}
-
-static int values_of(const registry_param *r) {
-  int n = 0;
-  if (r->kind != PARAM_CHOICE) return 3;
-  while (r->choices[n]) n++;
-  return n;
-}
 
 /* 0 when the point cannot be bound or integrated (a constraint), which
  * both rules then share; else 1 with the two integrals compared. */
@@ -64,12 +50,13 @@ START_TEST(test_walk) {
   ck_assert_int_eq(engine_compile(formation_builtin_find(id), &f, err, sizeof err), 0);
   for (size_t i = 0; i < registry_count(); i++) {
     const registry_param *r = registry_at(i);
-    for (int k = 0; k < values_of(r); k++) {
+    for (int k = 0; k < testwalk_values_of(r); k++) {
       georeport_params p;
       char why[200];
       registry_defaults(&p);
       p.L12 = p.L23 = WALK_L;
-      if (registry_set(&p, r, value_at(r, k), why, sizeof why) != 0) continue;
+      if (registry_set(&p, r, testwalk_value_at(r, k), why, sizeof why) != 0)
+        continue;
       compared += compare_at(&f, &p, &worst);
     }
   }

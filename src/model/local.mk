@@ -16,6 +16,7 @@ libgrcore_la_SOURCES = \
 	src/model/engine_eval.c \
 	src/model/engine_transfer.c \
 	src/model/mdm.c \
+	src/model/mdm_adapt.c src/model/mdm_adapt.h \
 	src/model/mdm_ewh.c \
 	src/model/analysis.c \
 	src/model/results.c \

@@ -9,14 +9,21 @@
 #include <math.h>
 
 #include "model/constants.h"
+#include "model/mdm_adapt.h"
 
 #include "model/spectra.h"
 
-#define MDM_MAX_POINTS 170
+#define MDM_MAX_POINTS 160 /* the ends, a ladder, MDM_MAX_NULLS nulls */
 #define MDM_MAX_NULLS 150
 #define MDM_LIMIT 2000
 #define BUDGET_NODES 24
 #define QUICK_NODES 12
+/* On an interval of one oscillation (between two signal nulls), 6 points
+ * integrate a period of cos to 1e-10: the scans' objective needs 1e-4
+ * (the optimum's place stays within 3e-4 of the precise one,
+ * tests/test_optimum_walk.c), and long formations are mostly such
+ * intervals (O2 at 10 000 km: 147 of 153). */
+#define QUICK_WAVE_NODES 8
 #define QUICK_WAVES 4.0 /* oscillations per 12-point panel */
 
 /* The band's top: fmax, but never above the K0 cutoff: beyond it the
@@ -28,27 +35,49 @@ double mdm_band_top(const georeport_params *p) {
   return fmin(spectra_band_fmax(p), cutoff);
 }
 
-/* Break points in ln f: a few wide intervals below the first signal null,
- * where the integrand is smooth in ln f and rises steeply, then every
- * multiple of 1/T, T the longest delay of the signal combination, so that
- * no interval holds more than one oscillation.  Erratum 8: the band starts
- * at fmin (1e-12 Hz), not at 1e-4 Hz. */
-static int break_points(const engine_bound *b, double *u) {
-  static const double below[] = {1e-4, 0.03, 0.3};
+/* Break points in ln f.  Erratum 8: the band starts at fmin (1e-12 Hz),
+ * not at 1e-4 Hz.
+ * - Every multiple of 1/T, T the longest delay of the signal combination,
+ *   so that no interval holds more than one oscillation (capped at
+ *   MDM_MAX_NULLS: a long formation in a low orbit has 10^6).
+ * - Below the first null, where the integrand is smooth in ln f and rises
+ *   steeply (as f^6 at the defaults) to its peak, a ladder of intervals
+ *   narrowing towards the null.  The adaptive rule (mdm_adapt) takes each
+ *   rung of its ladder at the first try, 15 points, where bisecting the
+ *   old three wide ones cost 4 to 6 more (O2 at the defaults: 135
+ *   evaluations, was 252).  The fixed quick rule's ladder has a rung at
+ *   1e-3 of the null, not 1e-4: the signal's peak then has a rung of its
+ *   own, and the optimum of O2 with the registry's largest laser noise
+ *   moves from 4e-2 off in ln L to 4e-4 (tests/test_optimum_walk.c). */
+static const double precise_ladder[] = {1e-3, 0.01, 0.05, 0.15, 0.3, 0.6};
+static const double quick_ladder[] = {1e-3, 0.03, 0.15, 0.4};
+#define RUNGS(l) (int)(sizeof l / sizeof l[0])
+
+/* ln lo, then ln of the points strictly inside (lo, hi), which come in
+ * order (the ladder's below the first null, the nulls above it), ln hi. */
+static int inside(const double *f, int n, double lo, double hi, double *u) {
+  int m = 0;
+  u[m++] = log(lo);
+  for (int i = 0; i < n; i++)
+    if (f[i] > lo && f[i] < hi) u[m++] = log(f[i]);
+  u[m++] = log(hi);
+  return m;
+}
+
+static int break_points(const engine_bound *b, int quick, double *u) {
+  const double *ladder = quick ? quick_ladder : precise_ladder;
+  int rungs = quick ? RUNGS(quick_ladder) : RUNGS(precise_ladder);
+  double f[MDM_MAX_POINTS];
   double lo = b->p.fmin, hi = mdm_band_top(&b->p);
   double spacing = b->longest_delay > 0.0 ? 1.0 / b->longest_delay : hi;
   int n = 0;
   if (!(lo > 0.0) || !(hi > lo)) return 0;
-  u[n++] = log(lo);
   double first = fmin(spacing, hi);
-  for (size_t i = 0; i < sizeof below / sizeof below[0]; i++)
-    if (below[i] * first > lo) u[n++] = log(below[i] * first);
+  for (int i = 0; i < rungs; i++) f[n++] = ladder[i] * first;
   int nulls = (int)fmin(floor(hi / spacing), MDM_MAX_NULLS);
   double step = hi / spacing > MDM_MAX_NULLS ? hi / MDM_MAX_NULLS : spacing;
-  for (int k = 1; k <= nulls; k++)
-    if (k * step < hi && k * step > lo) u[n++] = log(k * step);
-  u[n++] = log(hi);
-  return n;
+  for (int k = 1; k <= nulls; k++) f[n++] = k * step;
+  return inside(f, n, lo, hi, u);
 }
 
 typedef struct {
@@ -78,10 +107,6 @@ static double snr_integrand(double u, void *vctx) {
  * last part at most). */
 #define TAIL_REL 1e-12
 #define TAIL_REL_QUICK 1e-8
-/* The precise rule finds the tail with the quick one first where that
- * pays: on many intervals (a long formation), each worth 21 qagp points
- * and more. */
-#define TAIL_MIN_POINTS 16
 
 static int in_tail(const engine_bound *b, double u_hi, double part,
                    double sum, double rel) {
@@ -95,36 +120,46 @@ static int in_tail(const engine_bound *b, double u_hi, double part,
  * the few digits of a scan, at a fraction of the adaptive cost; `tail`
  * > 0: stop in the signal's exponential tail (in_tail at that level). */
 static int integrate_fixed(const engine_bound *b, const double *u, int n,
-                           gsl_function *fn, size_t nodes, double per_panel,
-                           double tail, int *stop, double *out) {
+                           gsl_function *fn, size_t nodes, size_t wave_nodes,
+                           double per_panel, double tail, int *stop,
+                           double *out) {
   gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(nodes);
-  if (!t) return GSL_ENOMEM;
+  gsl_integration_glfixed_table *tw = gsl_integration_glfixed_table_alloc(wave_nodes);
+  if (!t || !tw) {
+    if (t) gsl_integration_glfixed_table_free(t);
+    if (tw) gsl_integration_glfixed_table_free(tw);
+    return GSL_ENOMEM;
+  }
   double sum = 0.0;
   int small = 0, i; /* intervals in a row in the tail */
   for (i = 0; i + 1 < n && small < 2; i++) {
     double waves = (exp(u[i + 1]) - exp(u[i])) * b->longest_delay;
     int panels = waves > per_panel ? (int)ceil(waves / per_panel) : 1;
     double h = (u[i + 1] - u[i]) / panels, part = 0.0;
+    const gsl_integration_glfixed_table *ti =
+        exp(u[i]) * b->longest_delay >= 0.99 && waves <= 1.01 ? tw : t;
     for (int k = 0; k < panels; k++)
-      part += gsl_integration_glfixed(fn, u[i] + k * h, u[i] + (k + 1) * h, t);
+      part += gsl_integration_glfixed(fn, u[i] + k * h, u[i] + (k + 1) * h, ti);
     sum += part;
     small = tail > 0.0 && in_tail(b, u[i + 1], part, sum, tail) ? small + 1 : 0;
   }
   if (stop) *stop = i; /* u[i]: the last break point reached */
   gsl_integration_glfixed_table_free(t);
+  gsl_integration_glfixed_table_free(tw);
   *out = sum;
   return GSL_SUCCESS;
 }
 
 /* Thousands of oscillations (a 10 000 km formation in a 50 km orbit) can
- * defeat qagp's bisection.  A 24-point rule on every single oscillation
- * then decides: its value stands, good to qagp's error bar when the two
+ * defeat the adaptive rule's bisection.  A 24-point rule on every single
+ * oscillation then decides: its value stands, good to the adaptive rule's
+ * error bar when the two
  * agree, else to their difference, which rel_err reports. */
 static int confirm_fixed(const engine_bound *b, const double *u, int n,
                          gsl_function *fn, double adaptive, double err,
                          double *out, double *rel_err) {
   double fine;
-  int status = integrate_fixed(b, u, n, fn, 24, 1.0, 0.0, NULL, &fine);
+  int status = integrate_fixed(b, u, n, fn, 24, 24, 1.0, 0.0, NULL, &fine);
   if (status != GSL_SUCCESS) return status;
   if (!(fabs(fine - adaptive) <= 1e-6 * fabs(fine) + 2.0 * err))
     *rel_err = fine != 0.0 ? fabs(fine - adaptive) / fabs(fine) : HUGE_VAL;
@@ -268,13 +303,14 @@ static double total_waves(const engine_bound *b, const double *u, int n) {
   return (exp(u[n - 1]) - exp(u[0])) * b->longest_delay;
 }
 
-/* rel_err: the relative accuracy reached (an estimate).  qagp's goal is
- * rel_tol; where rounding stops it short, or the windowed rule is used,
+/* rel_err: the relative accuracy reached (an estimate).  mdm_adapt's goal
+ * is rel_tol; where rounding stops it short, or the windowed rule is used,
  * the value stands with the accuracy it has, and the caller reports it. */
 static int integrate(const engine_bound *b, int kind, double rel_tol,
                      int tail, double *out, double *rel_err) {
   double u[MDM_MAX_POINTS], err = 0.0;
-  int n = break_points(b, u);
+  int quick = rel_tol >= MDM_QUICK_TOL;
+  int n = break_points(b, quick, u);
   *rel_err = 0.0;
   if (n == 0 && b->p.fmin >= mdm_band_top(&b->p)) { /* an empty band */
     *out = 0.0;
@@ -283,7 +319,6 @@ static int integrate(const engine_bound *b, int kind, double rel_tol,
   if (n < 2) return GSL_EINVAL;
   integrand_ctx ctx = {b, kind};
   gsl_function fn = {snr_integrand, &ctx};
-  int quick = rel_tol >= MDM_QUICK_TOL;
   if (total_waves(b, u, n) > (quick ? WAVE_BUDGET_QUICK : WAVE_BUDGET)) {
     double scale = 0.0;
     int status = integrate_windowed(b, u, n, &fn, &quick_rule, rel_tol, 0.0,
@@ -296,30 +331,23 @@ static int integrate(const engine_bound *b, int kind, double rel_tol,
     return status;
   }
   if (quick)
-    return integrate_fixed(b, u, n, &fn, QUICK_NODES, QUICK_WAVES,
+    return integrate_fixed(b, u, n, &fn, QUICK_NODES, QUICK_WAVE_NODES, QUICK_WAVES,
                            tail ? TAIL_REL_QUICK : 0.0, NULL, out);
-  if (tail && n > TAIL_MIN_POINTS) { /* qagp up to the tail only */
-    double rough;
-    int stop, status = integrate_fixed(b, u, n, &fn, QUICK_NODES, QUICK_WAVES,
-                                       TAIL_REL, &stop, &rough);
-    if (status != GSL_SUCCESS) return status;
-    n = stop + 1;
+  double knee = b->p.v0 / (2.0 * M_PI * b->p.h);
+  mdm_adapt_goal goal = {rel_tol, MDM_LIMIT, log(2.0 * knee),
+                         tail ? TAIL_REL : 0.0};
+  mdm_adapt_result r;
+  int status = mdm_adapt(&fn, u, n, &goal, &r);
+  *out = r.value;
+  if (status == GSL_SUCCESS || status == GSL_ENOMEM) return status;
+  /* Rounding or the piece budget stopped the bisection near the goal: the
+   * value is good to the error bars; keep it when that is within 100
+   * rel_tol and say how good it is. */
+  if (r.err <= 100.0 * rel_tol * fabs(*out)) {
+    if (r.err > rel_tol * fabs(*out)) *rel_err = r.err / fabs(*out);
+    return GSL_SUCCESS;
   }
-  gsl_integration_workspace *ws = gsl_integration_workspace_alloc(MDM_LIMIT);
-  if (!ws) return GSL_ENOMEM;
-  int status = gsl_integration_qagp(&fn, u, (size_t)n, 0.0, rel_tol, MDM_LIMIT,
-                                    ws, out, &err);
-  gsl_integration_workspace_free(ws);
-  /* Rounding stopped the bisection near the goal: the value is good to
-   * the error qagp reports; keep it when that is within 100 rel_tol and
-   * say how good it is. */
-  if (status == GSL_EROUND && err <= 100.0 * rel_tol * fabs(*out)) {
-    status = GSL_SUCCESS;
-    if (err > rel_tol * fabs(*out)) *rel_err = err / fabs(*out);
-  }
-  if (status == GSL_EROUND || status == GSL_EMAXITER)
-    status = confirm_fixed(b, u, n, &fn, *out, err, out, rel_err);
-  return status;
+  return confirm_fixed(b, u, r.stop + 1, &fn, *out, r.err, out, rel_err);
 }
 
 int mdm_integral_acc(const engine_bound *b, double rel_tol, double *out,
@@ -375,7 +403,7 @@ int mdm_weighted_noise(const engine_bound *b, int kind, double *out) {
 int mdm_noise_budget(const engine_bound *b, double share[NOISE_COUNT]) {
   double u[MDM_MAX_POINTS], acc[NOISE_COUNT] = {0}, lost[NOISE_COUNT] = {0};
   double sum = 0.0;
-  int n = break_points(b, u);
+  int n = break_points(b, 1, u);
   if (n == 0 && b->p.fmin >= mdm_band_top(&b->p)) { /* an empty band */
     for (int k = 0; k < NOISE_COUNT; k++) share[k] = 0.0;
     return GSL_SUCCESS;
