@@ -119,7 +119,8 @@ START_TEST(test_walk) {
       registry_defaults(&p);
       if (registry_set(&p, r, testwalk_value_at(r, k), why, sizeof why) != 0)
         continue;
-      snprintf(what, sizeof what, "%s = %g", r->name, testwalk_value_at(r, k));
+      snprintf(what, sizeof what, "%s = %g", r->name,
+               testwalk_value_at(r, k));
       check_one(&f, &p, what, &worst);
     }
   }

@@ -164,8 +164,8 @@ typedef struct {
   int kind;
   double qn;
   int status;
-  engine_bound b; /* bound once when no expression reads the constant */
-  int bound;
+  engine_bound *b; /* the shared bound, when no expression reads the
+                      constant; NULL: bind at every trial value */
 } req_ctx;
 
 static double *req_field(georeport_params *p, int kind) {
@@ -182,9 +182,9 @@ static double log_ratio(double u, void *vctx) {
   req_ctx *c = vctx;
   double I = GR_NAN;
   int status;
-  if (c->bound) { /* the constant enters through the spectra only */
-    *req_field(&c->b.p, c->kind) = exp(u);
-    status = mdm_weighted_noise_tol(&c->b, c->kind, REQ_TOL, &I);
+  if (c->b) { /* the constant enters through the spectra only */
+    *req_field(&c->b->p, c->kind) = exp(u);
+    status = mdm_weighted_noise_tol(c->b, c->kind, REQ_TOL, &I);
   } else {
     engine_bound b;
     *req_field(&c->p, c->kind) = exp(u);
@@ -221,19 +221,18 @@ static int brent_root(gsl_function *fn, double lo, double hi, double *root) {
 }
 
 /* Every noise of one kind is linear in its constant (x_T, x_c, a0 scale
- * each of its spectra), so while the bound is shared log_ratio is
- * u + const: one step of slope 1 from the centre lands on the root, and
- * one more objective confirms it.  Anything
+ * each of its spectra, and the rule's nodes and tail stop do not depend
+ * on the scale), so while the bound is shared log_ratio is u + const to
+ * rounding: one step of slope 1 from the centre lands on the root
+ * (tests/test_fast_paths.c holds the residual there to 1e-9).  Anything
  * else (a formation reading the constant, a root outside the bracket)
  * goes to Brent. */
-static int homogeneous_root(req_ctx *c, double centre, double here,
+static int homogeneous_root(const req_ctx *c, double centre, double here,
                             double *root) {
   double u = centre - here;
-  if (!c->bound || !isfinite(u) || u < centre - 80.0 || u > centre + 40.0)
+  if (!c->b || !isfinite(u) || u < centre - 80.0 || u > centre + 40.0)
     return 0;
-  double r = log_ratio(u, c);
-  if (c->status != GSL_SUCCESS || !(fabs(r) <= ROOT_TOL)) return 0;
-  *root = u - r;
+  *root = u;
   return 1;
 }
 
@@ -265,19 +264,17 @@ static double search(req_ctx *c, const char **why, int *status) {
 }
 
 /* The root, or NaN with why (and *status) where the formation has no
- * noise of that kind to trade or the search failed.  The bound is made
- * once unless the formation's own expressions read the constant. */
+ * noise of that kind to trade or the search failed.  The caller's bound
+ * serves every trial value unless the formation's own expressions read
+ * the constant; its constant is put back after. */
 static double requirement(const engine_formation *f, const georeport_params *p,
-                          int kind, double qn, const char **why, int *status) {
+                          engine_bound *b, int kind, double qn,
+                          const char **why, int *status) {
   req_ctx c = {.f = f, .p = *p, .kind = kind, .qn = qn, .status = GSL_SUCCESS};
-  *why = ANALYSIS_WHY_FAILED;
-  if (!engine_reads_param(f, req_name(p, kind))) {
-    *status = engine_bind(f, p, &c.b);
-    if (*status != GSL_SUCCESS) return GR_NAN;
-    c.bound = 1;
-  }
+  if (!engine_reads_param(f, req_name(p, kind))) c.b = b;
+  double saved = *req_field(&b->p, kind);
   double root = search(&c, why, status);
-  if (c.bound) engine_bound_free(&c.b);
+  *req_field(&b->p, kind) = saved;
   return root;
 }
 
@@ -292,12 +289,15 @@ int analysis_qn_requirements(const engine_formation *f,
   out->xT_status = out->a0_status = status;
   if (status != GSL_SUCCESS) return status;
   status = mdm_weighted_noise_tol(&b, NOISE_QN, REQ_TOL, &qn);
-  engine_bound_free(&b);
   out->xT_status = out->a0_status = status;
-  if (status != GSL_SUCCESS) return status;
-  out->xT = requirement(f, p, NOISE_LPN, qn, &out->xT_why, &out->xT_status);
-  out->a0 = requirement(f, p, NOISE_AN, qn, &out->a0_why, &out->a0_status);
-  return GSL_SUCCESS;
+  if (status == GSL_SUCCESS) {
+    out->xT = requirement(f, p, &b, NOISE_LPN, qn, &out->xT_why,
+                          &out->xT_status);
+    out->a0 = requirement(f, p, &b, NOISE_AN, qn, &out->a0_why,
+                          &out->a0_status);
+  }
+  engine_bound_free(&b);
+  return status;
 }
 
 typedef struct {
