@@ -140,6 +140,48 @@ START_TEST(test_headline_from_rows) {
 }
 END_TEST
 
+/* The interactive view's worker adds the searches to the rows it has:
+ * the same numbers, bit for bit, as the whole set at once, also where a
+ * requirement does not apply (lpn_model = none). */
+static void same_row(const results_formation *a, const results_formation *b) {
+  const double x[] = {a->mdm, a->snr, a->mdm_ewh, a->optimum.L,
+                      a->optimum.mdm, a->req.xT, a->req.a0};
+  const double y[] = {b->mdm, b->snr, b->mdm_ewh, b->optimum.L,
+                      b->optimum.mdm, b->req.xT, b->req.a0};
+  ck_assert_str_eq(a->id, b->id);
+  ck_assert_int_eq(a->status, b->status);
+  ck_assert(memcmp(x, y, sizeof x) == 0);
+  ck_assert(memcmp(a->share, b->share, sizeof a->share) == 0);
+  ck_assert_int_eq(a->optimum.at_bound, b->optimum.at_bound);
+  ck_assert((a->req.xT_why == NULL) == (b->req.xT_why == NULL));
+}
+
+START_TEST(test_searches_added_to_rows) {
+  static results_set whole, rows;
+  static const char *const sets[] = {NULL, "lpn_model=none"};
+  int n = formation_builtin_count();
+  engine_formation *forms = calloc((size_t)n, sizeof *forms);
+  char err[200];
+  ck_assert_ptr_nonnull(forms);
+  for (int i = 0; i < n; i++)
+    ck_assert_int_eq(engine_compile(formation_builtin(i), &forms[i], err, sizeof err), 0);
+  for (int k = 0; k < 2; k++) {
+    georeport_params p;
+    registry_defaults(&p);
+    if (sets[k])
+      ck_assert_int_eq(registry_apply_override(&p, sets[k], err, sizeof err), 0);
+    ck_assert_int_eq(results_compute(&p, forms, n, RESULTS_ALL, &whole), GSL_SUCCESS);
+    ck_assert_int_eq(results_compute(&p, forms, n, 0, &rows), GSL_SUCCESS);
+    ck_assert_int_eq(results_add_searches(&p, forms, n, RESULTS_ALL, &rows), GSL_SUCCESS);
+    for (int i = 0; i < n; i++) same_row(&whole.f[i], &rows.f[i]);
+    ck_assert(whole.tdi_gain == rows.tdi_gain);
+  }
+  ck_assert_int_eq(results_add_searches(NULL, NULL, n, RESULTS_ALL, &rows), GSL_EINVAL);
+  for (int i = 0; i < n; i++) engine_formation_free(&forms[i]);
+  free(forms);
+}
+END_TEST
+
 static void same_transfer(const engine_transfer *a, const engine_transfer *b) {
   size_t n = (size_t)a->nterms * sizeof(double);
   ck_assert_int_eq(a->nterms, b->nterms);
@@ -194,6 +236,7 @@ int main(void) {
   tcase_set_timeout(tc, 300);
   tcase_add_loop_test(tc, test_requirements_and_scans, 0, NIDS);
   tcase_add_test(tc, test_headline_from_rows);
+  tcase_add_test(tc, test_searches_added_to_rows);
   tcase_add_loop_test(tc, test_bind_reuses_order, 0, NIDS);
   suite_add_tcase(s, tc);
   return testutil_run(s);

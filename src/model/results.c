@@ -34,6 +34,20 @@ static const char *undetectable(const engine_formation *f,
   return "undetectable: no signal in the band (fmin to fmax)";
 }
 
+/* The searches of a row whose MDM is known: they cost most. */
+static int row_searches(const engine_formation *f, const georeport_params *p,
+                        unsigned what, results_formation *r) {
+  int status = GSL_SUCCESS;
+  if (!(what & RESULTS_OPTIMUM)) r->optimum.why = "not computed";
+  if (!(what & RESULTS_REQUIREMENTS)) r->req.xT_why = r->req.a0_why = "not computed";
+  if (what & RESULTS_OPTIMUM)
+    status = analysis_optimal_separation(f, p, ANALYSIS_L_MIN, ANALYSIS_L_MAX,
+                                         &r->optimum);
+  if (status == GSL_SUCCESS && (what & RESULTS_REQUIREMENTS))
+    status = analysis_qn_requirements(f, p, &r->req);
+  return status;
+}
+
 static int formation_row(const engine_formation *f, const georeport_params *p,
                          unsigned what, results_formation *r) {
   engine_bound b;
@@ -52,14 +66,7 @@ static int formation_row(const engine_formation *f, const georeport_params *p,
   r->mdm_ewh = mdm_ewh(r->mdm, p->disc_radius);
   r->dominant = dominant_of(r->share);
   r->mdm_why = undetectable(f, p, r->mdm);
-  if (!(what & RESULTS_OPTIMUM)) r->optimum.why = "not computed";
-  if (!(what & RESULTS_REQUIREMENTS)) r->req.xT_why = r->req.a0_why = "not computed";
-  if (what & RESULTS_OPTIMUM)
-    status = analysis_optimal_separation(f, p, ANALYSIS_L_MIN, ANALYSIS_L_MAX,
-                                         &r->optimum);
-  if (status == GSL_SUCCESS && (what & RESULTS_REQUIREMENTS))
-    status = analysis_qn_requirements(f, p, &r->req);
-  return status;
+  return row_searches(f, p, what, r);
 }
 
 static int find(const engine_formation *forms, int n, const char *id) {
@@ -110,11 +117,16 @@ typedef struct {
   const engine_formation *forms;
   unsigned what;
   results_set *out;
+  int searches_only; /* the rows hold their MDMs already */
 } row_job;
 
 static void row_worker(size_t i, void *vjob) {
   row_job *j = vjob;
-  j->out->f[i].status = formation_row(&j->forms[i], j->p, j->what, &j->out->f[i]);
+  results_formation *r = &j->out->f[i];
+  if (!j->searches_only)
+    r->status = formation_row(&j->forms[i], j->p, j->what, r);
+  else if (r->status == GSL_SUCCESS)
+    r->status = row_searches(&j->forms[i], j->p, j->what, r);
 }
 
 int results_compute(const georeport_params *p, const engine_formation *forms,
@@ -135,7 +147,7 @@ int results_compute(const georeport_params *p, const engine_formation *forms,
   if (n > RESULTS_MAX_FORMATIONS) status = GSL_EBADLEN;
   if (status != GSL_SUCCESS) n = 0;
   out->n = n;
-  row_job job = {p, forms, what, out};
+  row_job job = {p, forms, what, out, 0};
   if (status == GSL_SUCCESS) parallel_for((size_t)n, 0, row_worker, &job, NULL, NULL);
   optics_link_eval(p->L12, 1, p, &out->link);
   optics_link_eval(p->L12, 0, p, &out->link_coherent);
@@ -145,4 +157,13 @@ int results_compute(const georeport_params *p, const engine_formation *forms,
     free(builtins);
   }
   return status;
+}
+
+int results_add_searches(const georeport_params *p,
+                         const engine_formation *forms, int n, unsigned what,
+                         results_set *set) {
+  if (!forms || n != set->n) return GSL_EINVAL;
+  row_job job = {p, forms, what, set, 1};
+  parallel_for((size_t)n, 0, row_worker, &job, NULL, NULL);
+  return GSL_SUCCESS;
 }

@@ -45,4 +45,13 @@ typedef struct {
 int results_compute(const georeport_params *p, const engine_formation *forms,
                     int n, unsigned what, results_set *out);
 
+/* The searches `what` names (optima, requirements) for a set that
+ * results_compute made of the same p and forms without them: the rows'
+ * MDMs, budgets and the headline stay, bit for bit what results_compute
+ * with `what` gives.  A row that failed stays as it was.  GSL_EINVAL when
+ * forms is NULL or n is not the set's. */
+int results_add_searches(const georeport_params *p,
+                         const engine_formation *forms, int n, unsigned what,
+                         results_set *set);
+
 #endif

@@ -58,6 +58,8 @@ typedef struct {
   int stop;
   georeport_params want;      /* parameters the worker should do         */
   unsigned long want_gen;
+  results_set want_rows;      /* quick of want, when want_rows_ok        */
+  int want_rows_ok;
   results_set done;           /* the worker's newest result              */
   unsigned long done_gen;
   double done_ms;

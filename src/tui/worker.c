@@ -6,6 +6,7 @@
 #include "worker.h"
 
 #include <fcntl.h>
+#include <gsl/gsl_errno.h>
 #include <unistd.h>
 
 static void *run(void *vc) {
@@ -17,9 +18,14 @@ static void *run(void *vc) {
     if (c->stop) break;
     georeport_params p = c->want;
     unsigned long gen = c->want_gen;
+    int rows = c->want_rows_ok;
+    if (rows) out = c->want_rows;
     pthread_mutex_unlock(&c->lock);
     double t0 = tui_now();
-    results_compute(&p, c->forms, c->nforms, RESULTS_ALL, &out);
+    /* The loop has the rows' MDMs of p already: only the searches are
+     * left (the MDMs and budgets were a tenth of the work, done twice). */
+    if (rows) results_add_searches(&p, c->forms, c->nforms, RESULTS_ALL, &out);
+    else results_compute(&p, c->forms, c->nforms, RESULTS_ALL, &out);
     double ms = 1e3 * (tui_now() - t0);
     pthread_mutex_lock(&c->lock);
     /* A newer request has arrived meanwhile: this one is already stale,
@@ -71,5 +77,7 @@ void tui_worker_stop(tui_cache *c) {
 void tui_worker_request(tui_cache *c) {
   c->want = c->p;
   c->want_gen = c->gen;
+  c->want_rows_ok = c->quick_status == GSL_SUCCESS;
+  if (c->want_rows_ok) c->want_rows = c->quick;
   pthread_cond_signal(&c->wake);
 }
