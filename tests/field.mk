@@ -37,3 +37,10 @@ TESTS += tests/test_field_shard_header.sh
 EXTRA_DIST += tests/test_field_shard_header.sh tests/data/shards
 # The quick-look method's results before its speed work (test_field_quick).
 EXTRA_DIST += tests/data/field_quick
+# What a field problem reads, and its PSD re-summed per noise kind
+# (the interactive view's memory, issue 11).
+check_PROGRAMS += tests/test_field_inputs
+TESTS += tests/test_field_inputs
+tests_test_field_inputs_SOURCES = tests/test_field_inputs.c
+tests_test_field_inputs_CFLAGS = $(TEST_CFLAGS)
+tests_test_field_inputs_LDADD = $(TEST_LDADD)

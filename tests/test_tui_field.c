@@ -157,19 +157,21 @@ START_TEST(test_baseline_kinds) {
 }
 END_TEST
 
-/* The memory: parameters seen before, or that change nothing the quick
- * look reads (M, the point mass of the SNR), give the curves computed
- * then in a fraction of their time; a parameter that changes the noise
- * (a0) gives new ones. */
+/* The memory: parameters seen before, or that differ only in what no
+ * problem reads (M, the point mass of the SNR), give the curves computed
+ * then in a fraction of their time; parameters the problem reads that
+ * leave a formation's problem as it was (L23 for O2) give them by the
+ * problem; a parameter that changes the noise (a0) gives new ones. */
 START_TEST(test_memo) {
-  georeport_params p, m, a;
+  georeport_params p, m, a, l;
   registry_defaults(&p);
-  m = a = p;
+  m = a = l = p;
   m.M = 3 * p.M;
   a.a0 = 2 * p.a0;
+  l.L23 = 2 * p.L23;
   ck_assert_int_eq(tui_field_init(&fd, forms, 2, love, 0, -1), 0);
   tui_field_request(&fd, &p, 0, 0);
-  tui_field_curves first = fd.shown[1];
+  tui_field_curves first = fd.shown[1], first0 = fd.shown[0];
   tui_field_request(&fd, &a, 1, 0);
   check_against_quick(&fd.shown[1], 1, &a);
   ck_assert(fabs(fd.shown[1].v[0][N - 2] / first.v[0][N - 2] - 1) > 1e-3);
@@ -177,15 +179,20 @@ START_TEST(test_memo) {
   ck_assert_uint_eq(fd.shown[1].gen, 2);
   ck_assert_mem_eq(fd.shown[1].v, first.v, sizeof first.v);
   ck_assert(fd.shown[1].cpu_ms < 0.1 * first.cpu_ms);
-  tui_field_request(&fd, &m, 3, 0); /* by the problem: M is not in it */
+  tui_field_request(&fd, &m, 3, 0); /* M is no input: by the parameters */
   ck_assert_mem_eq(fd.shown[1].v, first.v, sizeof first.v);
-  ck_assert(fd.shown[1].cpu_ms < 0.5 * first.cpu_ms);
+  ck_assert(fd.shown[1].cpu_ms < 0.1 * first.cpu_ms);
   check_against_quick(&fd.shown[1], 1, &m);
-  double by_problem = fd.shown[1].cpu_ms;
-  tui_field_request(&fd, &p, 4, 0);
-  tui_field_request(&fd, &m, 5, 0); /* M again: by the parameters now */
-  ck_assert_mem_eq(fd.shown[1].v, first.v, sizeof first.v);
-  ck_assert(fd.shown[1].cpu_ms < 0.2 * by_problem);
+  tui_field_request(&fd, &l, 4, 0); /* O2 reads no L23: by the problem */
+  ck_assert_mem_eq(fd.shown[0].v, first0.v, sizeof first0.v);
+  ck_assert(fd.shown[0].cpu_ms < 0.5 * first0.cpu_ms);
+  check_against_quick(&fd.shown[0], 0, &l);
+  check_against_quick(&fd.shown[1], 1, &l);
+  double by_problem = fd.shown[0].cpu_ms;
+  tui_field_request(&fd, &p, 5, 0);
+  tui_field_request(&fd, &l, 6, 0); /* L23 again: by the parameters now */
+  ck_assert_mem_eq(fd.shown[0].v, first0.v, sizeof first0.v);
+  ck_assert(fd.shown[0].cpu_ms < 0.2 * by_problem);
 }
 END_TEST
 

@@ -82,6 +82,57 @@ int field_problem_init(field_problem *pb, const engine_formation *f,
                        const georeport_params *p, const field_settings *s);
 void field_problem_free(field_problem *pb);
 
+/* Which registry parameters a formation's problem reads, so that a
+ * caller remembering results can key them on those alone: every one but
+ * the signal's and the MDM's (M, G, disc_radius, fmin, fmax), unless the
+ * formation's own expressions read them; and which of them are noise
+ * constants that one kind's PSD is proportional to the square of (a0:
+ * the accelerometers', xT and xc: the lasers', engine_eval), unless the
+ * expressions read them too. */
+#define FIELD_MAX_PARAMS 64
+typedef struct {
+  int n;                              /* registry_count()               */
+  unsigned char read[FIELD_MAX_PARAMS];
+  unsigned char constant[FIELD_MAX_PARAMS];
+  int scaled[NOISE_COUNT];            /* 1: the kind's constants are     */
+} field_inputs;
+
+/* Returns 0, or GSL_EINVAL when the registry has more than
+ * FIELD_MAX_PARAMS parameters. */
+int field_inputs_init(field_inputs *in, const engine_formation *f);
+/* 1 when a and b agree bit for bit in every parameter in reads (but the
+ * noise constants when but_constants): field_problem_init then builds
+ * the same problem from both (with but_constants: up to the constants'
+ * PSDs). */
+int field_inputs_equal(const field_inputs *in, const georeport_params *a,
+                       const georeport_params *b, int but_constants);
+
+/* A formation's noise PSD per kind at a problem's bins (over 4, as the
+ * problem's), with the noise constants at 1: problems that differ from
+ * it only in those constants (a0, xT, xc) take their PSD from it, each
+ * kind times its constant squared, instead of evaluating the engine at
+ * every bin again (field_problem_init_noise). */
+typedef struct {
+  georeport_params p;        /* made at (the constants as given)       */
+  size_t nsamples, nbins;
+  double *psd[NOISE_COUNT];  /* [k], k = 1..nbins, unit constants      */
+} field_noise;
+
+/* For f at p with settings s (white_asd is not looked at).  Returns 0,
+ * GSL_EINVAL (settings), an engine_bind status or GSL_ENOMEM; free with
+ * field_noise_free after either. */
+int field_noise_init(field_noise *nz, const field_inputs *in, const engine_formation *f,
+                     const georeport_params *p, const field_settings *s);
+void field_noise_free(field_noise *nz);
+/* field_problem_init with the noise PSD summed from nz (made for f with
+ * these settings, at parameters field_inputs_equal(in, &nz->p, p, 1));
+ * equal to field_problem_init's to rounding (a few ulp per bin).  The
+ * white noise of s->white_asd > 0 ignores nz.  Statuses as
+ * field_problem_init; GSL_EBADLEN when nz's bins are not the problem's. */
+int field_problem_init_noise(field_problem *pb, const engine_formation *f,
+                             const georeport_params *p, const field_settings *s,
+                             const field_inputs *in, const field_noise *nz);
+
 /* Earth-fixed position of satellite sat at time t. */
 void field_position(const field_problem *pb, int sat, double t, double x[3]);
 

@@ -6,6 +6,8 @@
  * (the engine's total S_T / 4, or white). */
 #include "field/field.h"
 
+#include "config/registry.h"
+
 #include <gsl/gsl_errno.h>
 #include <math.h>
 #include <stdlib.h>
@@ -81,34 +83,58 @@ static int collect_links(field_problem *pb, const engine_formation *f,
   return pb->nterms > 0 ? GSL_SUCCESS : GSL_EINVAL;
 }
 
-/* The 1D model's S_T belongs to twice the line-of-sight difference. */
-static int noise_psd(field_problem *pb, const engine_formation *f,
-                     const georeport_params *p) {
-  size_t n = pb->nsamples;
-  pb->nbins = (n - 1) / 2;
+/* The engine's noise at bins 1..nbins of an arc of n samples: the total
+ * PSD into total (may be NULL), each kind's into kind[k] (NULL: none
+ * wanted), both over 4 (the 1D model's S_T belongs to twice the
+ * line-of-sight difference). */
+static int bin_spectra(const engine_formation *f, const georeport_params *p, size_t n,
+                       double step, size_t nbins, double *total,
+                       double *const kind[NOISE_COUNT]) {
+  engine_bound b;
+  int status = engine_bind(f, p, &b);
+  if (status) return status;
+  for (size_t k = 1; k <= nbins; k++) {
+    engine_point pt;
+    double S = engine_eval(&b, (double)k / ((double)n * step), &pt);
+    if (total) total[k] = S / 4.0;
+    for (int i = 0; i < NOISE_COUNT && kind; i++)
+      if (kind[i]) kind[i][k] = pt.psd[i] / 4.0;
+  }
+  engine_bound_free(&b);
+  return GSL_SUCCESS;
+}
+
+static int psd_ok(const field_problem *pb) {
+  for (size_t k = 1; k <= pb->nbins; k++)
+    if (!(pb->psd[k] > 0.0) || !isfinite(pb->psd[k])) return GSL_EDOM;
+  return GSL_SUCCESS;
+}
+
+static int alloc_psd(field_problem *pb) {
+  pb->nbins = (pb->nsamples - 1) / 2;
   pb->psd = malloc((pb->nbins + 1) * sizeof *pb->psd);
   if (!pb->psd) return GSL_ENOMEM;
   pb->psd[0] = 0.0;
+  return GSL_SUCCESS;
+}
+
+/* The PSD per bin: white, or the formation's. */
+static int noise_psd(field_problem *pb, const engine_formation *f,
+                     const georeport_params *p) {
+  int status = alloc_psd(pb);
+  if (status) return status;
   if (pb->s.white_asd > 0.0) {
     for (size_t k = 1; k <= pb->nbins; k++)
       pb->psd[k] = pb->s.white_asd * pb->s.white_asd;
     return GSL_SUCCESS;
   }
-  engine_bound b;
-  int status = engine_bind(f, p, &b);
-  if (status) return status;
-  for (size_t k = 1; k <= pb->nbins && status == GSL_SUCCESS; k++) {
-    engine_point pt;
-    double S = engine_eval(&b, (double)k / ((double)n * pb->s.step), &pt);
-    pb->psd[k] = S / 4.0;
-    if (!(pb->psd[k] > 0.0) || !isfinite(pb->psd[k])) status = GSL_EDOM;
-  }
-  engine_bound_free(&b);
-  return status;
+  status = bin_spectra(f, p, pb->nsamples, pb->s.step, pb->nbins, pb->psd, NULL);
+  return status ? status : psd_ok(pb);
 }
 
-int field_problem_init(field_problem *pb, const engine_formation *f,
-                       const georeport_params *p, const field_settings *s) {
+/* Everything but the noise: settings, orbit, unknowns, satellites, links. */
+static int problem_geometry(field_problem *pb, const engine_formation *f,
+                            const georeport_params *p, const field_settings *s) {
   memset(pb, 0, sizeof *pb);
   if (!settings_ok(s)) return GSL_EINVAL;
   pb->s = *s;
@@ -123,6 +149,12 @@ int field_problem_init(field_problem *pb, const engine_formation *f,
   if (!status) status = engine_link_terms(f, p, &el);
   if (!status) status = place_satellites(pb, &el);
   if (!status) status = collect_links(pb, f, &el);
+  return status;
+}
+
+int field_problem_init(field_problem *pb, const engine_formation *f,
+                       const georeport_params *p, const field_settings *s) {
+  int status = problem_geometry(pb, f, p, s);
   if (!status) status = noise_psd(pb, f, p);
   if (status) field_problem_free(pb);
   return status;
@@ -147,4 +179,102 @@ void field_position(const field_problem *pb, int sat, double t, double x[3]) {
   x[0] = c * xi + s * yi;
   x[1] = -s * xi + c * yi;
   x[2] = zi;
+}
+
+/* The parameters only the signal and the MDM read. */
+static const char *const signal_only[] = {"M", "G", "disc_radius", "fmin", "fmax"};
+
+/* The noise constants: kind's PSD is proportional to the square of the
+ * one its model uses (the accelerometers' a0; the lasers' xT or xc by
+ * lpn_model, the left-over after TDI included). */
+static const struct {
+  const char *name;
+  int kind;
+} constants[] = {{"a0", NOISE_AN}, {"xT", NOISE_LPN}, {"xc", NOISE_LPN}};
+#define NCONSTANTS (sizeof constants / sizeof constants[0])
+
+/* The kinds whose constants no expression of f reads. */
+static void scaled_kinds(const engine_formation *f, int scaled[NOISE_COUNT]) {
+  for (int k = 0; k < NOISE_COUNT; k++) scaled[k] = 0;
+  for (size_t c = 0; c < NCONSTANTS; c++) scaled[constants[c].kind] = 1;
+  for (size_t c = 0; c < NCONSTANTS; c++)
+    if (engine_reads_param(f, constants[c].name)) scaled[constants[c].kind] = 0;
+}
+
+int field_inputs_init(field_inputs *in, const engine_formation *f) {
+  memset(in, 0, sizeof *in);
+  if (registry_count() > FIELD_MAX_PARAMS) return GSL_EINVAL;
+  int *scaled = in->scaled;
+  scaled_kinds(f, scaled);
+  in->n = (int)registry_count();
+  for (int i = 0; i < in->n; i++) {
+    const char *name = registry_at((size_t)i)->name;
+    in->read[i] = 1;
+    for (size_t k = 0; k < sizeof signal_only / sizeof *signal_only; k++)
+      if (strcmp(name, signal_only[k]) == 0) in->read[i] = (unsigned char)engine_reads_param(f, name);
+    for (size_t c = 0; c < NCONSTANTS; c++)
+      if (strcmp(name, constants[c].name) == 0) in->constant[i] = (unsigned char)scaled[constants[c].kind];
+  }
+  return GSL_SUCCESS;
+}
+
+int field_inputs_equal(const field_inputs *in, const georeport_params *a,
+                       const georeport_params *b, int but_constants) {
+  for (int i = 0; i < in->n; i++) {
+    const registry_param *r = registry_at((size_t)i);
+    if (!in->read[i] || (but_constants && in->constant[i])) continue;
+    double x = registry_get(a, r), y = registry_get(b, r);
+    if (memcmp(&x, &y, sizeof x) != 0) return 0;
+  }
+  return 1;
+}
+
+/* The scale of kind's unit PSD at p: its constant squared, or 1. */
+static double kind_scale(const field_inputs *in, const georeport_params *p, int kind) {
+  double x = kind == NOISE_AN ? p->a0 : p->lpn_model == LPN_THERMAL ? p->xT : p->xc;
+  return in->scaled[kind] && (kind == NOISE_AN || kind == NOISE_LPN) ? x * x : 1.0;
+}
+
+int field_noise_init(field_noise *nz, const field_inputs *in, const engine_formation *f,
+                     const georeport_params *p, const field_settings *s) {
+  memset(nz, 0, sizeof *nz);
+  if (!settings_ok(s)) return GSL_EINVAL;
+  nz->p = *p;
+  nz->nsamples = (size_t)floor(s->arc / s->step + 1e-9);
+  nz->nbins = (nz->nsamples - 1) / 2;
+  georeport_params unit = *p;
+  if (in->scaled[NOISE_AN]) unit.a0 = 1.0;
+  if (in->scaled[NOISE_LPN]) unit.xT = unit.xc = 1.0;
+  for (int k = 0; k < NOISE_COUNT; k++)
+    if (!(nz->psd[k] = calloc(nz->nbins + 1, sizeof *nz->psd[k]))) return GSL_ENOMEM;
+  return bin_spectra(f, &unit, nz->nsamples, s->step, nz->nbins, NULL, nz->psd);
+}
+
+void field_noise_free(field_noise *nz) {
+  for (int k = 0; k < NOISE_COUNT; k++) free(nz->psd[k]);
+  memset(nz, 0, sizeof *nz);
+}
+
+/* engine_eval's total, the kinds in its order. */
+int field_problem_init_noise(field_problem *pb, const engine_formation *f,
+                             const georeport_params *p, const field_settings *s,
+                             const field_inputs *in, const field_noise *nz) {
+  int status = problem_geometry(pb, f, p, s);
+  if (!status) status = alloc_psd(pb);
+  if (!status && s->white_asd > 0.0) {
+    for (size_t k = 1; k <= pb->nbins; k++) pb->psd[k] = s->white_asd * s->white_asd;
+  } else if (!status && (nz->nsamples != pb->nsamples || nz->nbins != pb->nbins)) {
+    status = GSL_EBADLEN;
+  } else if (!status) {
+    double c[NOISE_COUNT];
+    for (int k = 0; k < NOISE_COUNT; k++) c[k] = kind_scale(in, p, k);
+    for (size_t j = 1; j <= pb->nbins; j++) {
+      double S = 0.0;
+      for (int k = 0; k < NOISE_COUNT; k++) S += c[k] * nz->psd[k][j];
+      pb->psd[j] = S;
+    }
+    status = psd_ok(pb);
+  }
+  if (status) field_problem_free(pb);
+  return status;
 }

@@ -112,11 +112,12 @@ static void compute(tui_field *fd, int row, const georeport_params *p,
   field_result r;
   curves_clear(out, gen, fd->memo && fd->ws ? GSL_EFAILED : GSL_ENOMEM);
   int can = fd->have_love && fd->memo && fd->ws;
-  const tui_field_curves *known = can ? tui_field_memo_params(fd->memo, row, p) : NULL;
+  const tui_field_curves *known = can ? tui_field_memo_params(fd->memo, row, &fd->forms[row], p)
+                                     : NULL;
   if (known) {
     *out = *known;
   } else if (can) {
-    out->status = field_problem_init(&pb, &fd->forms[row], p, &fd->s);
+    out->status = tui_field_memo_build(fd->memo, row, &fd->forms[row], p, &fd->s, &pb);
     if (out->status != GSL_SUCCESS) return;
     known = tui_field_memo_problem(fd->memo, row, &pb, p);
     if (known) {

@@ -5,23 +5,72 @@
 
 #include "field_memo.h"
 
+#include <gsl/gsl_errno.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "state.h"
 
 static tui_field_memo_entry *hit(tui_field_memo *m, tui_field_memo_entry *e) {
   e->used = ++m->clock;
   return e;
 }
 
+/* Row's field_inputs, made on first use (NULL: the registry is too
+ * large for them). */
+static const field_inputs *inputs(tui_field_memo *m, int row, const engine_formation *f) {
+  if (!m->have_in[row]) m->have_in[row] = field_inputs_init(&m->in[row], f) ? -1 : 1;
+  return m->have_in[row] > 0 ? &m->in[row] : NULL;
+}
+
 const tui_field_curves *tui_field_memo_params(tui_field_memo *m, int row,
+                                              const engine_formation *f,
                                               const georeport_params *p) {
-  for (int k = 0; k < TUI_FIELD_MEMO; k++) {
+  const field_inputs *in = inputs(m, row, f);
+  for (int k = 0; k < TUI_FIELD_MEMO && in; k++) {
     tui_field_memo_entry *e = &m->e[row][k];
-    if (e->used && tui_params_equal(&e->p, p)) return &hit(m, e)->c;
+    if (e->used && field_inputs_equal(in, &e->p, p, 0)) return &hit(m, e)->c;
   }
   return NULL;
+}
+
+/* Row's noise per kind for p: remembered, or made in place of the least
+ * recently used.  NULL when it fails (*status says why). */
+static const field_noise *noise_for(tui_field_memo *m, int row, const engine_formation *f,
+                                    const field_inputs *in, const georeport_params *p,
+                                    const field_settings *s, int *status) {
+  tui_field_memo_noise *n = m->noise[row], *old = &n[0];
+  size_t samples = (size_t)floor(s->arc / s->step + 1e-9);
+  for (int k = 0; k < TUI_FIELD_NOISES; k++) {
+    if (n[k].used && n[k].nz.nsamples == samples && field_inputs_equal(in, &n[k].nz.p, p, 1)) {
+      n[k].used = ++m->clock;
+      return &n[k].nz;
+    }
+    if (n[k].used < old->used) old = &n[k];
+  }
+  field_noise_free(&old->nz);
+  old->used = 0;
+  *status = field_noise_init(&old->nz, in, f, p, s);
+  if (*status) {
+    field_noise_free(&old->nz);
+    return NULL;
+  }
+  old->used = ++m->clock;
+  return &old->nz;
+}
+
+int tui_field_memo_build(tui_field_memo *m, int row, const engine_formation *f,
+                         const georeport_params *p, const field_settings *s,
+                         field_problem *pb) {
+  const field_inputs *in = inputs(m, row, f);
+  int status = GSL_SUCCESS;
+  const field_noise *nz = in && !(s->white_asd > 0.0) ? noise_for(m, row, f, in, p, s, &status)
+                                                      : NULL;
+  if (status) {
+    memset(pb, 0, sizeof *pb);
+    return status;
+  }
+  return nz ? field_problem_init_noise(pb, f, p, s, in, nz) : field_problem_init(pb, f, p, s);
 }
 
 /* Everything of a problem the quick look reads besides the view's fixed
@@ -86,7 +135,9 @@ void tui_field_memo_store(tui_field_memo *m, int row, field_problem *pb,
 }
 
 void tui_field_memo_free(tui_field_memo *m) {
-  for (int i = 0; i < RESULTS_MAX_FORMATIONS; i++)
+  for (int i = 0; i < RESULTS_MAX_FORMATIONS; i++) {
     for (int k = 0; k < TUI_FIELD_MEMO; k++) free(m->e[i][k].key.psd);
+    for (int k = 0; k < TUI_FIELD_NOISES; k++) field_noise_free(&m->noise[i][k].nz);
+  }
   memset(m, 0, sizeof *m);
 }
