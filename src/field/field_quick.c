@@ -50,6 +50,11 @@ struct field_quick_ws {
   double complex *b;       /* design (rows x nl), complex or real          */
   double complex *nmat;
   double *bsig, *work;
+  size_t *pbin;            /* psd_map: [m nk + k + N]                      */
+  double *pt;
+  double mkey[5];          /* the orbit and sampling of the map            */
+  int mapped;
+  double complex *gdel;    /* [g nk + k + N]: the group's e^{-i k n tau}    */
 };
 
 static double now(void) {
@@ -74,6 +79,9 @@ field_quick_ws *field_quick_alloc(int degree) {
   w->nmat = malloc(s * s * sizeof *w->nmat);
   w->bsig = malloc(s * sizeof *w->bsig);
   w->work = malloc(field_spd_work(s) * sizeof *w->work);
+  w->pbin = malloc(s * nk * sizeof *w->pbin);
+  w->pt = malloc(s * nk * sizeof *w->pt);
+  if (!w->pbin || !w->pt) status = GSL_ENOMEM;
   if (status || !w->lagph || !w->P || !w->Q || !w->krow || !w->pr || !w->b ||
       !w->nmat || !w->bsig || !w->work) {
     field_quick_free(w);
@@ -99,6 +107,9 @@ void field_quick_free(field_quick_ws *w) {
   free(w->nmat);
   free(w->bsig);
   free(w->work);
+  free(w->pbin);
+  free(w->pt);
+  free(w->gdel);
   free(w);
 }
 
@@ -107,19 +118,45 @@ static size_t unknown_index(int l, int m, int s) {
   return (size_t)l * (size_t)l - 4 + (m == 0 ? 0 : (size_t)(2 * m - 1 + s));
 }
 
-/* The noise PSD the numerical fit weighs frequency f [Hz] with: f
- * folded into [0, 1/(2 dt)] (the sampled series aliases it there), then
- * linear between the problem's bins; 0 in the DC bin (a bias per arc)
- * and above the last bin. */
-static double psd_at(const field_problem *pb, double f) {
+/* Where the noise PSD the numerical fit weighs frequency f [Hz] with is
+ * read: f folded into [0, 1/(2 dt)] (the sampled series aliases it
+ * there), then linear between the problem's bins, bin + t; bin 0 (none)
+ * in the DC bin (a bias per arc) and above the last bin. */
+static void psd_point(const field_problem *pb, double f, size_t *bin, double *t) {
   double fs = 1.0 / pb->s.step;
   f = fabs(f - fs * floor(f / fs + 0.5));
   double x = f * (double)pb->nsamples * pb->s.step;
-  if (x < 0.5 || x > (double)pb->nbins + 0.5) return 0.0;
-  if (x <= 1.0) return pb->psd[1];
-  if (x >= (double)pb->nbins) return pb->psd[pb->nbins];
-  size_t k = (size_t)x;
-  double t = x - (double)k;
+  *t = 0.0;
+  if (x < 0.5 || x > (double)pb->nbins + 0.5) *bin = 0;
+  else if (x <= 1.0) *bin = 1;
+  else if (x >= (double)pb->nbins) *bin = pb->nbins;
+  else *t = x - (double)(*bin = (size_t)x);
+}
+
+/* psd_point of every term k of every order m, at |k n - m omega| / 2 pi:
+ * the orbit's and the sampling's alone, so kept while they stay. */
+static void psd_map(field_quick_ws *w, const field_problem *pb) {
+  double key[5] = {pb->mean_motion, pb->s.omega, pb->s.step, (double)pb->nsamples,
+                   (double)pb->nbins};
+  if (w->mapped && !memcmp(key, w->mkey, sizeof key)) return;
+  int K = w->degree;
+  size_t nk = 2 * (size_t)K + 1;
+  for (int m = 0; m <= K; m++)
+    for (int k = -K; k <= K; k++) {
+      size_t i = (size_t)m * nk + (size_t)(k + K);
+      double wk = k * pb->mean_motion - m * pb->s.omega;
+      psd_point(pb, fabs(wk) / (2.0 * M_PI), &w->pbin[i], &w->pt[i]);
+    }
+  memcpy(w->mkey, key, sizeof key);
+  w->mapped = 1;
+}
+
+/* The PSD at term k of order m (psd_map's point i). */
+static double psd_of(const field_quick_ws *w, const field_problem *pb, size_t i) {
+  size_t k = w->pbin[i];
+  double t = w->pt[i];
+  if (k == 0) return 0.0;
+  if (t == 0.0) return pb->psd[k];
   return (1.0 - t) * pb->psd[k] + t * pb->psd[k + 1];
 }
 
@@ -137,9 +174,11 @@ static int group_terms(field_quick_ws *w, const field_problem *pb, int *group) {
   size_t n = (size_t)w->ngroups * (2 * (size_t)w->degree + 1);
   free(w->gp);
   free(w->gq);
+  free(w->gdel);
   w->gp = malloc(n * sizeof *w->gp);
   w->gq = malloc(n * sizeof *w->gq);
-  w->capgroups = w->gp && w->gq ? w->ngroups : 0;
+  w->gdel = malloc(n * sizeof *w->gdel);
+  w->capgroups = w->gp && w->gq && w->gdel ? w->ngroups : 0;
   return w->capgroups ? GSL_SUCCESS : GSL_ENOMEM;
 }
 
@@ -157,20 +196,24 @@ static int link_factors(field_quick_ws *w, const field_problem *pb) {
   for (int s = 0; s < pb->nsats; s++)
     for (int k = -N; k <= N; k++)
       w->lagph[(size_t)s * nk + (size_t)(k + N)] = cexp(CMPLX(0.0, -k * pb->lag[s]));
+  for (int g = 0; g < w->ngroups; g++)
+    for (int k = -N; k <= N; k++)
+      w->gdel[(size_t)g * nk + (size_t)(k + N)] =
+          w->gtau[g] != 0.0 ? cexp(CMPLX(0.0, -k * pb->mean_motion * w->gtau[g])) : 1.0;
   memset(w->gp, 0, (size_t)w->ngroups * nk * sizeof *w->gp);
   memset(w->gq, 0, (size_t)w->ngroups * nk * sizeof *w->gq);
   for (int t = 0; t < pb->nterms; t++) {
     const field_link *L = &pb->links[pb->terms[t].link];
     double la = pb->lag[L->at], lb = pb->lag[L->from], delta = lb - la;
     double d = 2.0 * fabs(sin(0.5 * delta)), sd = sin(delta), cd = 1.0 - cos(delta);
-    double tau = pb->terms[t].delay, c = pb->terms[t].coef / (d * pb->semi_major);
+    double c = pb->terms[t].coef / (d * pb->semi_major);
     const double complex *ea = w->lagph + (size_t)L->at * nk;
     const double complex *eb = w->lagph + (size_t)L->from * nk;
     double complex *gp = w->gp + (size_t)group[t] * nk, *gq = w->gq + (size_t)group[t] * nk;
+    const double complex *del = w->gdel + (size_t)group[t] * nk;
     for (int k = -N; k <= N; k++) {
       size_t i = (size_t)(k + N);
-      double complex h =
-          c * (tau != 0.0 ? cexp(CMPLX(0.0, -k * pb->mean_motion * tau)) : 1.0);
+      double complex h = c * del[i];
       gp[i] += h * CMPLX(0.0, -k * sd) * (eb[i] - ea[i]);
       gq[i] += h * (-cd) * (eb[i] + ea[i]);
     }
@@ -220,7 +263,8 @@ static void block_rows(field_quick_ws *w, const field_problem *pb, quick_block *
   qb->real = m > 0;
   for (int k = kmin; k <= K; k++) {
     if (((k - qb->l0) % 2 + 2) % 2) continue;
-    double wk = k * n - m * om, S = psd_at(pb, fabs(wk) / (2.0 * M_PI));
+    double wk = k * n - m * om;
+    double S = psd_of(w, pb, (size_t)m * (2 * (size_t)K + 1) + (size_t)(k + K));
     if (!(S > 0.0)) continue;
     double s = sqrt(T / S);
     double complex P = w->P[k + K], Q = w->Q[k + K];
@@ -333,7 +377,7 @@ static int block_solve(field_quick_ws *w, const quick_block *qb, int kind,
                        field_result *r) {
   double cond = HUGE_VAL;
   int status = qb->rows ? field_spd_solve(kind, (size_t)qb->nl, (double *)(void *)w->nmat,
-                                          NULL, w->bsig, &cond, w->work)
+                                          NULL, w->bsig, &cond, r->condition, w->work)
                         : GSL_ESING;
   if (!(cond <= r->condition)) r->condition = cond;
   for (int i = 0; i < qb->nl && !status; i++) {
@@ -375,6 +419,7 @@ int field_quick_run_ws(field_quick_ws *w, const field_problem *pb, const double 
   double t = now();
   field_lumped_build(&w->fl, pb);
   r->timing.partials = now() - t;
+  psd_map(w, pb);
   int status = link_factors(w, pb);
   if (!status) status = solve_blocks(w, pb, r);
   if (!status) status = field_summarise(pb, love, threshold, r);

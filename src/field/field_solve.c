@@ -33,6 +33,29 @@ static int scale(int w, size_t n, double *a, double *d) {
   return GSL_SUCCESS;
 }
 
+/* The 1-norm of the scaled Hermitian matrix (upper triangle), |a_ij| as
+ * sqrt(re^2 + im^2): after the scaling no entry exceeds 1 in magnitude,
+ * so nothing overflows, and LAPACK's zlanhe takes hypot per entry (a
+ * fifth of a small complex block's solve); the result differs from
+ * zlanhe's in the last bits only.  work: n doubles. */
+static double hermitian_norm1(size_t n, const double *a, double *work) {
+  const int w = FIELD_SPD_COMPLEX;
+  double best = 0.0;
+  for (size_t i = 0; i < n; i++) work[i] = 0.0;
+  for (size_t j = 0; j < n; j++) {
+    double sum = 0.0;
+    for (size_t i = 0; i < j; i++) {
+      const double *x = AT(a, i, j);
+      double m = sqrt(x[0] * x[0] + x[1] * x[1]);
+      sum += m;
+      work[i] += m;
+    }
+    work[j] = sum + fabs(AT(a, j, j)[0]);
+  }
+  for (size_t i = 0; i < n; i++) best = fmax(best, work[i]);
+  return best;
+}
+
 /* Cholesky a = R^H R in place; the 1-norm of the scaled matrix into
  * *anorm first. */
 static int factorise(int w, size_t n, double *a, double *work, double *anorm) {
@@ -42,7 +65,7 @@ static int factorise(int w, size_t n, double *a, double *work, double *anorm) {
     return LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'U', N, a, N) ? GSL_ESING : GSL_SUCCESS;
   }
   lapack_complex_double *z = (lapack_complex_double *)(void *)a;
-  *anorm = LAPACKE_zlanhe_work(LAPACK_COL_MAJOR, '1', 'U', N, z, N, work);
+  *anorm = hermitian_norm1(n, a, work);
   return LAPACKE_zpotrf_work(LAPACK_COL_MAJOR, 'U', N, z, N) ? GSL_ESING : GSL_SUCCESS;
 }
 
@@ -93,9 +116,23 @@ static void row_norms(int w, size_t n, const double *a, double *s2) {
       for (int c = 0; c < w; c++) s2[i] += AT(a, i, j)[c] * AT(a, i, j)[c];
 }
 
+/* An upper bound of ||a^-1||_1 from the diagonal s2 of a^-1 (a
+ * Hermitian positive definite: |b_ij| <= sqrt(b_ii b_jj)), widened by
+ * far more than the rounding of the estimate, which reads the same R^-1:
+ * the estimate never exceeds it. */
+static double inverse_norm_bound(size_t n, const double *s2) {
+  double sum = 0.0, big = 0.0;
+  for (size_t i = 0; i < n; i++) {
+    double r = sqrt(s2[i]);
+    sum += r;
+    big = fmax(big, r);
+  }
+  return big * sum * (1.0 + 1e-8);
+}
+
 int field_spd_solve(int w, size_t n, double *a, double *rhs, double *sigma,
-                    double *condition, double *work) {
-  double *d = work + 6 * n, anorm = 0.0;
+                    double *condition, double known, double *work) {
+  double *d = work + 6 * n, *s2 = work + 4 * n, anorm = 0.0;
   *condition = HUGE_VAL;
   int status = scale(w, n, a, d);
   if (!status) status = factorise(w, n, a, work, &anorm);
@@ -107,9 +144,11 @@ int field_spd_solve(int w, size_t n, double *a, double *rhs, double *sigma,
     for (size_t i = 0; i < n; i++) rhs[i] *= d[i];
   }
   if (!status) status = inverse(w, n, a);
-  if (!status) status = condition_number(w, n, a, anorm, work, condition);
-  if (!status) row_norms(w, n, a, sigma);
-  for (size_t i = 0; i < n && !status; i++) sigma[i] = sqrt(sigma[i]) * d[i];
+  if (!status) row_norms(w, n, a, s2);
+  double bound = status ? HUGE_VAL : anorm * inverse_norm_bound(n, s2);
+  if (!status && bound <= known) *condition = bound;
+  else if (!status) status = condition_number(w, n, a, anorm, work, condition);
+  for (size_t i = 0; i < n && !status; i++) sigma[i] = sqrt(s2[i]) * d[i];
   return status;
 }
 
@@ -118,7 +157,7 @@ int field_solve(size_t n, double *nmat, double *rhs, double *sigma,
   double *work = malloc(field_spd_work(n) * sizeof *work);
   *condition = HUGE_VAL;
   if (!work) return GSL_ENOMEM;
-  int status = field_spd_solve(FIELD_SPD_REAL, n, nmat, rhs, sigma, condition, work);
+  int status = field_spd_solve(FIELD_SPD_REAL, n, nmat, rhs, sigma, condition, 0.0, work);
   free(work);
   return status;
 }

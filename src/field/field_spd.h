@@ -18,9 +18,15 @@ static inline size_t field_spd_work(size_t n) { return 7 * n; }
  * Cholesky a = R^H R, the 1-norm condition number of the scaled matrix,
  * x = a^-1 rhs in place when rhs is given (real only), and sigma_i =
  * sqrt((a^-1)_ii), the squared norm of row i of R^-1 (a^-1 = R^-1
- * R^-H).  Returns 0; GSL_ESING (condition set) when a is not positive
- * definite or its reciprocal condition is below FIELD_SINGULAR_RCOND. */
+ * R^-H).  A caller after the largest condition number of many
+ * matrices passes the largest so far as known: when an upper bound of
+ * a's (||a||_1 ||a^-1||_1 <= ||a||_1 max_j sqrt(b_jj) sum_i sqrt(b_ii),
+ * b = a^-1) is at most known, condition is that bound and the estimate
+ * is skipped (it could not be the largest, nor singular when known is
+ * not); known = 0: always the estimate.  Returns 0; GSL_ESING
+ * (condition set) when a is not positive definite or its reciprocal
+ * condition is below FIELD_SINGULAR_RCOND. */
 int field_spd_solve(int kind, size_t n, double *a, double *rhs, double *sigma,
-                    double *condition, double *work);
+                    double *condition, double known, double *work);
 
 #endif
