@@ -221,17 +221,25 @@ static int link_factors(field_quick_ws *w, const field_problem *pb) {
   return GSL_SUCCESS;
 }
 
-/* P and Q of order m at every k. */
+/* P and Q of order m at every k.  The products written out in reals:
+ * the same operations as the complex ones (no contraction into FMAs at
+ * -O2 on x86-64), without C99's NaN checks, so that the loop
+ * vectorises. */
 static void order_factors(field_quick_ws *w, const field_problem *pb, int m) {
-  size_t nk = 2 * (size_t)w->degree + 1;
-  for (size_t i = 0; i < nk; i++) w->P[i] = w->Q[i] = 0.0;
+  size_t nk2 = 2 * (2 * (size_t)w->degree + 1);
+  double *restrict P = (double *)(void *)w->P, *restrict Q = (double *)(void *)w->Q;
+  for (size_t i = 0; i < nk2; i++) P[i] = Q[i] = 0.0;
   for (int g = 0; g < w->ngroups; g++) {
     double tau = w->gtau[g];
     double complex ph = tau != 0.0 ? cexp(CMPLX(0.0, m * pb->s.omega * tau)) : 1.0;
-    const double complex *gp = w->gp + (size_t)g * nk, *gq = w->gq + (size_t)g * nk;
-    for (size_t i = 0; i < nk; i++) {
-      w->P[i] += ph * gp[i];
-      w->Q[i] += ph * gq[i];
+    double a = creal(ph), b = cimag(ph);
+    const double *restrict gp = (const double *)(const void *)(w->gp + (size_t)g * nk2 / 2);
+    const double *restrict gq = (const double *)(const void *)(w->gq + (size_t)g * nk2 / 2);
+    for (size_t i = 0; i < nk2; i += 2) {
+      P[i] += a * gp[i] - b * gp[i + 1];
+      P[i + 1] += a * gp[i + 1] + b * gp[i];
+      Q[i] += a * gq[i] - b * gq[i + 1];
+      Q[i + 1] += a * gq[i + 1] + b * gq[i];
     }
   }
 }
