@@ -77,22 +77,23 @@ static inline void fill_points(const field_lumped *fl, const double *restrict q,
                                int odd, int second, double mirror, double cr, double ci,
                                double *restrict d) {
   const double *restrict cm = (const double *)(const void *)(odd ? fl->cmt : fl->cm);
-  int M2 = fl->M2;
-  for (int j = 0; j < fl->npts; j++) {
+  int M2 = fl->M2, last = fl->npts - 1; /* u = pi/2: 2 last = M2 */
+  /* the mirror's sign, the rotation of the conjugate folded in */
+  double ms = ci != 0.0 ? -mirror : mirror;
+  for (int j = 0; j <= last; j++) {
     double fq = f * q[j], xr = fq * cm[2 * j], xi = fq * cm[2 * j + 1];
     double zr = cr * xr - ci * xi, zi = cr * xi + ci * xr;
-    /* the mirror: mirror conj(x), rotated; j = 0 and M2/2 are their own */
-    size_t jm = (size_t)(j == 0 ? 0 : M2 - j), i = 2 * (size_t)j;
-    double wr = mirror * zr, wi = -mirror * zi;
-    if (ci != 0.0) wr = -wr, wi = -wi; /* rotation of the conjugate */
+    /* j = 0 and M2/2 are their own mirrors */
+    size_t i = 2 * (size_t)j, im = 2 * (size_t)(M2 - j);
+    int own = j == 0 || j == last;
     if (second) {
       d[i] += zr;
       d[i + 1] += zi;
-      if (j > 0 && 2 * j < M2) d[2 * jm] += wr, d[2 * jm + 1] += wi;
+      if (!own) d[im] += ms * zr, d[im + 1] += -ms * zi;
     } else {
       d[i] = zr;
       d[i + 1] = zi;
-      if (j > 0 && 2 * j < M2) d[2 * jm] = wr, d[2 * jm + 1] = wi;
+      if (!own) d[im] = ms * zr, d[im + 1] = -ms * zi;
     }
   }
 }
