@@ -133,8 +133,8 @@ START_TEST(resummed_noise_equals_fresh) {
 }
 END_TEST
 
-/* White noise ignores the noise per kind; another sampling's noise is
- * refused. */
+/* White noise ignores the noise per kind; another sampling's noise
+ * (fewer samples, or as many at another step) is refused. */
 START_TEST(resum_white_and_other_bins) {
   engine_formation f = formation(0);
   field_inputs in;
@@ -146,6 +146,9 @@ START_TEST(resum_white_and_other_bins) {
   field_settings w = settings, other = settings;
   w.white_asd = 1e-11;
   other.step = 60.0;
+  field_settings finer = settings;
+  finer.arc = 2 * 86400.0;
+  finer.step = 60.0; /* the same number of samples, other frequencies */
   field_problem a, b;
   ck_assert_int_eq(field_problem_init_noise(&a, &f, &p, &w, &in, &nz), 0);
   ck_assert_int_eq(field_problem_init(&b, &f, &p, &w), 0);
@@ -154,6 +157,7 @@ START_TEST(resum_white_and_other_bins) {
   field_problem_free(&b);
   ck_assert_int_eq(field_problem_init_noise(&a, &f, &p, &other, &in, &nz), GSL_EBADLEN);
   ck_assert_ptr_null(a.psd);
+  ck_assert_int_eq(field_problem_init_noise(&a, &f, &p, &finer, &in, &nz), GSL_EBADLEN);
   field_noise_free(&nz);
   engine_formation_free(&f);
 }

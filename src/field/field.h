@@ -114,7 +114,8 @@ int field_inputs_equal(const field_inputs *in, const georeport_params *a,
  * every bin again (field_problem_init_noise). */
 typedef struct {
   georeport_params p;        /* made at (the constants as given)       */
-  size_t nsamples, nbins;
+  size_t nsamples, nbins;    /* of an arc                              */
+  double step;               /* sampling interval [s]                  */
   double *psd[NOISE_COUNT];  /* [k], k = 1..nbins, unit constants      */
 } field_noise;
 
@@ -128,7 +129,8 @@ void field_noise_free(field_noise *nz);
  * these settings, at parameters field_inputs_equal(in, &nz->p, p, 1));
  * equal to field_problem_init's to rounding (a few ulp per bin).  The
  * white noise of s->white_asd > 0 ignores nz.  Statuses as
- * field_problem_init; GSL_EBADLEN when nz's bins are not the problem's. */
+ * field_problem_init; GSL_EBADLEN when nz's bins are not the problem's
+ * (another arc or step). */
 int field_problem_init_noise(field_problem *pb, const engine_formation *f,
                              const georeport_params *p, const field_settings *s,
                              const field_inputs *in, const field_noise *nz);

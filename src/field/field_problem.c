@@ -242,6 +242,7 @@ int field_noise_init(field_noise *nz, const field_inputs *in, const engine_forma
   nz->p = *p;
   nz->nsamples = (size_t)floor(s->arc / s->step + 1e-9);
   nz->nbins = (nz->nsamples - 1) / 2;
+  nz->step = s->step;
   georeport_params unit = *p;
   if (in->scaled[NOISE_AN]) unit.a0 = 1.0;
   if (in->scaled[NOISE_LPN]) unit.xT = unit.xc = 1.0;
@@ -263,7 +264,7 @@ int field_problem_init_noise(field_problem *pb, const engine_formation *f,
   if (!status) status = alloc_psd(pb);
   if (!status && s->white_asd > 0.0) {
     for (size_t k = 1; k <= pb->nbins; k++) pb->psd[k] = s->white_asd * s->white_asd;
-  } else if (!status && (nz->nsamples != pb->nsamples || nz->nbins != pb->nbins)) {
+  } else if (!status && (nz->nsamples != pb->nsamples || nz->step != s->step)) {
     status = GSL_EBADLEN;
   } else if (!status) {
     double c[NOISE_COUNT];

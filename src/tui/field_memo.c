@@ -42,7 +42,8 @@ static const field_noise *noise_for(tui_field_memo *m, int row, const engine_for
   tui_field_memo_noise *n = m->noise[row], *old = &n[0];
   size_t samples = (size_t)floor(s->arc / s->step + 1e-9);
   for (int k = 0; k < TUI_FIELD_NOISES; k++) {
-    if (n[k].used && n[k].nz.nsamples == samples && field_inputs_equal(in, &n[k].nz.p, p, 1)) {
+    if (n[k].used && n[k].nz.nsamples == samples && n[k].nz.step == s->step &&
+        field_inputs_equal(in, &n[k].nz.p, p, 1)) {
       n[k].used = ++m->clock;
       return &n[k].nz;
     }
