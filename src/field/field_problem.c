@@ -231,8 +231,11 @@ int field_inputs_equal(const field_inputs *in, const georeport_params *a,
 
 /* The scale of kind's unit PSD at p: its constant squared, or 1. */
 static double kind_scale(const field_inputs *in, const georeport_params *p, int kind) {
-  double x = kind == NOISE_AN ? p->a0 : p->lpn_model == LPN_THERMAL ? p->xT : p->xc;
-  return in->scaled[kind] && (kind == NOISE_AN || kind == NOISE_LPN) ? x * x : 1.0;
+  if (!in->scaled[kind]) return 1.0;
+  if (kind == NOISE_AN) return p->a0 * p->a0;
+  if (kind != NOISE_LPN) return 1.0;
+  double x = p->lpn_model == LPN_THERMAL ? p->xT : p->xc;
+  return x * x;
 }
 
 int field_noise_init(field_noise *nz, const field_inputs *in, const engine_formation *f,
