@@ -49,18 +49,21 @@ static double loop_cpu_ms(void) { return 1e3 * cpu_clock_thread(); }
  * selected formation's curves drawn (+ its quick look on the field
  * worker + a frame) and to every formation's resolution (+ every quick
  * look + the frame that shows the last; results that arrive apart get a
- * frame each, not counted). */
+ * frame each, not counted); and of the last, the field worker's share
+ * (its quick looks, remembered or not). */
 #define FIELD_NUMBERS_MS 10.0
 #define FIELD_PANEL_MS 30.0
 
+/* limit 0: a figure without a target. */
 static void target(FILE *out, const char *label, const char *what, double *ms, int n,
                    double limit) {
   qsort(ms, (size_t)n, sizeof *ms, cmp);
   int p95 = (int)(0.95 * (n - 1) + 0.5);
-  fprintf(out, "tui: field panel, %-31s %-20s median %6.2f  p95 %6.2f  max %6.2f ms"
-               "  (target %2.0f ms: %s)\n",
-          label, what, ms[n / 2], ms[p95], ms[n - 1], limit,
-          ms[n / 2] <= limit ? "met" : "NOT met");
+  fprintf(out, "tui: field panel, %-31s %-20s median %6.2f  p95 %6.2f  max %6.2f ms", label,
+          what, ms[n / 2], ms[p95], ms[n - 1]);
+  if (limit > 0.0)
+    fprintf(out, "  (target %2.0f ms: %s)", limit, ms[n / 2] <= limit ? "met" : "NOT met");
+  fputc('\n', out);
 }
 
 /* One way of stepping: nkeys keys on parameter name, each from idle
@@ -68,10 +71,10 @@ static void target(FILE *out, const char *label, const char *what, double *ms, i
  * remembered), dir == 0 back and forth. */
 static void bench_field_keys(tui_app *a, const char *name, int dir, int nkeys,
                              const char *label, FILE *out) {
-  double *ms[3];
-  for (int k = 0; k < 3; k++) ms[k] = calloc((size_t)nkeys, sizeof(double));
+  double *ms[4];
+  for (int k = 0; k < 4; k++) ms[k] = calloc((size_t)nkeys, sizeof(double));
   tui_state_find(a->st, name);
-  for (int i = 0; i < nkeys && ms[0] && ms[1] && ms[2]; i++) {
+  for (int i = 0; i < nkeys && ms[0] && ms[1] && ms[2] && ms[3]; i++) {
     tui_field_wait(&a->field, -1, 60.0);
     tui_cache_wait_full(&a->cache, 10.0, tui_now);
     double c0 = loop_cpu_ms();
@@ -90,13 +93,16 @@ static void bench_field_keys(tui_app *a, const char *name, int dir, int nkeys,
     ms[0][i] = keyed;
     ms[1][i] = keyed + a->field.shown[a->st->frow].cpu_ms + drawn;
     ms[2][i] = keyed + all + (loop_cpu_ms() - c0);
+    ms[3][i] = all;
   }
-  if (ms[0] && ms[1] && ms[2]) {
+  if (ms[0] && ms[1] && ms[2] && ms[3]) {
     target(out, label, "key -> numbers:", ms[0], nkeys, FIELD_NUMBERS_MS);
     target(out, label, "key -> its curves:", ms[1], nkeys, FIELD_PANEL_MS);
     target(out, label, "key -> every res:", ms[2], nkeys, FIELD_NUMBERS_MS);
+    /* of which the field worker's: every quick look, remembered or not */
+    target(out, label, "of it, the worker:", ms[3], nkeys, 0.0);
   }
-  for (int k = 0; k < 3; k++) free(ms[k]);
+  for (int k = 0; k < 4; k++) free(ms[k]);
 }
 
 static void bench_field(tui_app *a, int nkeys, FILE *out) {
