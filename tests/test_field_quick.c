@@ -11,6 +11,7 @@
 
 #include "field/field.h"
 #include "field/field_quick.h"
+#include "field/field_spd.h"
 #include "config/field_settings.h"
 #include "config/registry.h"
 #include "sim3d/sim3d.h"
@@ -204,6 +205,56 @@ START_TEST(workspace_reuse) {
 }
 END_TEST
 
+/* field_spd_solve's skip of the condition estimate (field_spd.h): the
+ * bound it returns instead is never below the estimate, for real and
+ * Hermitian matrices from well to badly conditioned, and the sigmas are
+ * the same bits either way; a known below the bound still estimates. */
+START_TEST(condition_bound_covers_estimate) {
+  enum { NMAX = 24 };
+  static double a[2 * NMAX * NMAX], b[2 * NMAX * NMAX], s1[NMAX], s2[NMAX];
+  static double work[7 * NMAX];
+  unsigned long seed = 12345;
+  for (int kind = FIELD_SPD_REAL; kind <= FIELD_SPD_COMPLEX; kind++)
+    for (int n = 1; n <= NMAX; n += 3)
+      for (int spread = 0; spread < 3; spread++) {
+        /* a = sum over 2n random rows, columns scaled by 10^(spread * j / n) */
+        int w = kind;
+        memset(a, 0, sizeof a);
+        for (int r = 0; r < 2 * n; r++) {
+          double x[2 * NMAX];
+          for (int j = 0; j < w * n; j++) {
+            seed = seed * 6364136223846793005UL + 1442695040888963407UL;
+            x[j] = ((double)(seed >> 11) / 9007199254740992.0 - 0.5) *
+                   pow(10.0, 2.0 * spread * (j / w) / n);
+          }
+          for (int j = 0; j < n; j++)
+            for (int i = 0; i <= j; i++) {
+              double *e = a + w * (i + j * n);
+              if (w == 1) {
+                e[0] += x[i] * x[j];
+              } else { /* conj(x_i) x_j */
+                e[0] += x[2 * i] * x[2 * j] + x[2 * i + 1] * x[2 * j + 1];
+                e[1] += x[2 * i] * x[2 * j + 1] - x[2 * i + 1] * x[2 * j];
+              }
+            }
+        }
+        double est, bound, again;
+        memcpy(b, a, sizeof a);
+        ck_assert_int_eq(field_spd_solve(kind, (size_t)n, b, NULL, s1, &est, 0.0, work), 0);
+        memcpy(b, a, sizeof a);
+        ck_assert_int_eq(field_spd_solve(kind, (size_t)n, b, NULL, s2, &bound, HUGE_VAL, work),
+                         0);
+        ck_assert_msg(bound >= est && isfinite(bound), "kind %d n %d: bound %g < estimate %g",
+                      kind, n, bound, est);
+        ck_assert_mem_eq(s1, s2, (size_t)n * sizeof *s1);
+        memcpy(b, a, sizeof a);
+        ck_assert_int_eq(field_spd_solve(kind, (size_t)n, b, NULL, s2, &again, 0.5 * bound, work),
+                         0);
+        ck_assert(again == est);
+      }
+}
+END_TEST
+
 /* doc/field.md's settings table is the table's (regenerate it with
  * field_settings_write_doc when a row changes). */
 START_TEST(doc_table_current) {
@@ -242,6 +293,7 @@ int main(void) {
   tcase_add_test(tc, fills_every_unknown);
   tcase_add_test(tc, workspace_reuse);
   tcase_add_test(tc, matches_reference);
+  tcase_add_test(tc, condition_bound_covers_estimate);
   tcase_add_test(tc, doc_table_current);
   suite_add_tcase(s, tc);
   return testutil_run(s);
