@@ -82,3 +82,9 @@ TESTS += tests/test_optimum_walk
 tests_test_optimum_walk_SOURCES = tests/test_optimum_walk.c
 tests_test_optimum_walk_CFLAGS = $(TEST_CFLAGS)
 tests_test_optimum_walk_LDADD = $(TEST_LDADD)
+
+check_PROGRAMS += tests/test_budget_walk
+TESTS += tests/test_budget_walk
+tests_test_budget_walk_SOURCES = tests/test_budget_walk.c
+tests_test_budget_walk_CFLAGS = $(TEST_CFLAGS)
+tests_test_budget_walk_LDADD = $(TEST_LDADD)
