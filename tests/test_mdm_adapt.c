@@ -80,8 +80,8 @@ START_TEST(test_hidden_peak) {
 }
 END_TEST
 
-/* Above tail_from, two intervals in a row under tail_rel of the sum end
- * the first pass; what they leave is below that, relative. */
+/* Above tail_from, an interval under tail_rel of the sum ends
+ * the first pass; what it leaves is below that, relative. */
 START_TEST(test_tail_stop) {
   gsl_function fn = {gamma6, NULL};
   double u[40];

@@ -30,18 +30,20 @@ static int worst_piece(const piece *p, int n) {
   return w;
 }
 
-/* The first pass, interval by interval, stopping in the tail. */
+/* The first pass, interval by interval, stopping in the tail: above
+ * tail_from the intervals are whole oscillations of a decaying envelope,
+ * so one that adds less than tail_rel of the sum is not small by a null,
+ * and the rest falls faster still. */
 static int first_pass(const gsl_function *fn, const double *u, int n,
                       const mdm_adapt_goal *g, piece *p, double *sum) {
-  int m = 0, small = 0;
+  int m = 0, done = 0;
   *sum = 0.0;
-  for (int i = 0; i + 1 < n && small < 2; i++, m++) {
+  for (int i = 0; i + 1 < n && !done; i++, m++) {
     p[m] = (piece){u[i], u[i + 1], 0.0, 0.0};
     rule(fn, &p[m]);
     *sum += p[m].v;
-    int tail = g->tail_rel > 0.0 && u[i + 1] > g->tail_from &&
-               fabs(p[m].v) < g->tail_rel * fabs(*sum);
-    small = tail ? small + 1 : 0;
+    done = g->tail_rel > 0.0 && u[i + 1] > g->tail_from &&
+           fabs(p[m].v) < g->tail_rel * fabs(*sum);
   }
   return m;
 }

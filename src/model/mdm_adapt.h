@@ -10,8 +10,8 @@ typedef struct {
   double rel_tol;   /* goal: summed error bars <= rel_tol |integral|      */
   int max_pieces;   /* bisections stop here (GSL_EMAXITER)               */
   double tail_from; /* the first pass may stop above this abscissa ...    */
-  double tail_rel;  /* ... once two intervals in a row add < tail_rel of
-                       the sum (0: never)                                */
+  double tail_rel;  /* ... once an interval adds < tail_rel of the sum
+                       (0: never)                                        */
 } mdm_adapt_goal;
 
 typedef struct {
