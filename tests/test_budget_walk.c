@@ -67,12 +67,8 @@ START_TEST(test_walk) {
     for (int k = 0; k < testwalk_values_of(r); k++) {
       georeport_params p;
       engine_bound b;
-      char why[200];
       double got[NOISE_COUNT], want[NOISE_COUNT];
-      registry_defaults(&p);
-      p.L12 = p.L23 = 3e6;
-      if (registry_set(&p, r, testwalk_value_at(r, k), why, sizeof why) != 0)
-        continue;
+      if (testwalk_set(&p, r, k, 3e6) != 0) continue;
       if (engine_bind(&f, &p, &b) != GSL_SUCCESS) continue;
       double waves = (mdm_band_top(&p) - p.fmin) * b.longest_delay;
       int ok = waves <= 500.0 && mdm_noise_budget(&b, got) == GSL_SUCCESS &&

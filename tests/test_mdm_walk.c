@@ -52,11 +52,7 @@ START_TEST(test_walk) {
     const registry_param *r = registry_at(i);
     for (int k = 0; k < testwalk_values_of(r); k++) {
       georeport_params p;
-      char why[200];
-      registry_defaults(&p);
-      p.L12 = p.L23 = WALK_L;
-      if (registry_set(&p, r, testwalk_value_at(r, k), why, sizeof why) != 0)
-        continue;
+      if (testwalk_set(&p, r, k, WALK_L) != 0) continue;
       compared += compare_at(&f, &p, &worst);
     }
   }

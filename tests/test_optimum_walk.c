@@ -115,10 +115,7 @@ START_TEST(test_walk) {
     ck_assert_ptr_nonnull(r);
     for (int k = 0; k < testwalk_values_of(r); k++) {
       georeport_params p;
-      char why[200];
-      registry_defaults(&p);
-      if (registry_set(&p, r, testwalk_value_at(r, k), why, sizeof why) != 0)
-        continue;
+      if (testwalk_set(&p, r, k, 0.0) != 0) continue;
       snprintf(what, sizeof what, "%s = %g", r->name,
                testwalk_value_at(r, k));
       check_one(&f, &p, what, &worst);

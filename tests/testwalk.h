@@ -24,4 +24,15 @@ static inline int testwalk_values_of(const registry_param *r) {
   return n;
 }
 
+/* p: the defaults with both arms at L (0: the default's) and r at its
+ * k-th value; -1 where the registry refuses that value. */
+static inline int testwalk_set(georeport_params *p, const registry_param *r,
+                               int k, double L) {
+  char why[200];
+  registry_defaults(p);
+  if (L > 0.0) p->L12 = p->L23 = L;
+  int rc = registry_set(p, r, testwalk_value_at(r, k), why, sizeof why);
+  return rc == 0 ? 0 : -1;
+}
+
 #endif

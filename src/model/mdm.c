@@ -18,20 +18,26 @@
 #define MDM_LIMIT 2000
 #define BUDGET_NODES 24
 #define QUICK_NODES 12
-/* On an interval of one oscillation (between two signal nulls), 6 points
+/* On an interval of one oscillation (between two signal nulls), 8 points
  * integrate a period of cos to 1e-10: the scans' objective needs 1e-4
- * (the optimum's place stays within 3e-4 of the precise one,
+ * (the optimum's MDM stays within 6e-6 of the minimum,
  * tests/test_optimum_walk.c), and long formations are mostly such
  * intervals (O2 at 10 000 km: 147 of 153). */
 #define QUICK_WAVE_NODES 8
 #define QUICK_WAVES 4.0 /* oscillations per 12-point panel */
+
+/* The K0 knee f_h = v0 / (2 pi h): above it the signal falls
+ * exponentially. */
+static double k0_knee(const georeport_params *p) {
+  return p->v0 / (2.0 * M_PI * p->h);
+}
 
 /* The band's top: fmax, but never above the K0 cutoff: beyond it the
  * signal is below 1e-21 of its peak (GR_K0_CUTOFF), so integrating on
  * would add nothing but oscillations to resolve (fmax = 1 kHz took
  * minutes). */
 double mdm_band_top(const georeport_params *p) {
-  double cutoff = GR_K0_CUTOFF * p->v0 / (2.0 * M_PI * p->h);
+  double cutoff = GR_K0_CUTOFF * k0_knee(p);
   return fmin(spectra_band_fmax(p), cutoff);
 }
 
@@ -44,7 +50,7 @@ double mdm_band_top(const georeport_params *p) {
  *   steeply (as f^6 at the defaults) to its peak, a ladder of intervals
  *   narrowing towards the null.  The adaptive rule (mdm_adapt) takes each
  *   rung of its ladder at the first try, 15 points, where bisecting the
- *   old three wide ones cost 4 to 6 more (O2 at the defaults: 135
+ *   old three wide ones cost 4 to 6 more (O2 at the defaults: 120
  *   evaluations, was 252).  The fixed quick rule's ladder has a rung at
  *   1e-3 of the null, not 1e-4: the signal's peak then has a rung of its
  *   own, and the optimum of O2 with the registry's largest laser noise
@@ -97,11 +103,11 @@ static double snr_integrand(double u, void *vctx) {
 }
 
 /* Above the K0 knee f_h = v0 / (2 pi h) the signal falls as e^(-f/f_h)
- * per unit f_h, so its square by e^-2 and faster: once two intervals in
- * a row add less than TAIL_REL of the sum there, the rest of the band
- * (up to e^-90 of the peak at the cutoff) adds less still.  For the
- * quick rule only: a long formation's scan point then stops at a quarter
- * of its ~150 intervals.  TAIL_REL where the tail decides the precise
+ * per unit f_h, so its square by e^-2 and faster: once an interval there
+ * (the fixed rule: two in a row) adds less than TAIL_REL of the sum, the
+ * rest of the band (up to e^-90 of the peak at the cutoff) adds less
+ * still; the precise rule stops so in mdm_adapt's first pass.  A long
+ * formation's scan point then stops at a quarter of its ~150 intervals.  TAIL_REL where the tail decides the precise
  * rule's band; a scan's four digits need TAIL_REL_QUICK only (the rest
  * of a tail falling by e^-0.6 per interval or faster adds 3 times the
  * last part at most). */
@@ -110,8 +116,7 @@ static double snr_integrand(double u, void *vctx) {
 
 static int in_tail(const engine_bound *b, double u_hi, double part,
                    double sum, double rel) {
-  double knee = b->p.v0 / (2.0 * M_PI * b->p.h);
-  return exp(u_hi) > 2.0 * knee && fabs(part) < rel * fabs(sum);
+  return exp(u_hi) > 2.0 * k0_knee(&b->p) && fabs(part) < rel * fabs(sum);
 }
 
 /* A fixed Gauss-Legendre rule of `nodes` points on panels of at most
@@ -153,8 +158,8 @@ static int integrate_fixed(const engine_bound *b, const double *u, int n,
 /* Thousands of oscillations (a 10 000 km formation in a 50 km orbit) can
  * defeat the adaptive rule's bisection.  A 24-point rule on every single
  * oscillation then decides: its value stands, good to the adaptive rule's
- * error bar when the two
- * agree, else to their difference, which rel_err reports. */
+ * error bar when the two agree, else to their difference, which rel_err
+ * reports. */
 static int confirm_fixed(const engine_bound *b, const double *u, int n,
                          gsl_function *fn, double adaptive, double err,
                          double *out, double *rel_err) {
@@ -333,8 +338,7 @@ static int integrate(const engine_bound *b, int kind, double rel_tol,
   if (quick)
     return integrate_fixed(b, u, n, &fn, QUICK_NODES, QUICK_WAVE_NODES, QUICK_WAVES,
                            tail ? TAIL_REL_QUICK : 0.0, NULL, out);
-  double knee = b->p.v0 / (2.0 * M_PI * b->p.h);
-  mdm_adapt_goal goal = {rel_tol, MDM_LIMIT, log(2.0 * knee),
+  mdm_adapt_goal goal = {rel_tol, MDM_LIMIT, log(2.0 * k0_knee(&b->p)),
                          tail ? TAIL_REL : 0.0};
   mdm_adapt_result r;
   int status = mdm_adapt(&fn, u, n, &goal, &r);
