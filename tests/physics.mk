@@ -88,3 +88,17 @@ TESTS += tests/test_budget_walk
 tests_test_budget_walk_SOURCES = tests/test_budget_walk.c
 tests_test_budget_walk_CFLAGS = $(TEST_CFLAGS)
 tests_test_budget_walk_LDADD = $(TEST_LDADD)
+
+# Issue 13: the transfers a search remembers.
+check_PROGRAMS += tests/test_mdm_rows
+TESTS += tests/test_mdm_rows
+tests_test_mdm_rows_SOURCES = tests/test_mdm_rows.c
+tests_test_mdm_rows_CFLAGS = $(TEST_CFLAGS)
+tests_test_mdm_rows_LDADD = $(TEST_LDADD)
+
+# Issue 13: a bound at another separation by rescaling.
+check_PROGRAMS += tests/test_engine_scale
+TESTS += tests/test_engine_scale
+tests_test_engine_scale_SOURCES = tests/test_engine_scale.c
+tests_test_engine_scale_CFLAGS = $(TEST_CFLAGS)
+tests_test_engine_scale_LDADD = $(TEST_LDADD)

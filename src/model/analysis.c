@@ -13,6 +13,7 @@
 #include "model/constants.h"
 
 #include "model/mdm.h"
+#include "model/mdm_rows.h"
 #include "engine_internal.h"
 
 #define SCAN_POINTS 9
@@ -42,15 +43,48 @@ typedef struct {
   double tol;
   int status;
   engine_sort_order order; /* the terms' order, kept from L to L */
+  mdm_rows *rows;          /* the transfers, kept from L to L      */
+  engine_bound ref;        /* the first bound, when kept           */
+  int scaling;             /* see bind_at                          */
 } scan_ctx;
+
+/* Binds agreeing with ref rescaled before ref stands in for binding (two:
+ * an expression that is not a multiple of the arms would have to agree
+ * at three separations by chance). */
+#define SCALE_CHECKS 2
+#define SCALE_TOL 1e-12
+
+/* The bound at c->p.  scaling: 0 no ref yet; 1 to SCALE_CHECKS, binds
+ * that agreed with it; above, ref is rescaled instead of binding; -1 the
+ * formation is not homogeneous (or out of memory): bind always. */
+static int bind_at(scan_ctx *c, engine_bound *b) {
+  if (c->scaling > SCALE_CHECKS &&
+      engine_bound_rescaled(c->f, &c->ref, &c->p, b) == GSL_SUCCESS)
+    return GSL_SUCCESS;
+  int status = engine_bind_ordered(c->f, &c->p, &c->order, b);
+  if (status != GSL_SUCCESS || c->scaling < 0 || c->scaling > SCALE_CHECKS)
+    return status;
+  if (c->scaling == 0) { /* a copy: the factor is 1 */
+    c->scaling = engine_bound_rescaled(c->f, b, &c->p, &c->ref) == GSL_SUCCESS ? 1 : -1;
+    return status;
+  }
+  engine_bound r;
+  int same = engine_bound_rescaled(c->f, &c->ref, &c->p, &r) == GSL_SUCCESS;
+  if (same) {
+    same = engine_bound_same(&r, b, SCALE_TOL);
+    engine_bound_free(&r);
+  }
+  c->scaling = same ? c->scaling + 1 : -1;
+  return status;
+}
 
 /* The MDM with both arms set to exp(u). */
 static int mdm_at(scan_ctx *c, double u, double tol, double *mdm) {
   engine_bound b;
   c->p.L12 = c->p.L23 = exp(u);
-  int status = engine_bind_ordered(c->f, &c->p, &c->order, &b);
+  int status = bind_at(c, &b);
   if (status != GSL_SUCCESS) return status;
-  status = mdm_minimum_mass(&b, tol, mdm);
+  status = mdm_minimum_mass_rows(&b, tol, c->rows, mdm);
   engine_bound_free(&b);
   return status;
 }
@@ -150,9 +184,12 @@ static int optimal_separation(scan_ctx *c, double lo, double hi,
 int analysis_optimal_separation(const engine_formation *f,
                                 const georeport_params *p, double lo,
                                 double hi, analysis_optimum *out) {
-  scan_ctx c = {f, *p, SCAN_TOL, GSL_SUCCESS, {NULL, 0, 0}};
+  scan_ctx c = {.f = f, .p = *p, .tol = SCAN_TOL, .status = GSL_SUCCESS,
+                .order = {NULL, 0, 0}, .rows = mdm_rows_new(), .scaling = 0};
   int status = optimal_separation(&c, lo, hi, out);
   engine_sort_order_free(&c.order);
+  mdm_rows_free(c.rows);
+  if (c.scaling > 0) engine_bound_free(&c.ref);
   return status;
 }
 
@@ -166,6 +203,7 @@ typedef struct {
   int status;
   engine_bound *b; /* the shared bound, when no expression reads the
                       constant; NULL: bind at every trial value */
+  mdm_rows *rows;  /* the transfers, shared by every integral here */
 } req_ctx;
 
 static double *req_field(georeport_params *p, int kind) {
@@ -184,13 +222,13 @@ static double log_ratio(double u, void *vctx) {
   int status;
   if (c->b) { /* the constant enters through the spectra only */
     *req_field(&c->b->p, c->kind) = exp(u);
-    status = mdm_weighted_noise_tol(c->b, c->kind, REQ_TOL, &I);
+    status = mdm_weighted_noise_rows(c->b, c->kind, REQ_TOL, c->rows, &I);
   } else {
     engine_bound b;
     *req_field(&c->p, c->kind) = exp(u);
     status = engine_bind(c->f, &c->p, &b);
     if (status == GSL_SUCCESS) {
-      status = mdm_weighted_noise_tol(&b, c->kind, REQ_TOL, &I);
+      status = mdm_weighted_noise_rows(&b, c->kind, REQ_TOL, c->rows, &I);
       engine_bound_free(&b);
     }
   }
@@ -268,9 +306,10 @@ static double search(req_ctx *c, const char **why, int *status) {
  * serves every trial value unless the formation's own expressions read
  * the constant; its constant is put back after. */
 static double requirement(const engine_formation *f, const georeport_params *p,
-                          engine_bound *b, int kind, double qn,
+                          engine_bound *b, mdm_rows *rows, int kind, double qn,
                           const char **why, int *status) {
-  req_ctx c = {.f = f, .p = *p, .kind = kind, .qn = qn, .status = GSL_SUCCESS};
+  req_ctx c = {.f = f, .p = *p, .kind = kind, .qn = qn, .status = GSL_SUCCESS,
+               .rows = rows};
   if (!engine_reads_param(f, req_name(p, kind))) c.b = b;
   double saved = *req_field(&b->p, kind);
   double root = search(&c, why, status);
@@ -288,14 +327,16 @@ int analysis_qn_requirements(const engine_formation *f,
   int status = engine_bind(f, p, &b);
   out->xT_status = out->a0_status = status;
   if (status != GSL_SUCCESS) return status;
-  status = mdm_weighted_noise_tol(&b, NOISE_QN, REQ_TOL, &qn);
+  mdm_rows *rows = mdm_rows_new(); /* NULL: integrate directly */
+  status = mdm_weighted_noise_rows(&b, NOISE_QN, REQ_TOL, rows, &qn);
   out->xT_status = out->a0_status = status;
   if (status == GSL_SUCCESS) {
-    out->xT = requirement(f, p, &b, NOISE_LPN, qn, &out->xT_why,
+    out->xT = requirement(f, p, &b, rows, NOISE_LPN, qn, &out->xT_why,
                           &out->xT_status);
-    out->a0 = requirement(f, p, &b, NOISE_AN, qn, &out->a0_why,
+    out->a0 = requirement(f, p, &b, rows, NOISE_AN, qn, &out->a0_why,
                           &out->a0_status);
   }
+  mdm_rows_free(rows);
   engine_bound_free(&b);
   return status;
 }

@@ -112,6 +112,8 @@ typedef struct {
   double level;    /* delta_QN, NG distance, AN scale ...               */
   int same_as;     /* an earlier source with the identical transfer, or
                       -1: a link's QN, AN and NG terms share one         */
+  int meas;        /* the raw link whose arm sets the level (QN, NG
+                      residual), else -1                                 */
   engine_transfer h;
 } engine_source;
 
@@ -128,6 +130,7 @@ typedef struct {
   int nphase;                           /* distinct group delays           */
   double *phase_delay;                  /* (absolute, not centred) [s]     */
   double *pool;                         /* storage behind the arrays       */
+  size_t pool_bytes;
 } engine_bound;
 
 int engine_bind(const engine_formation *f, const georeport_params *p,
@@ -140,6 +143,20 @@ int engine_bind(const engine_formation *f, const georeport_params *p,
 int engine_satellites(const engine_formation *f, const georeport_params *p,
                       double *pos, double *mass);
 void engine_bound_free(engine_bound *b);
+
+/* The bound of f at p from ref, a bound of f at the same parameters but
+ * both arms (p's L12 and L23 are ref's times one factor s): ref's delays
+ * times s, the arms' quantum noise and NG distances evaluated at p
+ * (engine_scale.c).  Exact for a homogeneous formation (every delay a
+ * multiple of the arms: the built-in ones), which the caller establishes
+ * with engine_bound_same against engine_bind; GSL_EINVAL when p is not
+ * ref's with scaled arms. */
+int engine_bound_rescaled(const engine_formation *f, const engine_bound *ref,
+                          const georeport_params *p, engine_bound *out);
+/* 1 when two bounds have the same structure and their numbers agree to
+ * tol relative (a moment one zeroed as cancelled and the other kept, to
+ * 1e-12 of its terms' size). */
+int engine_bound_same(const engine_bound *a, const engine_bound *b, double tol);
 
 /* 1 when one of f's expressions reads the registry parameter `name`.
  * A bound that no expression ties to a noise constant (a0, xT, xc) is
@@ -154,6 +171,15 @@ typedef struct {
   double total;
 } engine_point;
 double engine_eval(const engine_bound *b, double f, engine_point *out);
+/* engine_eval in two halves.  engine_transfers: |H|^2 of the signal
+ * (h2[0]) and of every source (h2[1 + i]), nsrc + 1 values, the costly
+ * part, which reads f only through w times the delays.  A bound whose
+ * delays are all s times another's (engine_bound_scaled) has at f the
+ * other's transfers at s f.  engine_eval_transfers: the spectra at f
+ * from them. */
+void engine_transfers(const engine_bound *b, double f, double *h2);
+double engine_eval_transfers(const engine_bound *b, double f, const double *h2,
+                             engine_point *out);
 
 /* cos and sin of w d for every delay of the phase table: 2 nphase values. */
 void engine_phases(const engine_bound *b, double w, double *out);

@@ -375,7 +375,8 @@ static int pack(binder *bd) {
       nint += 2 * (size_t)g + 1;
       nsrc++;
     }
-  b->pool = malloc(total * sizeof *b->pool + nint * sizeof(int) + 1);
+  b->pool_bytes = total * sizeof *b->pool + nint * sizeof(int) + 1;
+  b->pool = malloc(b->pool_bytes);
   b->src = malloc((nsrc + 1) * sizeof *b->src);
   if (!b->pool || !b->src) return GSL_ENOMEM;
   int *ints = (int *)(void *)(b->pool + total);
@@ -389,6 +390,9 @@ static int pack(binder *bd) {
     s->kind = t->kind;
     s->shape = t->shape;
     s->level = t->level;
+    s->meas = t->shape == ENGINE_SHAPE_QN       ? i - slot_qn(bd, 0)
+              : t->shape == ENGINE_SHAPE_NG_RES ? i - slot_ng_res(bd, 0)
+                                                : -1;
     p = place(&s->h, t, p, &ints);
   }
   find_shared(b);

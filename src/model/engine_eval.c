@@ -53,28 +53,43 @@ double engine_signal_transfer(const engine_bound *b, double f) {
   return sqrt(h2);
 }
 
-double engine_eval(const engine_bound *b, double f, engine_point *out) {
+void engine_transfers(const engine_bound *b, double f, double *h2) {
   double w = 2.0 * M_PI * f, stack[2 * PHASE_STACK];
   double *ph = b->nphase <= PHASE_STACK ? stack
                                         : malloc(2 * (size_t)b->nphase * sizeof *ph);
-  if (!ph) return out->total = GR_NAN;
+  if (!ph) {
+    for (int i = 0; i <= b->nsrc; i++) h2[i] = GR_NAN;
+    return;
+  }
   engine_phases(b, w, ph);
-  out->signal = spectra_single_signal(f, &b->p) *
-                sqrt(engine_transfer_norm2(&b->sig, w, ph));
+  h2[0] = engine_transfer_norm2(&b->sig, w, ph);
+  for (int i = 0; i < b->nsrc; i++) {
+    int same = b->src[i].same_as;
+    h2[1 + i] = same >= 0 ? h2[1 + same] : engine_transfer_norm2(&b->src[i].h, w, ph);
+  }
+  if (ph != stack) free(ph);
+}
+
+double engine_eval_transfers(const engine_bound *b, double f, const double *h2,
+                             engine_point *out) {
+  out->signal = spectra_single_signal(f, &b->p) * sqrt(h2[0]);
   for (int k = 0; k < NOISE_COUNT; k++) out->psd[k] = 0.0;
-  double h2[ENGINE_MAX_SOURCES];
   for (int i = 0; i < b->nsrc; i++) {
     const engine_source *s = &b->src[i];
     double asd = source_asd(s, f, &b->p);
-    h2[i] = s->same_as >= 0 ? h2[s->same_as] : engine_transfer_norm2(&s->h, w, ph);
-    out->psd[s->kind] += h2[i] * asd * asd;
+    out->psd[s->kind] += h2[1 + i] * asd * asd;
   }
   if (b->tdi) {
     double lo = spectra_lpn_leftover(f, &b->p);
     out->psd[NOISE_LPN] += lo * lo;
   }
-  if (ph != stack) free(ph);
   out->total = 0.0;
   for (int k = 0; k < NOISE_COUNT; k++) out->total += out->psd[k];
   return out->total;
+}
+
+double engine_eval(const engine_bound *b, double f, engine_point *out) {
+  double h2[ENGINE_MAX_SOURCES + 1];
+  engine_transfers(b, f, h2);
+  return engine_eval_transfers(b, f, h2, out);
 }

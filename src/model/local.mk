@@ -15,8 +15,10 @@ libgrcore_la_SOURCES = \
 	src/model/engine_satellites.c \
 	src/model/engine_eval.c \
 	src/model/engine_transfer.c \
+	src/model/engine_scale.c \
 	src/model/mdm.c \
 	src/model/mdm_adapt.c src/model/mdm_adapt.h \
+	src/model/mdm_rows.c src/model/mdm_rows.h \
 	src/model/mdm_ewh.c \
 	src/model/analysis.c \
 	src/model/results.c \

@@ -10,6 +10,7 @@
 
 #include "model/constants.h"
 #include "model/mdm_adapt.h"
+#include "model/mdm_rows.h"
 
 #include "model/spectra.h"
 
@@ -89,17 +90,38 @@ static int break_points(const engine_bound *b, int quick, double *u) {
 typedef struct {
   const engine_bound *b;
   int kind;          /* -1: |a/M|^2 / S_T; else sqrt(S_kind) |a|   */
+  mdm_rows *rows;    /* the fixed rule's transfers, when b fits them */
 } integrand_ctx;
 
-static double snr_integrand(double u, void *vctx) {
-  const integrand_ctx *c = vctx;
+/* h2: the transfers at f = e^u (mdm_rows), or NULL: evaluate them. */
+static double integrand_at(const integrand_ctx *c, double u, const double *h2) {
   double f = exp(u);
   engine_point pt;
-  double total = engine_eval(c->b, f, &pt);
+  double total = h2 ? engine_eval_transfers(c->b, f, h2, &pt)
+                    : engine_eval(c->b, f, &pt);
   if (c->kind >= 0) return f * sqrt(pt.psd[c->kind]) * pt.signal;
   if (pt.signal == 0.0) return 0.0;
   double s = pt.signal / c->b->p.M;
   return f * s * s / total;
+}
+
+static double snr_integrand(double u, void *vctx) {
+  return integrand_at(vctx, u, NULL);
+}
+
+/* The Gauss-Legendre rule t on [ua, ub], with the rows' transfers when
+ * the context has them. */
+static double fixed_panel(const integrand_ctx *c, double ua, double ub,
+                          const gsl_integration_glfixed_table *t) {
+  const double *h2 = c->rows ? mdm_rows_panel(c->rows, c->b, ua, ub, t) : NULL;
+  size_t width = (size_t)c->b->nsrc + 1;
+  double sum = 0.0;
+  for (size_t j = 0; j < t->n; j++) {
+    double u, w;
+    gsl_integration_glfixed_point(ua, ub, j, &u, &w, t);
+    sum += w * integrand_at(c, u, h2 ? h2 + j * width : NULL);
+  }
+  return sum;
 }
 
 /* Above the K0 knee f_h = v0 / (2 pi h) the signal falls as e^(-f/f_h)
@@ -113,6 +135,10 @@ static double snr_integrand(double u, void *vctx) {
  * last part at most). */
 #define TAIL_REL 1e-12
 #define TAIL_REL_QUICK 1e-8
+/* mdm_adapt widens its pieces in the tail once one adds less than this
+ * fraction of the goal: their error bars, at most twice what they add,
+ * then sum to a few hundredths of it. */
+#define TAIL_WIDEN 1e-2
 
 static int in_tail(const engine_bound *b, double u_hi, double part,
                    double sum, double rel) {
@@ -125,7 +151,7 @@ static int in_tail(const engine_bound *b, double u_hi, double part,
  * the few digits of a scan, at a fraction of the adaptive cost; `tail`
  * > 0: stop in the signal's exponential tail (in_tail at that level). */
 static int integrate_fixed(const engine_bound *b, const double *u, int n,
-                           gsl_function *fn, size_t nodes, size_t wave_nodes,
+                           const integrand_ctx *ctx, size_t nodes, size_t wave_nodes,
                            double per_panel, double tail, int *stop,
                            double *out) {
   gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(nodes);
@@ -144,7 +170,7 @@ static int integrate_fixed(const engine_bound *b, const double *u, int n,
     const gsl_integration_glfixed_table *ti =
         exp(u[i]) * b->longest_delay >= 0.99 && waves <= 1.01 ? tw : t;
     for (int k = 0; k < panels; k++)
-      part += gsl_integration_glfixed(fn, u[i] + k * h, u[i] + (k + 1) * h, ti);
+      part += fixed_panel(ctx, u[i] + k * h, u[i] + (k + 1) * h, ti);
     sum += part;
     small = tail > 0.0 && in_tail(b, u[i + 1], part, sum, tail) ? small + 1 : 0;
   }
@@ -161,10 +187,10 @@ static int integrate_fixed(const engine_bound *b, const double *u, int n,
  * error bar when the two agree, else to their difference, which rel_err
  * reports. */
 static int confirm_fixed(const engine_bound *b, const double *u, int n,
-                         gsl_function *fn, double adaptive, double err,
+                         const integrand_ctx *ctx, double adaptive, double err,
                          double *out, double *rel_err) {
   double fine;
-  int status = integrate_fixed(b, u, n, fn, 24, 24, 1.0, 0.0, NULL, &fine);
+  int status = integrate_fixed(b, u, n, ctx, 24, 24, 1.0, 0.0, NULL, &fine);
   if (status != GSL_SUCCESS) return status;
   if (!(fabs(fine - adaptive) <= 1e-6 * fabs(fine) + 2.0 * err))
     *rel_err = fine != 0.0 ? fabs(fine - adaptive) / fabs(fine) : HUGE_VAL;
@@ -312,7 +338,7 @@ static double total_waves(const engine_bound *b, const double *u, int n) {
  * is rel_tol; where rounding stops it short, or the windowed rule is used,
  * the value stands with the accuracy it has, and the caller reports it. */
 static int integrate(const engine_bound *b, int kind, double rel_tol,
-                     int tail, double *out, double *rel_err) {
+                     int tail, mdm_rows *rows, double *out, double *rel_err) {
   double u[MDM_MAX_POINTS], err = 0.0;
   int quick = rel_tol >= MDM_QUICK_TOL;
   int n = break_points(b, quick, u);
@@ -322,7 +348,7 @@ static int integrate(const engine_bound *b, int kind, double rel_tol,
     return GSL_SUCCESS;
   }
   if (n < 2) return GSL_EINVAL;
-  integrand_ctx ctx = {b, kind};
+  integrand_ctx ctx = {b, kind, NULL};
   gsl_function fn = {snr_integrand, &ctx};
   if (total_waves(b, u, n) > (quick ? WAVE_BUDGET_QUICK : WAVE_BUDGET)) {
     double scale = 0.0;
@@ -335,11 +361,13 @@ static int integrate(const engine_bound *b, int kind, double rel_tol,
     *rel_err = quick || *out == 0.0 ? 0.0 : err / fabs(*out);
     return status;
   }
-  if (quick)
-    return integrate_fixed(b, u, n, &fn, QUICK_NODES, QUICK_WAVE_NODES, QUICK_WAVES,
+  if (quick) {
+    ctx.rows = mdm_rows_fit(rows, b) ? rows : NULL;
+    return integrate_fixed(b, u, n, &ctx, QUICK_NODES, QUICK_WAVE_NODES, QUICK_WAVES,
                            tail ? TAIL_REL_QUICK : 0.0, NULL, out);
+  }
   mdm_adapt_goal goal = {rel_tol, MDM_LIMIT, log(2.0 * k0_knee(&b->p)),
-                         tail ? TAIL_REL : 0.0};
+                         tail ? TAIL_REL : 0.0, tail ? TAIL_WIDEN * rel_tol : 0.0};
   mdm_adapt_result r;
   int status = mdm_adapt(&fn, u, n, &goal, &r);
   *out = r.value;
@@ -351,22 +379,22 @@ static int integrate(const engine_bound *b, int kind, double rel_tol,
     if (r.err > rel_tol * fabs(*out)) *rel_err = r.err / fabs(*out);
     return GSL_SUCCESS;
   }
-  return confirm_fixed(b, u, r.stop + 1, &fn, *out, r.err, out, rel_err);
+  return confirm_fixed(b, u, r.stop + 1, &ctx, *out, r.err, out, rel_err);
 }
 
 int mdm_integral_acc(const engine_bound *b, double rel_tol, double *out,
                      double *rel_err) {
-  return integrate(b, -1, rel_tol, 1, out, rel_err);
+  return integrate(b, -1, rel_tol, 1, NULL, out, rel_err);
 }
 
 int mdm_integral_full_band(const engine_bound *b, double rel_tol, double *out) {
   double rel_err;
-  return integrate(b, -1, rel_tol, 0, out, &rel_err);
+  return integrate(b, -1, rel_tol, 0, NULL, out, &rel_err);
 }
 
 int mdm_integral(const engine_bound *b, double rel_tol, double *out) {
   double rel_err;
-  return integrate(b, -1, rel_tol, 1, out, &rel_err);
+  return integrate(b, -1, rel_tol, 1, NULL, out, &rel_err);
 }
 
 /* I = 0 (no signal in the band, or no light: infinite quantum noise)
@@ -375,6 +403,14 @@ int mdm_minimum_mass_acc(const engine_bound *b, double rel_tol, double *mdm,
                          double *rel_err) {
   double I;
   int status = mdm_integral_acc(b, rel_tol, &I, rel_err);
+  *mdm = status == GSL_SUCCESS ? 3.0 / sqrt(4.0 * I) : GR_NAN;
+  return status;
+}
+
+int mdm_minimum_mass_rows(const engine_bound *b, double rel_tol,
+                          mdm_rows *rows, double *mdm) {
+  double I, rel_err;
+  int status = integrate(b, -1, rel_tol, 1, rows, &I, &rel_err);
   *mdm = status == GSL_SUCCESS ? 3.0 / sqrt(4.0 * I) : GR_NAN;
   return status;
 }
@@ -395,7 +431,14 @@ int mdm_weighted_noise_tol(const engine_bound *b, int kind, double rel_tol,
                            double *out) {
   double rel_err;
   if (kind < 0 || kind >= NOISE_COUNT) return GSL_EINVAL;
-  return integrate(b, kind, rel_tol, 1, out, &rel_err);
+  return integrate(b, kind, rel_tol, 1, NULL, out, &rel_err);
+}
+
+int mdm_weighted_noise_rows(const engine_bound *b, int kind, double rel_tol,
+                            mdm_rows *rows, double *out) {
+  double rel_err;
+  if (kind < 0 || kind >= NOISE_COUNT) return GSL_EINVAL;
+  return integrate(b, kind, rel_tol, 1, rows, out, &rel_err);
 }
 
 int mdm_weighted_noise(const engine_bound *b, int kind, double *out) {

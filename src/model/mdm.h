@@ -28,6 +28,15 @@ int mdm_minimum_mass(const engine_bound *b, double rel_tol, double *mdm);
 int mdm_minimum_mass_acc(const engine_bound *b, double rel_tol, double *mdm,
                          double *rel_err);
 
+/* The quick rule (rel_tol >= MDM_QUICK_TOL) with the transfers a search
+ * remembers (mdm_rows.h; NULL: none): the same value as
+ * mdm_minimum_mass / mdm_weighted_noise_tol to rounding. */
+struct mdm_rows;
+int mdm_minimum_mass_rows(const engine_bound *b, double rel_tol,
+                          struct mdm_rows *rows, double *mdm);
+int mdm_weighted_noise_rows(const engine_bound *b, int kind, double rel_tol,
+                            struct mdm_rows *rows, double *out);
+
 /* SNR of the mass p.M: sqrt(4 int |a_R|^2/S_T df) = 3 M / M_min.  The
  * paper's eq. SNR omits the square root; see doc/model.md. */
 int mdm_snr(const engine_bound *b, double rel_tol, double *snr);

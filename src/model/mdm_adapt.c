@@ -33,18 +33,30 @@ static int worst_piece(const piece *p, int n) {
 /* The first pass, interval by interval, stopping in the tail: above
  * tail_from the intervals are whole oscillations of a decaying envelope,
  * so one that adds less than tail_rel of the sum is not small by a null,
- * and the rest falls faster still. */
+ * and the rest falls faster still.  Before that, once one adds less than
+ * widen_rel of the sum (far below the goal), each piece takes twice the
+ * intervals of the last: however rough the rule on many oscillations, its
+ * error cannot exceed what they add, and a slowly decaying tail (TDI-alpha
+ * at 10 000 km: e^-0.2 per oscillation) otherwise takes 15 evaluations
+ * for each of the 35 between the two levels.  *stop: the last break point
+ * used. */
 static int first_pass(const gsl_function *fn, const double *u, int n,
-                      const mdm_adapt_goal *g, piece *p, double *sum) {
-  int m = 0, done = 0;
+                      const mdm_adapt_goal *g, piece *p, double *sum,
+                      int *stop) {
+  int m = 0, done = 0, i = 0, stride = 1;
   *sum = 0.0;
-  for (int i = 0; i + 1 < n && !done; i++, m++) {
-    p[m] = (piece){u[i], u[i + 1], 0.0, 0.0};
+  while (i + 1 < n && !done) {
+    int j = i + stride < n - 1 ? i + stride : n - 1;
+    p[m] = (piece){u[i], u[j], 0.0, 0.0};
     rule(fn, &p[m]);
     *sum += p[m].v;
-    done = g->tail_rel > 0.0 && u[i + 1] > g->tail_from &&
-           fabs(p[m].v) < g->tail_rel * fabs(*sum);
+    int tail = u[j] > g->tail_from;
+    done = g->tail_rel > 0.0 && tail && fabs(p[m].v) < g->tail_rel * fabs(*sum);
+    if (tail && fabs(p[m].v) < g->widen_rel * fabs(*sum)) stride *= 2;
+    m++;
+    i = j;
   }
+  *stop = i;
   return m;
 }
 
@@ -60,8 +72,7 @@ int mdm_adapt(const gsl_function *fn, const double *u, int n,
   piece *p = malloc((size_t)cap * sizeof *p);
   if (!p) return GSL_ENOMEM;
   double sum;
-  int m = first_pass(fn, u, n, goal, p, &sum), status = GSL_SUCCESS;
-  out->stop = m;
+  int m = first_pass(fn, u, n, goal, p, &sum, &out->stop), status = GSL_SUCCESS;
   double err = total_err(p, m);
   while (err > goal->rel_tol * fabs(sum)) {
     if (m >= cap) {

@@ -12,6 +12,9 @@ typedef struct {
   double tail_from; /* the first pass may stop above this abscissa ...    */
   double tail_rel;  /* ... once an interval adds < tail_rel of the sum
                        (0: never)                                        */
+  double widen_rel; /* above tail_from, once an interval adds less than
+                       this of the sum, each next piece spans twice the
+                       intervals (0: never)                              */
 } mdm_adapt_goal;
 
 typedef struct {
