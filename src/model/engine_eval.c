@@ -16,17 +16,31 @@ const char *engine_noise_name(int kind) {
   return kind >= 0 && kind < NOISE_COUNT ? noise_names[kind] : "?";
 }
 
-static double source_asd(const engine_source *s, double f,
-                         const georeport_params *p) {
-  switch (s->shape) {
+/* A source's ASD is its shape's at unit level times a factor: the shapes
+ * are few (six) and the sources many (T3-DM: 20), so each shape is
+ * evaluated once per frequency.  spectra_qn and spectra_ng are linear in
+ * their level; AN_LINK multiplies spectra_an by it. */
+static double shape_unit(int shape, double f, const georeport_params *p) {
+  switch (shape) {
     case ENGINE_SHAPE_LASER: return spectra_laser_raw(f, p);
-    case ENGINE_SHAPE_QN: return spectra_qn(f, s->level);
-    case ENGINE_SHAPE_AN_LINK: return s->level * spectra_an(f, p);
+    case ENGINE_SHAPE_QN: return spectra_qn(f, 1.0);
+    case ENGINE_SHAPE_AN_LINK: return spectra_an(f, p);
     case ENGINE_SHAPE_AN_SAT: return spectra_an_single(f, p);
     case ENGINE_SHAPE_NG_STAT: return spectra_ng(f, GR_NG_STAT_DISTANCE, p);
-    default: return spectra_ng(f, s->level, p);
+    default: return spectra_ng(f, 1.0, p);
   }
 }
+
+static double shape_factor(const engine_source *s) {
+  switch (s->shape) {
+    case ENGINE_SHAPE_QN:
+    case ENGINE_SHAPE_AN_LINK:
+    case ENGINE_SHAPE_NG_RES: return s->level;
+    default: return 1.0;
+  }
+}
+
+#define SHAPES (ENGINE_SHAPE_NG_RES + 1)
 
 /* The phase in a local: out might alias phase_delay for all the compiler
  * knows, and only one argument feeding both cos and sin lets it make them
@@ -74,9 +88,15 @@ double engine_eval_transfers(const engine_bound *b, double f, const double *h2,
                              engine_point *out) {
   out->signal = spectra_single_signal(f, &b->p) * sqrt(h2[0]);
   for (int k = 0; k < NOISE_COUNT; k++) out->psd[k] = 0.0;
+  double unit[SHAPES];
+  unsigned have = 0;
   for (int i = 0; i < b->nsrc; i++) {
     const engine_source *s = &b->src[i];
-    double asd = source_asd(s, f, &b->p);
+    if (!(have & 1u << s->shape)) {
+      unit[s->shape] = shape_unit(s->shape, f, &b->p);
+      have |= 1u << s->shape;
+    }
+    double asd = unit[s->shape] * shape_factor(s);
     out->psd[s->kind] += h2[1 + i] * asd * asd;
   }
   if (b->tdi) {

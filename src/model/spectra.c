@@ -9,12 +9,20 @@
 
 #include "model/constants.h"
 
+/* K0 as gsl_sf_bessel_K0 computes it: above 2 it is K0_scaled(x) e^-x,
+ * which gsl_sf_bessel_K0_e multiplies with error propagation
+ * (gsl_sf_exp_mult_err_e) that costs more than the exponential; the
+ * value is the same to rounding. */
+static double bessel_k0(double x) {
+  if (x <= 2.0) return gsl_sf_bessel_K0(x);
+  return gsl_sf_bessel_K0_scaled(x) * exp(-x);
+}
+
 /* acc_0: a(f) = 4 pi i f G M / v0^2 K0(2 pi f / f_h), f_h = v0 / h. */
 double spectra_single_signal(double f, const georeport_params *p) {
   double x = 2.0 * M_PI * f * p->h / p->v0;
   if (f <= 0.0 || x > 700.0) return 0.0; /* K0 underflows */
-  return 4.0 * M_PI * f * p->G * p->M / (p->v0 * p->v0) *
-         gsl_sf_bessel_K0(x);
+  return 4.0 * M_PI * f * p->G * p->M / (p->v0 * p->v0) * bessel_k0(x);
 }
 
 /* eq:acc_twosat (16 pi: the main text's "twice the phase", erratum 1). */
