@@ -48,10 +48,11 @@ typedef struct {
   int scaling;             /* see bind_at                          */
 } scan_ctx;
 
-/* Binds agreeing with ref rescaled before ref stands in for binding (two:
- * an expression that is not a multiple of the arms would have to agree
- * at three separations by chance). */
-#define SCALE_CHECKS 2
+/* Binds agreeing with ref rescaled before ref stands in for binding: one.
+ * A delay that is not a multiple of the arms (a constant c, a + b L, any
+ * power but the first) agrees with its rescaled self at one other
+ * separation only if it is c L there, by a coincidence of 1e-12. */
+#define SCALE_CHECKS 1
 #define SCALE_TOL 1e-12
 
 /* The bound at c->p.  scaling: 0 no ref yet; 1 to SCALE_CHECKS, binds
@@ -181,16 +182,28 @@ static int optimal_separation(scan_ctx *c, double lo, double hi,
   return GSL_SUCCESS;
 }
 
+int analysis_optimal_separation_with(const engine_formation *f,
+                                     const georeport_params *p, double lo,
+                                     double hi, const engine_bound *b,
+                                     mdm_rows *rows, analysis_optimum *out) {
+  scan_ctx c = {.f = f, .p = *p, .tol = SCAN_TOL, .status = GSL_SUCCESS,
+                .order = {NULL, 0, 0}, .rows = rows ? rows : mdm_rows_new(),
+                .scaling = 0};
+  /* the caller's bound as the first reference: a copy (factor 1) */
+  if (b && b->p.L12 == b->p.L23 &&
+      engine_bound_rescaled(f, b, &b->p, &c.ref) == GSL_SUCCESS)
+    c.scaling = 1;
+  int status = optimal_separation(&c, lo, hi, out);
+  engine_sort_order_free(&c.order);
+  if (!rows) mdm_rows_free(c.rows);
+  if (c.scaling > 0) engine_bound_free(&c.ref);
+  return status;
+}
+
 int analysis_optimal_separation(const engine_formation *f,
                                 const georeport_params *p, double lo,
                                 double hi, analysis_optimum *out) {
-  scan_ctx c = {.f = f, .p = *p, .tol = SCAN_TOL, .status = GSL_SUCCESS,
-                .order = {NULL, 0, 0}, .rows = mdm_rows_new(), .scaling = 0};
-  int status = optimal_separation(&c, lo, hi, out);
-  engine_sort_order_free(&c.order);
-  mdm_rows_free(c.rows);
-  if (c.scaling > 0) engine_bound_free(&c.ref);
-  return status;
+  return analysis_optimal_separation_with(f, p, lo, hi, NULL, NULL, out);
 }
 
 /* ln of the eq:req1 integral over the eq:req2 one, as the noise constant
@@ -317,25 +330,37 @@ static double requirement(const engine_formation *f, const georeport_params *p,
   return root;
 }
 
+int analysis_qn_requirements_with(const engine_formation *f,
+                                  const georeport_params *p, engine_bound *b,
+                                  mdm_rows *rows, analysis_requirements *out) {
+  double qn;
+  out->xT = out->a0 = GR_NAN;
+  out->xT_why = out->a0_why = ANALYSIS_WHY_FAILED;
+  out->xT_status = out->a0_status = GSL_SUCCESS;
+  int status = mdm_weighted_noise_rows(b, NOISE_QN, REQ_TOL, rows, &qn);
+  out->xT_status = out->a0_status = status;
+  if (status == GSL_SUCCESS) {
+    out->xT = requirement(f, p, b, rows, NOISE_LPN, qn, &out->xT_why,
+                          &out->xT_status);
+    out->a0 = requirement(f, p, b, rows, NOISE_AN, qn, &out->a0_why,
+                          &out->a0_status);
+  }
+  return status;
+}
+
 int analysis_qn_requirements(const engine_formation *f,
                              const georeport_params *p,
                              analysis_requirements *out) {
   engine_bound b;
-  double qn;
-  out->xT = out->a0 = GR_NAN;
-  out->xT_why = out->a0_why = ANALYSIS_WHY_FAILED;
   int status = engine_bind(f, p, &b);
-  out->xT_status = out->a0_status = status;
-  if (status != GSL_SUCCESS) return status;
-  mdm_rows *rows = mdm_rows_new(); /* NULL: integrate directly */
-  status = mdm_weighted_noise_rows(&b, NOISE_QN, REQ_TOL, rows, &qn);
-  out->xT_status = out->a0_status = status;
-  if (status == GSL_SUCCESS) {
-    out->xT = requirement(f, p, &b, rows, NOISE_LPN, qn, &out->xT_why,
-                          &out->xT_status);
-    out->a0 = requirement(f, p, &b, rows, NOISE_AN, qn, &out->a0_why,
-                          &out->a0_status);
+  if (status != GSL_SUCCESS) {
+    out->xT = out->a0 = GR_NAN;
+    out->xT_why = out->a0_why = ANALYSIS_WHY_FAILED;
+    out->xT_status = out->a0_status = status;
+    return status;
   }
+  mdm_rows *rows = mdm_rows_new(); /* NULL: integrate directly */
+  status = analysis_qn_requirements_with(f, p, &b, rows, out);
   mdm_rows_free(rows);
   engine_bound_free(&b);
   return status;

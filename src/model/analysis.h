@@ -49,6 +49,22 @@ int analysis_qn_requirements(const engine_formation *f,
                              const georeport_params *p,
                              analysis_requirements *out);
 
+/* Both searches with what a caller computing several results of f at p
+ * already holds: b, f bound at p (the optimum's first reference, the
+ * requirements' bound; NULL: bind), and rows (mdm_rows.h) that every
+ * integral of both reads and extends (NULL: each search its own).  The
+ * same values as the functions above, to rounding. */
+struct mdm_rows;
+int analysis_optimal_separation_with(const engine_formation *f,
+                                     const georeport_params *p, double lo,
+                                     double hi, const engine_bound *b,
+                                     struct mdm_rows *rows,
+                                     analysis_optimum *out);
+int analysis_qn_requirements_with(const engine_formation *f,
+                                  const georeport_params *p, engine_bound *b,
+                                  struct mdm_rows *rows,
+                                  analysis_requirements *out);
+
 /* a0 that gives the reference formation (normally T3) the MDM of f. */
 int analysis_equivalent_a0(const engine_formation *f,
                            const engine_formation *ref,

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "model/mdm.h"
+#include "model/mdm_rows.h"
 #include "parallel.h"
 
 static int dominant_of(const double share[NOISE_COUNT]) {
@@ -34,17 +35,27 @@ static const char *undetectable(const engine_formation *f,
   return "undetectable: no signal in the band (fmin to fmax)";
 }
 
-/* The searches of a row whose MDM is known: they cost most. */
+/* The searches of a row whose MDM is known: they cost most.  b: f bound
+ * at p, or NULL; both searches share it and one set of transfers. */
 static int row_searches(const engine_formation *f, const georeport_params *p,
-                        unsigned what, results_formation *r) {
+                        engine_bound *b, unsigned what, results_formation *r) {
   int status = GSL_SUCCESS;
+  engine_bound own;
   if (!(what & RESULTS_OPTIMUM)) r->optimum.why = "not computed";
   if (!(what & RESULTS_REQUIREMENTS)) r->req.xT_why = r->req.a0_why = "not computed";
+  if (!(what & (RESULTS_OPTIMUM | RESULTS_REQUIREMENTS))) return status;
+  if (!b) {
+    if ((status = engine_bind(f, p, &own)) != GSL_SUCCESS) return status;
+    b = &own;
+  }
+  mdm_rows *rows = mdm_rows_new(); /* NULL: each integral alone */
   if (what & RESULTS_OPTIMUM)
-    status = analysis_optimal_separation(f, p, ANALYSIS_L_MIN, ANALYSIS_L_MAX,
-                                         &r->optimum);
+    status = analysis_optimal_separation_with(f, p, ANALYSIS_L_MIN, ANALYSIS_L_MAX,
+                                              b, rows, &r->optimum);
   if (status == GSL_SUCCESS && (what & RESULTS_REQUIREMENTS))
-    status = analysis_qn_requirements(f, p, &r->req);
+    status = analysis_qn_requirements_with(f, p, b, rows, &r->req);
+  mdm_rows_free(rows);
+  if (b == &own) engine_bound_free(&own);
   return status;
 }
 
@@ -60,13 +71,15 @@ static int formation_row(const engine_formation *f, const georeport_params *p,
   if (status != GSL_SUCCESS) return status;
   status = mdm_minimum_mass_acc(&b, ANALYSIS_TOL, &r->mdm, &r->mdm_rel_err);
   if (status == GSL_SUCCESS) status = mdm_noise_budget(&b, r->share);
+  if (status == GSL_SUCCESS) {
+    r->snr = 3.0 * p->M / r->mdm;
+    r->mdm_ewh = mdm_ewh(r->mdm, p->disc_radius);
+    r->dominant = dominant_of(r->share);
+    r->mdm_why = undetectable(f, p, r->mdm);
+    status = row_searches(f, p, &b, what, r);
+  }
   engine_bound_free(&b);
-  if (status != GSL_SUCCESS) return status;
-  r->snr = 3.0 * p->M / r->mdm;
-  r->mdm_ewh = mdm_ewh(r->mdm, p->disc_radius);
-  r->dominant = dominant_of(r->share);
-  r->mdm_why = undetectable(f, p, r->mdm);
-  return row_searches(f, p, what, r);
+  return status;
 }
 
 static int find(const engine_formation *forms, int n, const char *id) {
@@ -126,7 +139,7 @@ static void row_worker(size_t i, void *vjob) {
   if (!j->searches_only)
     r->status = formation_row(&j->forms[i], j->p, j->what, r);
   else if (r->status == GSL_SUCCESS)
-    r->status = row_searches(&j->forms[i], j->p, j->what, r);
+    r->status = row_searches(&j->forms[i], j->p, NULL, j->what, r);
 }
 
 int results_compute(const georeport_params *p, const engine_formation *forms,
