@@ -1,11 +1,11 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
  * Copyright (C) 2026 The georeport developers */
-/* The noise budget's shares (mdm_noise_budget: a fixed 24-point rule on the
- * quick rule's break points, "three digits") against a brute-force rule
+/* The noise budget's shares (mdm_noise_budget: the quick rule's nodes and
+ * tail stop, "three digits") against a brute-force rule
  * (32 Gauss-Legendre points on panels of at most 0.05 in ln f and an
  * eighth of an oscillation) over the registry's ranges, at a long
  * separation (3000 km: ~40 oscillations in the band): within 1e-3 of each
- * share, absolute.  Measured: 8e-8 (O2), 2e-10 (T3-DM), 2e-15 (TDI-alpha);
+ * share, absolute.  Measured: 4e-6 (O2), 3.5e-6 (T3-DM), 1e-8 (TDI-alpha);
  * 4e-4 for O2 at L = 100 000 km (1300 oscillations).  Bands of more than
  * 500 oscillations (h = 1 km, L = 100 000 km) are left out: the windowed
  * regime's budget is not held to three digits (doc/model.md). */

@@ -182,6 +182,66 @@ START_TEST(test_searches_added_to_rows) {
 }
 END_TEST
 
+/* rel to 0 means equal (NaN where a requirement does not apply) */
+static int near_or_same(double a, double b, double tol) {
+  if (isnan(a) || isnan(b)) return isnan(a) && isnan(b);
+  return a == b || fabs(a - b) <= tol * fmax(fabs(a), fabs(b));
+}
+
+/* The interactive view's worker keeps each formation's transfers from
+ * keystroke to keystroke (results_memo): a walk of changes, some that
+ * keep them (a0, M, the arms), some that do not (tdi_noise, a drift, a
+ * wider band), ending where it began.  Every search's number is the one
+ * a fresh results_compute gives, to 1e-9 (the optimum's L: Brent's path
+ * may turn on the last bits of an objective) and 1e-12 (its MDM, the
+ * requirements); the rows' MDMs and budgets, bit for bit. */
+START_TEST(test_searches_with_memo) {
+  static results_set fresh, kept;
+  static const char *const steps[] = {"a0=2e-10", "a0=4e-10", "M=3e13",
+                                      "L12=300e3", "tdi_noise=published",
+                                      "drift1=10", "drift1=0", "fmax=0.5",
+                                      "a0=1e-10"};
+  int n = formation_builtin_count();
+  engine_formation *forms = calloc((size_t)n, sizeof *forms);
+  char err[200];
+  ck_assert_ptr_nonnull(forms);
+  for (int i = 0; i < n; i++)
+    ck_assert_int_eq(engine_compile(formation_builtin(i), &forms[i], err, sizeof err), 0);
+  results_memo *memo = results_memo_new(n);
+  ck_assert_ptr_nonnull(memo);
+  georeport_params p;
+  registry_defaults(&p);
+  for (size_t k = 0; k <= sizeof steps / sizeof steps[0]; k++) {
+    if (k > 0)
+      ck_assert_int_eq(registry_apply_override(&p, steps[k - 1], err, sizeof err), 0);
+    p.L23 = p.L12;
+    ck_assert_int_eq(results_compute(&p, forms, n, RESULTS_ALL, &fresh), GSL_SUCCESS);
+    ck_assert_int_eq(results_compute(&p, forms, n, 0, &kept), GSL_SUCCESS);
+    ck_assert_int_eq(results_add_searches_memo(&p, forms, n, RESULTS_ALL, &kept, memo),
+                     GSL_SUCCESS);
+    for (int i = 0; i < n; i++) {
+      const results_formation *a = &fresh.f[i], *b = &kept.f[i];
+      ck_assert(a->mdm == b->mdm && memcmp(a->share, b->share, sizeof a->share) == 0);
+      ck_assert_msg(near_or_same(a->optimum.L, b->optimum.L, 1e-9) &&
+                        near_or_same(a->optimum.mdm, b->optimum.mdm, 1e-12) &&
+                        near_or_same(a->req.xT, b->req.xT, 1e-12) &&
+                        near_or_same(a->req.a0, b->req.a0, 1e-12),
+                    "%s after %s: optimum %.17g / %.17g m, %.17g / %.17g kg, "
+                    "x_T %.17g / %.17g, a0 %.17g / %.17g", a->id,
+                    k ? steps[k - 1] : "nothing", a->optimum.L, b->optimum.L,
+                    a->optimum.mdm, b->optimum.mdm, a->req.xT, b->req.xT,
+                    a->req.a0, b->req.a0);
+      ck_assert_int_eq(a->optimum.at_bound, b->optimum.at_bound);
+    }
+  }
+  ck_assert_int_eq(results_add_searches_memo(&p, forms, n - 1, RESULTS_ALL, &kept, memo),
+                   GSL_EINVAL);
+  results_memo_free(memo);
+  for (int i = 0; i < n; i++) engine_formation_free(&forms[i]);
+  free(forms);
+}
+END_TEST
+
 static void same_transfer(const engine_transfer *a, const engine_transfer *b) {
   size_t n = (size_t)a->nterms * sizeof(double);
   ck_assert_int_eq(a->nterms, b->nterms);
@@ -237,6 +297,7 @@ int main(void) {
   tcase_add_loop_test(tc, test_requirements_and_scans, 0, NIDS);
   tcase_add_test(tc, test_headline_from_rows);
   tcase_add_test(tc, test_searches_added_to_rows);
+  tcase_add_test(tc, test_searches_with_memo);
   tcase_add_loop_test(tc, test_bind_reuses_order, 0, NIDS);
   suite_add_tcase(s, tc);
   return testutil_run(s);

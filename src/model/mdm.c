@@ -91,22 +91,41 @@ typedef struct {
   const engine_bound *b;
   int kind;          /* -1: |a/M|^2 / S_T; else sqrt(S_kind) |a|   */
   mdm_rows *rows;    /* the fixed rule's transfers, when b fits them */
+  double *acc, *lost; /* the noise budget's sums (kind -1), or NULL */
 } integrand_ctx;
 
-/* h2: the transfers at f = e^u (mdm_rows), or NULL: evaluate them. */
-static double integrand_at(const integrand_ctx *c, double u, const double *h2) {
-  double f = exp(u);
+/* The noise budget at one node of weight w (mdm_noise_budget): each
+ * kind's share of the integrand, and where the total is infinite the
+ * kinds that make it so. */
+static void budget_point(const integrand_ctx *c, const engine_point *pt,
+                         double w, double value) {
+  if (isinf(pt->total))
+    for (int k = 0; k < NOISE_COUNT; k++) c->lost[k] += isinf(pt->psd[k]) ? w : 0.0;
+  if (!isfinite(pt->total) || pt->total <= 0.0 || value == 0.0) return;
+  for (int k = 0; k < NOISE_COUNT; k++) c->acc[k] += w * value * pt->psd[k] / pt->total;
+}
+
+/* h2: the transfers at f = e^u (mdm_rows), or NULL: evaluate them; w:
+ * the node's weight, for the budget. */
+static double integrand_at(const integrand_ctx *c, double u, const double *h2,
+                           double w) {
+  double f = exp(u), v;
   engine_point pt;
   double total = h2 ? engine_eval_transfers(c->b, f, h2, &pt)
                     : engine_eval(c->b, f, &pt);
   if (c->kind >= 0) return f * sqrt(pt.psd[c->kind]) * pt.signal;
-  if (pt.signal == 0.0) return 0.0;
-  double s = pt.signal / c->b->p.M;
-  return f * s * s / total;
+  if (pt.signal == 0.0) {
+    v = 0.0;
+  } else {
+    double s = pt.signal / c->b->p.M;
+    v = f * s * s / total;
+  }
+  if (c->acc) budget_point(c, &pt, w, v);
+  return v;
 }
 
 static double snr_integrand(double u, void *vctx) {
-  return integrand_at(vctx, u, NULL);
+  return integrand_at(vctx, u, NULL, 0.0);
 }
 
 /* The Gauss-Legendre rule t on [ua, ub], with the rows' transfers when
@@ -119,7 +138,7 @@ static double fixed_panel(const integrand_ctx *c, double ua, double ub,
   for (size_t j = 0; j < t->n; j++) {
     double u, w;
     gsl_integration_glfixed_point(ua, ub, j, &u, &w, t);
-    sum += w * integrand_at(c, u, h2 ? h2 + j * width : NULL);
+    sum += w * integrand_at(c, u, h2 ? h2 + j * width : NULL, w);
   }
   return sum;
 }
@@ -348,7 +367,7 @@ static int integrate(const engine_bound *b, int kind, double rel_tol,
     return GSL_SUCCESS;
   }
   if (n < 2) return GSL_EINVAL;
-  integrand_ctx ctx = {b, kind, NULL};
+  integrand_ctx ctx = {b, kind, NULL, NULL, NULL};
   gsl_function fn = {snr_integrand, &ctx};
   if (total_waves(b, u, n) > (quick ? WAVE_BUDGET_QUICK : WAVE_BUDGET)) {
     double scale = 0.0;
@@ -445,37 +464,51 @@ int mdm_weighted_noise(const engine_bound *b, int kind, double *out) {
   return mdm_weighted_noise_tol(b, kind, 1e-6, out);
 }
 
-/* A fixed Gauss-Legendre rule per break-point interval: the shares need
- * three digits, not the MDM's eight. */
-int mdm_noise_budget(const engine_bound *b, double share[NOISE_COUNT]) {
-  double u[MDM_MAX_POINTS], acc[NOISE_COUNT] = {0}, lost[NOISE_COUNT] = {0};
+/* The shares normalised; where the signal weight is nowhere finite, the
+ * kinds that made the noise infinite share it. */
+static void budget_shares(double *acc, const double *lost, double share[NOISE_COUNT]) {
   double sum = 0.0;
-  int n = break_points(b, 1, u);
-  if (n == 0 && b->p.fmin >= mdm_band_top(&b->p)) { /* an empty band */
-    for (int k = 0; k < NOISE_COUNT; k++) share[k] = 0.0;
-    return GSL_SUCCESS;
-  }
-  gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(BUDGET_NODES);
-  if (n < 2 || !t) {
-    if (t) gsl_integration_glfixed_table_free(t);
-    return n < 2 ? GSL_EINVAL : GSL_ENOMEM;
-  }
-  for (int i = 0; i + 1 < n; i++)
-    for (size_t j = 0; j < BUDGET_NODES; j++) {
-      double x, w;
-      engine_point pt;
-      gsl_integration_glfixed_point(u[i], u[i + 1], j, &x, &w, t);
-      double f = exp(x), total = engine_eval(b, f, &pt);
-      if (isinf(total)) /* an infinite noise takes the whole share there */
-        for (int k = 0; k < NOISE_COUNT; k++) lost[k] += isinf(pt.psd[k]) ? w : 0.0;
-      if (!isfinite(total) || total <= 0.0 || pt.signal == 0.0) continue;
-      double s = pt.signal / b->p.M, base = w * f * s * s / total;
-      for (int k = 0; k < NOISE_COUNT; k++) acc[k] += base * pt.psd[k] / total;
-    }
-  gsl_integration_glfixed_table_free(t);
   for (int k = 0; k < NOISE_COUNT; k++) sum += acc[k];
   if (sum == 0.0)
     for (int k = 0; k < NOISE_COUNT; k++) sum += (acc[k] = lost[k]);
   for (int k = 0; k < NOISE_COUNT; k++) share[k] = sum > 0.0 ? acc[k] / sum : 0.0;
+}
+
+/* More oscillations than the quick rule resolves one by one: a fixed
+ * 24-point rule per capped break interval (not held to three digits). */
+static int budget_capped(const engine_bound *b, const double *u, int n,
+                         double *acc, double *lost) {
+  gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(BUDGET_NODES);
+  if (!t) return GSL_ENOMEM;
+  integrand_ctx ctx = {b, -1, NULL, acc, lost};
+  for (int i = 0; i + 1 < n; i++)
+    for (size_t j = 0; j < BUDGET_NODES; j++) {
+      double x, w;
+      gsl_integration_glfixed_point(u[i], u[i + 1], j, &x, &w, t);
+      integrand_at(&ctx, x, NULL, w);
+    }
+  gsl_integration_glfixed_table_free(t);
   return GSL_SUCCESS;
+}
+
+/* The shares need three digits, not the MDM's eight: the quick rule's
+ * nodes and tail stop, half the 24 points per interval it replaced
+ * (tests/test_budget_walk.c). */
+int mdm_noise_budget(const engine_bound *b, double share[NOISE_COUNT]) {
+  double u[MDM_MAX_POINTS], acc[NOISE_COUNT] = {0}, lost[NOISE_COUNT] = {0}, I;
+  int n = break_points(b, 1, u), status;
+  if (n == 0 && b->p.fmin >= mdm_band_top(&b->p)) { /* an empty band */
+    for (int k = 0; k < NOISE_COUNT; k++) share[k] = 0.0;
+    return GSL_SUCCESS;
+  }
+  if (n < 2) return GSL_EINVAL;
+  if (total_waves(b, u, n) > WAVE_BUDGET_QUICK) {
+    status = budget_capped(b, u, n, acc, lost);
+  } else {
+    integrand_ctx ctx = {b, -1, NULL, acc, lost};
+    status = integrate_fixed(b, u, n, &ctx, QUICK_NODES, QUICK_WAVE_NODES,
+                             QUICK_WAVES, TAIL_REL_QUICK, NULL, &I);
+  }
+  if (status == GSL_SUCCESS) budget_shares(acc, lost, share);
+  return status;
 }

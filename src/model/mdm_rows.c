@@ -13,6 +13,10 @@
 /* A delay s times the first bound's: rounding of a product of L, tens of
  * ulp, where a TDI sum that cancels to w^3 needs its delays to agree. */
 #define SAME_DELAY 1e-13
+/* Rows kept from call to call (results_memo) gain a first panel at each
+ * new separation (it starts at fmin, not at a break point): at this many
+ * they start afresh.  A panel is about 2 kB (T3-DM: 12 nodes, 21 values). */
+#define MAX_PANELS 1024
 
 typedef struct {
   double xa, xb; /* the panel's ends in x                  */
@@ -33,14 +37,27 @@ struct mdm_rows {
 
 mdm_rows *mdm_rows_new(void) { return calloc(1, sizeof(mdm_rows)); }
 
-void mdm_rows_free(mdm_rows *r) {
-  if (!r) return;
+static void drop_panels(mdm_rows *r) {
   for (int i = 0; i < r->n; i++) free(r->p[i].h2);
-  free(r->p);
+  r->n = 0;
+}
+
+void mdm_rows_clear(mdm_rows *r) {
+  if (!r) return;
+  drop_panels(r);
   free(r->meta);
   free(r->nterms);
   free(r->terms);
   free(r->span);
+  r->meta = r->nterms = NULL;
+  r->terms = r->span = NULL;
+  r->have_ref = 0;
+}
+
+void mdm_rows_free(mdm_rows *r) {
+  if (!r) return;
+  mdm_rows_clear(r);
+  free(r->p);
   free(r);
 }
 
@@ -153,6 +170,10 @@ const double *mdm_rows_panel(mdm_rows *r, const engine_bound *b, double ua,
   int i = find(r, xa);
   for (int k = i; k < r->n && same_x(r->p[k].xa, xa); k++)
     if (same_x(r->p[k].xb, xb) && r->p[k].nodes == t->n) return r->p[k].h2;
+  if (r->n >= MAX_PANELS) {
+    drop_panels(r);
+    i = 0;
+  }
   if (r->n == r->cap) {
     int cap = r->cap ? 2 * r->cap : 64;
     panel *grown = realloc(r->p, (size_t)cap * sizeof *grown);

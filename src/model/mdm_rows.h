@@ -29,6 +29,8 @@ typedef struct mdm_rows mdm_rows;
 
 mdm_rows *mdm_rows_new(void);
 void mdm_rows_free(mdm_rows *r);
+/* Forgets the first bound and every panel: the next bound is the first. */
+void mdm_rows_clear(mdm_rows *r);
 
 /* 1 when b is the first bound the rows saw with its delays scaled (the
  * first bound itself included): its integrals may use them. */

@@ -36,9 +36,11 @@ static const char *undetectable(const engine_formation *f,
 }
 
 /* The searches of a row whose MDM is known: they cost most.  b: f bound
- * at p, or NULL; both searches share it and one set of transfers. */
+ * at p, or NULL; both searches share it and one set of transfers: kept
+ * (NULL: this call's own; one that b does not fit is cleared first). */
 static int row_searches(const engine_formation *f, const georeport_params *p,
-                        engine_bound *b, unsigned what, results_formation *r) {
+                        engine_bound *b, mdm_rows *kept, unsigned what,
+                        results_formation *r) {
   int status = GSL_SUCCESS;
   engine_bound own;
   if (!(what & RESULTS_OPTIMUM)) r->optimum.why = "not computed";
@@ -48,13 +50,17 @@ static int row_searches(const engine_formation *f, const georeport_params *p,
     if ((status = engine_bind(f, p, &own)) != GSL_SUCCESS) return status;
     b = &own;
   }
-  mdm_rows *rows = mdm_rows_new(); /* NULL: each integral alone */
+  mdm_rows *rows = kept ? kept : mdm_rows_new(); /* NULL: each alone */
+  if (kept && !mdm_rows_fit(kept, b)) {
+    mdm_rows_clear(kept);
+    mdm_rows_fit(kept, b);
+  }
   if (what & RESULTS_OPTIMUM)
     status = analysis_optimal_separation_with(f, p, ANALYSIS_L_MIN, ANALYSIS_L_MAX,
                                               b, rows, &r->optimum);
   if (status == GSL_SUCCESS && (what & RESULTS_REQUIREMENTS))
     status = analysis_qn_requirements_with(f, p, b, rows, &r->req);
-  mdm_rows_free(rows);
+  if (!kept) mdm_rows_free(rows);
   if (b == &own) engine_bound_free(&own);
   return status;
 }
@@ -69,6 +75,9 @@ static int formation_row(const engine_formation *f, const georeport_params *p,
   r->mdm_why = r->optimum.why = r->req.xT_why = r->req.a0_why = ANALYSIS_WHY_FAILED;
   int status = engine_bind(f, p, &b);
   if (status != GSL_SUCCESS) return status;
+  /* Nothing before the searches shares their transfers: then
+   * results_add_searches gives the same bits (its rows' MDMs and budgets
+   * come from a pass without searches). */
   status = mdm_minimum_mass_acc(&b, ANALYSIS_TOL, &r->mdm, &r->mdm_rel_err);
   if (status == GSL_SUCCESS) status = mdm_noise_budget(&b, r->share);
   if (status == GSL_SUCCESS) {
@@ -76,7 +85,7 @@ static int formation_row(const engine_formation *f, const georeport_params *p,
     r->mdm_ewh = mdm_ewh(r->mdm, p->disc_radius);
     r->dominant = dominant_of(r->share);
     r->mdm_why = undetectable(f, p, r->mdm);
-    status = row_searches(f, p, &b, what, r);
+    status = row_searches(f, p, &b, NULL, what, r);
   }
   engine_bound_free(&b);
   return status;
@@ -124,13 +133,35 @@ static int headline(const georeport_params *p, const engine_formation *forms,
   return status;
 }
 
-/* Rows are independent: share them among the cores. */
+struct results_memo {
+  int n;
+  mdm_rows *rows[RESULTS_MAX_FORMATIONS];
+};
+
+results_memo *results_memo_new(int n) {
+  if (n < 0 || n > RESULTS_MAX_FORMATIONS) return NULL;
+  results_memo *m = calloc(1, sizeof *m);
+  if (!m) return NULL;
+  m->n = n;
+  for (int i = 0; i < n; i++) m->rows[i] = mdm_rows_new(); /* NULL: none */
+  return m;
+}
+
+void results_memo_free(results_memo *m) {
+  if (!m) return;
+  for (int i = 0; i < m->n; i++) mdm_rows_free(m->rows[i]);
+  free(m);
+}
+
+/* Rows are independent: share them among the cores (each row's memo is
+ * read by its worker alone). */
 typedef struct {
   const georeport_params *p;
   const engine_formation *forms;
   unsigned what;
   results_set *out;
   int searches_only; /* the rows hold their MDMs already */
+  results_memo *memo;
 } row_job;
 
 static void row_worker(size_t i, void *vjob) {
@@ -139,7 +170,8 @@ static void row_worker(size_t i, void *vjob) {
   if (!j->searches_only)
     r->status = formation_row(&j->forms[i], j->p, j->what, r);
   else if (r->status == GSL_SUCCESS)
-    r->status = row_searches(&j->forms[i], j->p, NULL, j->what, r);
+    r->status = row_searches(&j->forms[i], j->p, NULL,
+                             j->memo ? j->memo->rows[i] : NULL, j->what, r);
 }
 
 int results_compute(const georeport_params *p, const engine_formation *forms,
@@ -160,7 +192,7 @@ int results_compute(const georeport_params *p, const engine_formation *forms,
   if (n > RESULTS_MAX_FORMATIONS) status = GSL_EBADLEN;
   if (status != GSL_SUCCESS) n = 0;
   out->n = n;
-  row_job job = {p, forms, what, out, 0};
+  row_job job = {p, forms, what, out, 0, NULL};
   if (status == GSL_SUCCESS) parallel_for((size_t)n, 0, row_worker, &job, NULL, NULL);
   optics_link_eval(p->L12, 1, p, &out->link);
   optics_link_eval(p->L12, 0, p, &out->link_coherent);
@@ -172,11 +204,18 @@ int results_compute(const georeport_params *p, const engine_formation *forms,
   return status;
 }
 
+int results_add_searches_memo(const georeport_params *p,
+                              const engine_formation *forms, int n,
+                              unsigned what, results_set *set,
+                              results_memo *memo) {
+  if (!forms || n != set->n || (memo && memo->n != n)) return GSL_EINVAL;
+  row_job job = {p, forms, what, set, 1, memo};
+  parallel_for((size_t)n, 0, row_worker, &job, NULL, NULL);
+  return GSL_SUCCESS;
+}
+
 int results_add_searches(const georeport_params *p,
                          const engine_formation *forms, int n, unsigned what,
                          results_set *set) {
-  if (!forms || n != set->n) return GSL_EINVAL;
-  row_job job = {p, forms, what, set, 1};
-  parallel_for((size_t)n, 0, row_worker, &job, NULL, NULL);
-  return GSL_SUCCESS;
+  return results_add_searches_memo(p, forms, n, what, set, NULL);
 }

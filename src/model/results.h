@@ -54,4 +54,20 @@ int results_add_searches(const georeport_params *p,
                          const engine_formation *forms, int n, unsigned what,
                          results_set *set);
 
+/* What the searches of one list of formations keep from call to call:
+ * each formation's transfers (mdm_rows.h), valid while its transfers are
+ * the same (a noise constant, the arms or M changed: the interactive
+ * view's keystrokes), checked term by term at every call and forgotten
+ * when they are not.  With it the searches' numbers are results_compute's
+ * to rounding (1e-12, tests/test_fast_paths.c), not bit for bit: a
+ * transfer may come from a bound at another separation. */
+typedef struct results_memo results_memo;
+results_memo *results_memo_new(int n);
+void results_memo_free(results_memo *m);
+/* results_add_searches with memo (NULL: none); n must be the memo's. */
+int results_add_searches_memo(const georeport_params *p,
+                              const engine_formation *forms, int n,
+                              unsigned what, results_set *set,
+                              results_memo *memo);
+
 #endif

@@ -36,10 +36,17 @@ int tui_cache_init(tui_cache *c, const engine_formation *forms, int nforms,
     c->hl_value[i] = (double)NAN;
     c->hl_time[i] = NEVER;
   }
+  /* a keystroke changes one parameter: most transfers stay (the memo
+   * checks that they do) */
+  if (threaded) c->memo = results_memo_new(nforms);
   return threaded ? tui_worker_start(c) : 0;
 }
 
-void tui_cache_free(tui_cache *c) { tui_worker_stop(c); }
+void tui_cache_free(tui_cache *c) {
+  tui_worker_stop(c);
+  results_memo_free(c->memo);
+  c->memo = NULL;
+}
 
 int tui_cache_fd(const tui_cache *c) { return c->started ? c->pipe_fd[0] : -1; }
 

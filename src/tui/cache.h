@@ -61,6 +61,8 @@ typedef struct {
   results_set want_rows;      /* quick of want, when want_rows_ok        */
   int want_rows_ok;
   results_set done;           /* the worker's newest result              */
+  results_memo *memo;         /* the worker's, from search to search
+                                 (NULL: none)                            */
   unsigned long done_gen;
   double done_ms;
   int pipe_fd[2];             /* worker -> loop: "a result is ready"     */

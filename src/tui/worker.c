@@ -24,7 +24,8 @@ static void *run(void *vc) {
     double t0 = tui_now();
     /* The loop has the rows' MDMs of p already: only the searches are
      * left (the MDMs and budgets were a tenth of the work, done twice). */
-    if (rows) results_add_searches(&p, c->forms, c->nforms, RESULTS_ALL, &out);
+    if (rows)
+      results_add_searches_memo(&p, c->forms, c->nforms, RESULTS_ALL, &out, c->memo);
     else results_compute(&p, c->forms, c->nforms, RESULTS_ALL, &out);
     double ms = 1e3 * (tui_now() - t0);
     pthread_mutex_lock(&c->lock);
