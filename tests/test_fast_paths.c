@@ -140,6 +140,21 @@ START_TEST(test_headline_from_rows) {
 }
 END_TEST
 
+/* Every built-in formation compiled, and freed. */
+static engine_formation *compile_builtins(int n) {
+  engine_formation *forms = calloc((size_t)n, sizeof *forms);
+  char err[200];
+  ck_assert_ptr_nonnull(forms);
+  for (int i = 0; i < n; i++)
+    ck_assert_int_eq(engine_compile(formation_builtin(i), &forms[i], err, sizeof err), 0);
+  return forms;
+}
+
+static void free_formations(engine_formation *forms, int n) {
+  for (int i = 0; i < n; i++) engine_formation_free(&forms[i]);
+  free(forms);
+}
+
 /* The interactive view's worker adds the searches to the rows it has:
  * the same numbers, bit for bit, as the whole set at once, also where a
  * requirement does not apply (lpn_model = none). */
@@ -160,11 +175,8 @@ START_TEST(test_searches_added_to_rows) {
   static results_set whole, rows;
   static const char *const sets[] = {NULL, "lpn_model=none"};
   int n = formation_builtin_count();
-  engine_formation *forms = calloc((size_t)n, sizeof *forms);
+  engine_formation *forms = compile_builtins(n);
   char err[200];
-  ck_assert_ptr_nonnull(forms);
-  for (int i = 0; i < n; i++)
-    ck_assert_int_eq(engine_compile(formation_builtin(i), &forms[i], err, sizeof err), 0);
   for (int k = 0; k < 2; k++) {
     georeport_params p;
     registry_defaults(&p);
@@ -177,8 +189,7 @@ START_TEST(test_searches_added_to_rows) {
     ck_assert(whole.tdi_gain == rows.tdi_gain);
   }
   ck_assert_int_eq(results_add_searches(NULL, NULL, n, RESULTS_ALL, &rows), GSL_EINVAL);
-  for (int i = 0; i < n; i++) engine_formation_free(&forms[i]);
-  free(forms);
+  free_formations(forms, n);
 }
 END_TEST
 
@@ -202,11 +213,8 @@ START_TEST(test_searches_with_memo) {
                                       "drift1=10", "drift1=0", "fmax=0.5",
                                       "a0=1e-10"};
   int n = formation_builtin_count();
-  engine_formation *forms = calloc((size_t)n, sizeof *forms);
+  engine_formation *forms = compile_builtins(n);
   char err[200];
-  ck_assert_ptr_nonnull(forms);
-  for (int i = 0; i < n; i++)
-    ck_assert_int_eq(engine_compile(formation_builtin(i), &forms[i], err, sizeof err), 0);
   results_memo *memo = results_memo_new(n);
   ck_assert_ptr_nonnull(memo);
   georeport_params p;
@@ -237,8 +245,7 @@ START_TEST(test_searches_with_memo) {
   ck_assert_int_eq(results_add_searches_memo(&p, forms, n - 1, RESULTS_ALL, &kept, memo),
                    GSL_EINVAL);
   results_memo_free(memo);
-  for (int i = 0; i < n; i++) engine_formation_free(&forms[i]);
-  free(forms);
+  free_formations(forms, n);
 }
 END_TEST
 
