@@ -124,6 +124,7 @@ typedef struct {
   engine_transfer sig;          /* multiplies the single-satellite a(f) */
   int nsrc;
   engine_source *src;
+  unsigned shapes;              /* bit s: a source of shape s (engine_internal.h) */
   double arm[FORMATION_MAX_MEAS];       /* raw link lengths [m], 0 derived */
   double delta_qn[FORMATION_MAX_MEAS];  /* per raw link                    */
   double longest_delay;                 /* largest signal delay [s]        */

@@ -389,6 +389,7 @@ static int pack(binder *bd) {
     engine_source *s = &b->src[b->nsrc++];
     s->kind = t->kind;
     s->shape = t->shape;
+    b->shapes |= 1u << t->shape;
     s->level = t->level;
     s->meas = t->shape == ENGINE_SHAPE_QN       ? i - slot_qn(bd, 0)
               : t->shape == ENGINE_SHAPE_NG_RES ? i - slot_ng_res(bd, 0)

@@ -31,16 +31,9 @@ static double shape_unit(int shape, double f, const georeport_params *p) {
   }
 }
 
-static double shape_factor(const engine_source *s) {
-  switch (s->shape) {
-    case ENGINE_SHAPE_QN:
-    case ENGINE_SHAPE_AN_LINK:
-    case ENGINE_SHAPE_NG_RES: return s->level;
-    default: return 1.0;
-  }
-}
-
-#define SHAPES (ENGINE_SHAPE_NG_RES + 1)
+/* The shapes a source's level multiplies (the others' is 1 or unused). */
+static const unsigned char by_level[ENGINE_SHAPES] = {
+    [ENGINE_SHAPE_QN] = 1, [ENGINE_SHAPE_AN_LINK] = 1, [ENGINE_SHAPE_NG_RES] = 1};
 
 /* The phase in a local: out might alias phase_delay for all the compiler
  * knows, and only one argument feeding both cos and sin lets it make them
@@ -67,7 +60,9 @@ double engine_signal_transfer(const engine_bound *b, double f) {
   return sqrt(h2);
 }
 
-void engine_transfers(const engine_bound *b, double f, double *h2) {
+/* The two halves of engine_eval, inlined into it and into the public
+ * halves. */
+static inline void transfers(const engine_bound *b, double f, double *h2) {
   double w = 2.0 * M_PI * f, stack[2 * PHASE_STACK];
   double *ph = b->nphase <= PHASE_STACK ? stack
                                         : malloc(2 * (size_t)b->nphase * sizeof *ph);
@@ -84,32 +79,37 @@ void engine_transfers(const engine_bound *b, double f, double *h2) {
   if (ph != stack) free(ph);
 }
 
-double engine_eval_transfers(const engine_bound *b, double f, const double *h2,
-                             engine_point *out) {
-  out->signal = spectra_single_signal(f, &b->p) * sqrt(h2[0]);
-  for (int k = 0; k < NOISE_COUNT; k++) out->psd[k] = 0.0;
-  double unit[SHAPES];
-  unsigned have = 0;
+static inline double spectra_of(const engine_bound *b, double f, const double *h2,
+                                engine_point *out) {
+  double unit[ENGINE_SHAPES], psd[NOISE_COUNT] = {0};
+  for (int sh = 0; sh < ENGINE_SHAPES; sh++)
+    if (b->shapes & 1u << sh) unit[sh] = shape_unit(sh, f, &b->p);
   for (int i = 0; i < b->nsrc; i++) {
     const engine_source *s = &b->src[i];
-    if (!(have & 1u << s->shape)) {
-      unit[s->shape] = shape_unit(s->shape, f, &b->p);
-      have |= 1u << s->shape;
-    }
-    double asd = unit[s->shape] * shape_factor(s);
-    out->psd[s->kind] += h2[1 + i] * asd * asd;
+    double asd = by_level[s->shape] ? unit[s->shape] * s->level : unit[s->shape];
+    psd[s->kind] += h2[1 + i] * asd * asd;
   }
   if (b->tdi) {
     double lo = spectra_lpn_leftover(f, &b->p);
-    out->psd[NOISE_LPN] += lo * lo;
+    psd[NOISE_LPN] += lo * lo;
   }
+  out->signal = spectra_single_signal(f, &b->p) * sqrt(h2[0]);
   out->total = 0.0;
-  for (int k = 0; k < NOISE_COUNT; k++) out->total += out->psd[k];
+  for (int k = 0; k < NOISE_COUNT; k++) out->total += (out->psd[k] = psd[k]);
   return out->total;
+}
+
+void engine_transfers(const engine_bound *b, double f, double *h2) {
+  transfers(b, f, h2);
+}
+
+double engine_eval_transfers(const engine_bound *b, double f, const double *h2,
+                             engine_point *out) {
+  return spectra_of(b, f, h2, out);
 }
 
 double engine_eval(const engine_bound *b, double f, engine_point *out) {
   double h2[ENGINE_MAX_SOURCES + 1];
-  engine_transfers(b, f, h2);
-  return engine_eval_transfers(b, f, h2, out);
+  transfers(b, f, h2);
+  return spectra_of(b, f, h2, out);
 }

@@ -24,7 +24,8 @@ enum {
   ENGINE_SHAPE_AN_LINK,   /* level * spectra_an                    */
   ENGINE_SHAPE_AN_SAT,    /* spectra_an_single                     */
   ENGINE_SHAPE_NG_STAT,   /* stationary drag, NGfreqspec at 200 km */
-  ENGINE_SHAPE_NG_RES     /* spectra_ng(level = distance)          */
+  ENGINE_SHAPE_NG_RES,    /* spectra_ng(level = distance)          */
+  ENGINE_SHAPES
 };
 
 /* Expression symbols: every registry parameter, then these. */
