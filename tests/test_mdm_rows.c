@@ -6,6 +6,8 @@
  *   noise integrals with the rows equal those without to 1e-12: the rows
  *   hold the same transfers, from another bound of the same family.
  * - They do serve: each bound of such a walk fits the first.
+ * - Rows that keep points (the interactive view's memo) give the precise
+ *   rule's integrals to 1e-12 over a walk; others keep none.
  * - A bound that is not the first scaled gets none: a constant delay
  *   (drift1 = 10 m offsets the DM formations' clocks), the noise light
  *   times doubled (tdi_noise = published), another formation. */
@@ -62,6 +64,40 @@ START_TEST(test_separation_walk) {
   printf("%s: rows within %.2g over %zu separations\n", ids[_i], worst,
          sizeof L / sizeof L[0]);
   mdm_rows_free(rows);
+  engine_formation_free(&f);
+}
+END_TEST
+
+/* Rows that keep points (the interactive view's memo): the precise MDM
+ * at a walk of separations and noise constants, with them and without,
+ * to 1e-12; rows that do not keep points give none. */
+START_TEST(test_points_walk) {
+  static const double L[] = {8.7e5, 8.71e5, 1e7, 8.7e5, 2e5};
+  engine_formation f;
+  georeport_params p;
+  compile(ids[_i], &f);
+  registry_defaults(&p);
+  mdm_rows *rows = mdm_rows_new(), *plain = mdm_rows_new();
+  ck_assert_ptr_nonnull(rows);
+  ck_assert_ptr_nonnull(plain);
+  mdm_rows_keep_points(rows);
+  for (size_t k = 0; k < sizeof L / sizeof L[0]; k++) {
+    engine_bound b;
+    double with, without;
+    p.L12 = p.L23 = L[k];
+    p.a0 = k % 2 ? 2e-10 : 1e-10;
+    ck_assert_int_eq(engine_bind(&f, &p, &b), GSL_SUCCESS);
+    ck_assert_int_eq(mdm_minimum_mass_rows(&b, 1e-8, rows, &with), GSL_SUCCESS);
+    ck_assert_int_eq(mdm_minimum_mass(&b, 1e-8, &without), GSL_SUCCESS);
+    ck_assert_msg(testutil_rel_ok(with, without, 1e-12),
+                  "%s at L = %g m: %.15g with the points, %.15g without", ids[_i],
+                  L[k], with, without);
+    ck_assert_int_eq(mdm_rows_fit(plain, &b), 1);
+    ck_assert_ptr_null(mdm_rows_point(plain, &b, log(1e-3)));
+    engine_bound_free(&b);
+  }
+  mdm_rows_free(rows);
+  mdm_rows_free(plain);
   engine_formation_free(&f);
 }
 END_TEST
@@ -141,6 +177,7 @@ int main(void) {
   tcase_set_timeout(tc, 120);
   tcase_add_loop_test(tc, test_separation_walk, 0, NIDS);
   tcase_add_loop_test(tc, test_noise_constant_walk, 0, NIDS);
+  tcase_add_loop_test(tc, test_points_walk, 0, NIDS);
   tcase_add_test(tc, test_refused);
   suite_add_tcase(s, tc);
   return testutil_run(s);

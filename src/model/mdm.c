@@ -125,7 +125,9 @@ static double integrand_at(const integrand_ctx *c, double u, const double *h2,
 }
 
 static double snr_integrand(double u, void *vctx) {
-  return integrand_at(vctx, u, NULL, 0.0);
+  const integrand_ctx *c = vctx;
+  const double *h2 = c->rows ? mdm_rows_point(c->rows, c->b, u) : NULL;
+  return integrand_at(c, u, h2, 0.0);
 }
 
 /* The Gauss-Legendre rule t on [ua, ub], with the rows' transfers when
@@ -380,8 +382,9 @@ static int integrate(const engine_bound *b, int kind, double rel_tol,
     *rel_err = quick || *out == 0.0 ? 0.0 : err / fabs(*out);
     return status;
   }
+  /* (the windowed rule's nodes are not kept: many, and new each time) */
+  ctx.rows = mdm_rows_fit(rows, b) ? rows : NULL;
   if (quick) {
-    ctx.rows = mdm_rows_fit(rows, b) ? rows : NULL;
     return integrate_fixed(b, u, n, &ctx, QUICK_NODES, QUICK_WAVE_NODES, QUICK_WAVES,
                            tail ? TAIL_REL_QUICK : 0.0, NULL, out);
   }

@@ -41,5 +41,14 @@ int mdm_rows_fit(mdm_rows *r, const engine_bound *b);
  * computed now and kept.  NULL when out of memory (integrate directly). */
 const double *mdm_rows_panel(mdm_rows *r, const engine_bound *b, double ua,
                              double ub, const gsl_integration_glfixed_table *t);
+/* The transfers at one node (f = e^u) of a bound that fits, for the
+ * adaptive rule, whose nodes are not panels: remembered by x, or computed
+ * now and kept, in rows that keep points.  NULL: they do not, or out of
+ * memory.  Within one search the adaptive rule's nodes do not come back
+ * (hashing them cost --print 3 %); from call to call they do (the
+ * interactive view's memo: its optima's MDMs at 1e-8, 19 % of a
+ * keystroke's searches). */
+const double *mdm_rows_point(mdm_rows *r, const engine_bound *b, double u);
+void mdm_rows_keep_points(mdm_rows *r);
 
 #endif

@@ -143,7 +143,10 @@ results_memo *results_memo_new(int n) {
   results_memo *m = calloc(1, sizeof *m);
   if (!m) return NULL;
   m->n = n;
-  for (int i = 0; i < n; i++) m->rows[i] = mdm_rows_new(); /* NULL: none */
+  for (int i = 0; i < n; i++) {
+    m->rows[i] = mdm_rows_new(); /* NULL: none */
+    mdm_rows_keep_points(m->rows[i]);
+  }
   return m;
 }
 
