@@ -102,6 +102,37 @@ START_TEST(test_points_walk) {
 }
 END_TEST
 
+/* Past the caps: 3000 separations, each adding a first panel (it starts
+ * at fmin), every fifth and the last thousand a precise MDM's new nodes:
+ * the rows start afresh on the way (at 1024 panels twice, at 8192 points
+ * twice, counted once by hand) and stay right. */
+START_TEST(test_caps) {
+  engine_formation f;
+  georeport_params p;
+  double worst = 0.0;
+  compile("T3", &f);
+  registry_defaults(&p);
+  mdm_rows *rows = mdm_rows_new();
+  mdm_rows_keep_points(rows);
+  for (int k = 0; k < 3000; k++) {
+    engine_bound b;
+    double with, without;
+    p.L12 = p.L23 = 1e5 * exp(0.0008 * k);
+    double tol = k < 2000 && k % 5 ? MDM_QUICK_TOL : 1e-8; /* then points only */
+    ck_assert_int_eq(engine_bind(&f, &p, &b), GSL_SUCCESS);
+    ck_assert_int_eq(mdm_minimum_mass_rows(&b, tol, rows, &with), GSL_SUCCESS);
+    ck_assert_int_eq(mdm_minimum_mass(&b, tol, &without), GSL_SUCCESS);
+    ck_assert_msg(testutil_rel_ok(with, without, 1e-12), "L = %g m: %.15g, %.15g",
+                  p.L12, with, without);
+    worst = fmax(worst, fabs(with / without - 1.0));
+    engine_bound_free(&b);
+  }
+  printf("T3: within %.2g over 3000 separations past the caps\n", worst);
+  mdm_rows_free(rows);
+  engine_formation_free(&f);
+}
+END_TEST
+
 /* The requirements' walk: one bound, its noise constants changed. */
 START_TEST(test_noise_constant_walk) {
   static const double a0[] = {1e-10, 1e-13, 1e-8, 3e-12};
@@ -179,6 +210,7 @@ int main(void) {
   tcase_add_loop_test(tc, test_noise_constant_walk, 0, NIDS);
   tcase_add_loop_test(tc, test_points_walk, 0, NIDS);
   tcase_add_test(tc, test_refused);
+  tcase_add_test(tc, test_caps);
   suite_add_tcase(s, tc);
   return testutil_run(s);
 }
