@@ -75,6 +75,7 @@ static int bind_at(scan_ctx *c, engine_bound *b) {
     same = engine_bound_same(&r, b, SCALE_TOL);
     engine_bound_free(&r);
   }
+  if (!same) engine_bound_free(&c->ref); /* not homogeneous: bind always */
   c->scaling = same ? c->scaling + 1 : -1;
   return status;
 }
