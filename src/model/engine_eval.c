@@ -62,7 +62,8 @@ double engine_signal_transfer(const engine_bound *b, double f) {
 
 /* The two halves of engine_eval, inlined into it and into the public
  * halves. */
-static inline void transfers(const engine_bound *b, double f, double *h2) {
+static inline __attribute__((always_inline)) void
+transfers(const engine_bound *b, double f, double *h2) {
   double w = 2.0 * M_PI * f, stack[2 * PHASE_STACK];
   double *ph = b->nphase <= PHASE_STACK ? stack
                                         : malloc(2 * (size_t)b->nphase * sizeof *ph);
@@ -79,14 +80,16 @@ static inline void transfers(const engine_bound *b, double f, double *h2) {
   if (ph != stack) free(ph);
 }
 
-static inline double spectra_of(const engine_bound *b, double f, const double *h2,
-                                engine_point *out) {
+static inline __attribute__((always_inline)) double
+spectra_of(const engine_bound *b, double f, const double *h2, engine_point *out) {
   double unit[ENGINE_SHAPES], psd[NOISE_COUNT] = {0};
-  for (int sh = 0; sh < ENGINE_SHAPES; sh++)
-    if (b->shapes & 1u << sh) unit[sh] = shape_unit(sh, f, &b->p);
+  for (unsigned m = b->shapes; m; m &= m - 1) {
+    int sh = __builtin_ctz(m);
+    unit[sh] = shape_unit(sh, f, &b->p);
+  }
   for (int i = 0; i < b->nsrc; i++) {
     const engine_source *s = &b->src[i];
-    double asd = by_level[s->shape] ? unit[s->shape] * s->level : unit[s->shape];
+    double asd = unit[s->shape] * (by_level[s->shape] ? s->level : 1.0);
     psd[s->kind] += h2[1 + i] * asd * asd;
   }
   if (b->tdi) {
