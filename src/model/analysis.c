@@ -331,15 +331,19 @@ static double requirement(const engine_formation *f, const georeport_params *p,
   return root;
 }
 
+/* Both requirements missing, as a failed status leaves them. */
+static void requirements_failed(analysis_requirements *out, int status) {
+  out->xT = out->a0 = GR_NAN;
+  out->xT_why = out->a0_why = ANALYSIS_WHY_FAILED;
+  out->xT_status = out->a0_status = status;
+}
+
 int analysis_qn_requirements_with(const engine_formation *f,
                                   const georeport_params *p, engine_bound *b,
                                   mdm_rows *rows, analysis_requirements *out) {
   double qn;
-  out->xT = out->a0 = GR_NAN;
-  out->xT_why = out->a0_why = ANALYSIS_WHY_FAILED;
-  out->xT_status = out->a0_status = GSL_SUCCESS;
   int status = mdm_weighted_noise_rows(b, NOISE_QN, REQ_TOL, rows, &qn);
-  out->xT_status = out->a0_status = status;
+  requirements_failed(out, status);
   if (status == GSL_SUCCESS) {
     out->xT = requirement(f, p, b, rows, NOISE_LPN, qn, &out->xT_why,
                           &out->xT_status);
@@ -355,9 +359,7 @@ int analysis_qn_requirements(const engine_formation *f,
   engine_bound b;
   int status = engine_bind(f, p, &b);
   if (status != GSL_SUCCESS) {
-    out->xT = out->a0 = GR_NAN;
-    out->xT_why = out->a0_why = ANALYSIS_WHY_FAILED;
-    out->xT_status = out->a0_status = status;
+    requirements_failed(out, status);
     return status;
   }
   mdm_rows *rows = mdm_rows_new(); /* NULL: integrate directly */

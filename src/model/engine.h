@@ -158,6 +158,12 @@ int engine_bound_rescaled(const engine_formation *f, const engine_bound *ref,
  * tol relative (a moment one zeroed as cancelled and the other kept, to
  * 1e-12 of its terms' size). */
 int engine_bound_same(const engine_bound *a, const engine_bound *b, double tol);
+/* 1 when b's transfers are a's with every delay s = b's longest delay
+ * over a's times a's (the same sources, coefficients to tol, delays s
+ * times to tol): at f, b's transfers are a's at s f. */
+int engine_transfers_scaled(const engine_bound *a, const engine_bound *b, double tol);
+/* A deep copy of a (engine_bound_free frees it). */
+int engine_bound_copy(const engine_bound *a, engine_bound *out);
 
 /* 1 when one of f's expressions reads the registry parameter `name`.
  * A bound that no expression ties to a noise constant (a0, xT, xc) is

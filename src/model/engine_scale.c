@@ -33,7 +33,7 @@ static void rebase_transfer(engine_transfer *h, const double *from, double *to) 
   REBASE(h->gphase, from, to);
 }
 
-static int copy_bound(const engine_bound *a, engine_bound *out) {
+int engine_bound_copy(const engine_bound *a, engine_bound *out) {
   *out = *a;
   out->pool = malloc(a->pool_bytes);
   out->src = malloc(((size_t)a->nsrc + 1) * sizeof *out->src);
@@ -116,7 +116,7 @@ int engine_bound_rescaled(const engine_formation *f, const engine_bound *ref,
     memset(out, 0, sizeof *out);
     return GSL_EINVAL;
   }
-  int status = copy_bound(ref, out);
+  int status = engine_bound_copy(ref, out);
   if (status != GSL_SUCCESS) return status;
   out->p = *p;
   scale_transfer(&out->sig, s);
@@ -133,9 +133,32 @@ static int near(double a, double b, double tol) {
   return fabs(a - b) <= tol * fmax(fabs(a), fabs(b));
 }
 
-static int close_all(const double *a, const double *b, int n, double tol) {
+/* b = s a, element by element, to tol. */
+static int close_all(const double *a, const double *b, int n, double s, double tol) {
   for (int k = 0; k < n; k++)
-    if (!near(a[k], b[k], tol)) return 0;
+    if (!near(s * a[k], b[k], tol)) return 0;
+  return 1;
+}
+
+/* b's terms are a's, every delay s times. */
+static int same_terms(const engine_transfer *a, const engine_transfer *b,
+                      double s, double tol) {
+  return a->nterms == b->nterms && close_all(a->coef, b->coef, a->nterms, 1.0, tol) &&
+         close_all(a->big, b->big, a->nterms, s, tol) &&
+         close_all(a->small, b->small, a->nterms, s, tol);
+}
+
+int engine_transfers_scaled(const engine_bound *a, const engine_bound *b, double tol) {
+  double s = b->longest_delay / a->longest_delay;
+  if (a->nsrc != b->nsrc || !(s > 0.0) || !isfinite(s) ||
+      !same_terms(&a->sig, &b->sig, s, tol))
+    return 0;
+  for (int i = 0; i < a->nsrc; i++) {
+    const engine_source *x = &a->src[i], *y = &b->src[i];
+    if (x->kind != y->kind || x->shape != y->shape || x->same_as != y->same_as ||
+        !same_terms(&x->h, &y->h, s, tol))
+      return 0;
+  }
   return 1;
 }
 
@@ -148,14 +171,10 @@ static int close_moments(const double *a, const double *b, int n, double size,
   return 1;
 }
 
-static int same_transfer(const engine_transfer *a, const engine_transfer *b,
-                         double tol) {
-  if (a->nterms != b->nterms || a->ngroups != b->ngroups) return 0;
-  if (!close_all(a->coef, b->coef, a->nterms, tol) ||
-      !close_all(a->big, b->big, a->nterms, tol) ||
-      !close_all(a->small, b->small, a->nterms, tol) ||
-      !near(a->half_span, b->half_span, tol))
-    return 0;
+/* What engine_transfers_scaled left: the series and the groups. */
+static int same_series(const engine_transfer *a, const engine_transfer *b,
+                       double tol) {
+  if (a->ngroups != b->ngroups || !near(a->half_span, b->half_span, tol)) return 0;
   double span = a->half_span, size = a->scale;
   for (int p = 0; p < ENGINE_NMOM; p++, size *= span)
     if (!close_moments(a->mom + p, b->mom + p, 1, size, tol)) return 0;
@@ -171,18 +190,17 @@ static int same_transfer(const engine_transfer *a, const engine_transfer *b,
 }
 
 int engine_bound_same(const engine_bound *a, const engine_bound *b, double tol) {
-  if (a->nsrc != b->nsrc || a->nphase != b->nphase || a->tdi != b->tdi ||
-      !same_transfer(&a->sig, &b->sig, tol) ||
-      !close_all(a->phase_delay, b->phase_delay, a->nphase, tol) ||
+  if (a->nphase != b->nphase || a->tdi != b->tdi ||
       !near(a->longest_delay, b->longest_delay, tol) ||
-      !close_all(a->arm, b->arm, FORMATION_MAX_MEAS, tol) ||
-      !close_all(a->delta_qn, b->delta_qn, FORMATION_MAX_MEAS, tol))
+      !engine_transfers_scaled(a, b, tol) || !same_series(&a->sig, &b->sig, tol) ||
+      !close_all(a->phase_delay, b->phase_delay, a->nphase, 1.0, tol) ||
+      !close_all(a->arm, b->arm, FORMATION_MAX_MEAS, 1.0, tol) ||
+      !close_all(a->delta_qn, b->delta_qn, FORMATION_MAX_MEAS, 1.0, tol))
     return 0;
   for (int i = 0; i < a->nsrc; i++) {
     const engine_source *x = &a->src[i], *y = &b->src[i];
-    if (x->kind != y->kind || x->shape != y->shape || x->same_as != y->same_as ||
-        !near(x->level, y->level, tol) ||
-        (x->same_as < 0 && !same_transfer(&x->h, &y->h, tol)))
+    if (!near(x->level, y->level, tol) ||
+        (x->same_as < 0 && !same_series(&x->h, &y->h, tol)))
       return 0;
   }
   return 1;

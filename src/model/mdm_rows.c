@@ -8,6 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <gsl/gsl_errno.h>
+
 /* Panel ends in x = f T that are the same break point (k / T, a rung of
  * the ladder) computed at another T: they differ by rounding only. */
 #define SAME_X 1e-12
@@ -33,12 +35,8 @@ typedef struct {
 } panel;
 
 struct mdm_rows {
-  int have_ref, nsrc, width;      /* width: nsrc + 1               */
-  double T;                       /* the first bound's longest delay */
-  int *meta;                      /* per source kind, shape, same_as */
-  int *nterms;                    /* per transfer (signal first)     */
-  double *terms;                  /* coef, big, small of each        */
-  double *span;                   /* per transfer half_span          */
+  int have_ref, width;            /* width: the ref's nsrc + 1       */
+  engine_bound ref;               /* the first bound, a copy         */
   panel *p;
   int n, cap;
   uint64_t *pkey;                 /* nslots keys, 0 a free slot      */
@@ -66,12 +64,7 @@ static void drop_panels(mdm_rows *r) {
 void mdm_rows_clear(mdm_rows *r) {
   if (!r) return;
   drop_panels(r);
-  free(r->meta);
-  free(r->nterms);
-  free(r->terms);
-  free(r->span);
-  r->meta = r->nterms = NULL;
-  r->terms = r->span = NULL;
+  if (r->have_ref) engine_bound_free(&r->ref);
   r->have_ref = 0;
 }
 
@@ -82,78 +75,12 @@ void mdm_rows_free(mdm_rows *r) {
   free(r);
 }
 
-static const engine_transfer *transfer(const engine_bound *b, int i) {
-  return i == 0 ? &b->sig : &b->src[i - 1].h;
-}
-
-static size_t total_terms(const engine_bound *b) {
-  size_t n = 0;
-  for (int i = 0; i <= b->nsrc; i++) n += (size_t)transfer(b, i)->nterms;
-  return n;
-}
-
-/* The first bound: the one every later one is compared with. */
-static int keep_reference(mdm_rows *r, const engine_bound *b) {
-  size_t n = total_terms(b);
-  r->meta = malloc(3 * (size_t)b->nsrc * sizeof *r->meta + 1);
-  r->nterms = malloc(((size_t)b->nsrc + 1) * sizeof *r->nterms);
-  r->terms = malloc(3 * n * sizeof *r->terms + 1);
-  r->span = malloc(((size_t)b->nsrc + 1) * sizeof *r->span);
-  if (!r->meta || !r->nterms || !r->terms || !r->span) return 0;
-  for (int i = 0; i < b->nsrc; i++) {
-    r->meta[3 * i] = b->src[i].kind;
-    r->meta[3 * i + 1] = b->src[i].shape;
-    r->meta[3 * i + 2] = b->src[i].same_as;
-  }
-  double *t = r->terms;
-  for (int i = 0; i <= b->nsrc; i++) {
-    const engine_transfer *h = transfer(b, i);
-    size_t m = (size_t)h->nterms;
-    r->nterms[i] = h->nterms;
-    r->span[i] = h->half_span;
-    memcpy(t, h->coef, m * sizeof *t);
-    memcpy(t + m, h->big, m * sizeof *t);
-    memcpy(t + 2 * m, h->small, m * sizeof *t);
-    t += 3 * m;
-  }
-  r->nsrc = b->nsrc;
-  r->width = b->nsrc + 1;
-  r->T = b->longest_delay;
-  r->have_ref = 1;
-  return 1;
-}
-
-static int same_delay(double d, double ref, double s, double span) {
-  return fabs(d - s * ref) <= SAME_DELAY * (fabs(s * ref) + 1e-2 * s * span);
-}
-
-static int same_transfer(const engine_transfer *h, const double *t, int n,
-                         double s, double span) {
-  if (h->nterms != n) return 0;
-  double scale = 0.0;
-  for (int k = 0; k < n; k++) scale += fabs(t[k]);
-  for (int k = 0; k < n; k++)
-    if (fabs(h->coef[k] - t[k]) > SAME_DELAY * scale ||
-        !same_delay(h->big[k], t[n + k], s, span) ||
-        !same_delay(h->small[k], t[2 * n + k], s, span))
-      return 0;
-  return 1;
-}
-
 int mdm_rows_fit(mdm_rows *r, const engine_bound *b) {
   if (!r || !(b->longest_delay > 0.0) || !isfinite(b->longest_delay)) return 0;
-  if (!r->have_ref) return keep_reference(r, b);
-  if (b->nsrc != r->nsrc) return 0;
-  for (int i = 0; i < b->nsrc; i++)
-    if (b->src[i].kind != r->meta[3 * i] || b->src[i].shape != r->meta[3 * i + 1] ||
-        b->src[i].same_as != r->meta[3 * i + 2])
-      return 0;
-  double s = b->longest_delay / r->T;
-  const double *t = r->terms;
-  for (int i = 0; i <= b->nsrc; i++) {
-    if (!same_transfer(transfer(b, i), t, r->nterms[i], s, r->span[i])) return 0;
-    t += 3 * (size_t)r->nterms[i];
-  }
+  if (r->have_ref) return engine_transfers_scaled(&r->ref, b, SAME_DELAY);
+  if (engine_bound_copy(b, &r->ref) != GSL_SUCCESS) return 0;
+  r->width = b->nsrc + 1;
+  r->have_ref = 1;
   return 1;
 }
 
